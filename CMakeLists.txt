@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.24)
+project(muppm VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MUPPM_WERROR "Treat warnings as errors" OFF)
+option(MUPPM_TESTS "Build tests" ON)
+option(MUPPM_BENCH "Build benchmarks" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+
+add_compile_options(-Wall -Wextra)
+if(MUPPM_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+add_subdirectory(src/muppm)
+
+if(MUPPM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

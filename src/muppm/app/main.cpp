@@ -1,0 +1,55 @@
+// The muppm command line: run a case, check a case (every error at once), version, help.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <filesystem>
+
+#include "muppm/core/error.hpp"
+#include "muppm/io/case.hpp"
+#include "muppm/solvers/run_case.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"muppm: coupled micro-periporomechanics (dynamic fracture of unsaturated porous media)"};
+  app.set_version_flag("--version", std::string("muppm ") + MUPPM_VERSION);
+  app.require_subcommand(1);
+
+  std::string run_file, out_dir, check_file;
+  int threads = 0;
+  bool quiet = false;
+  CLI::App* run = app.add_subcommand("run", "run a case; progress on stderr, results in --out");
+  run->add_option("case", run_file, "case file (YAML)")->required();
+  run->add_option("--out", out_dir, "output directory (default: out/<case name>)");
+  run->add_option("--threads", threads, "OpenMP threads (default: all)")->check(CLI::PositiveNumber);
+  run->add_flag("--quiet", quiet, "no progress line");
+  CLI::App* check = app.add_subcommand("check", "validate a case and report every error with its line and key");
+  check->add_option("case", check_file, "case file (YAML)")->required();
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (*run) {
+      muppm::Case c = muppm::read_case_file(run_file);
+      muppm::RunOptions options;
+      options.out_dir = out_dir.empty() ? (std::filesystem::path("out") / c.name).string() : out_dir;
+      options.threads = threads;
+      options.progress = !quiet;
+      auto summary = muppm::run_case(c, options);
+      fmt::print("muppm: {} steps in {:.2f} s, {:.3e} bond-steps/s; results in {}\n", summary.steps,
+                 summary.loop_seconds, summary.bond_steps_per_second, options.out_dir);
+    } else if (*check) {
+      muppm::Case c = muppm::read_case_file(check_file);
+      muppm::check_case(c);
+      fmt::print("{}: ok\n", check_file);
+    }
+  } catch (const muppm::InstabilityError& e) {
+    fmt::print(stderr, "muppm: {}\n", e.what());
+    return 3;
+  } catch (const muppm::Error& e) {
+    fmt::print(stderr, "muppm: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "muppm: unexpected error: {}\n", e.what());
+    return 4;
+  }
+  return 0;
+}

@@ -1,0 +1,27 @@
+// Families H_i = { j != i : |X_j - X_i| <= horizon } in CSR form, built with a cell list.
+// Every point stores its full family (both directions of each bond), so the bond loops gather.
+#pragma once
+
+#include <vector>
+
+#include "muppm/core/types.hpp"
+#include "muppm/discretization/point_cloud.hpp"
+
+namespace muppm {
+
+struct Family {
+  std::vector<Index> offset;    // bonds of i: [offset[i], offset[i+1])
+  std::vector<Index> neighbor;  // j of each bond
+  std::vector<Index> reverse;   // the bond (j, i) of each bond (i, j)
+  std::vector<double> influence;  // omega of each bond (formulation.md §1: 1)
+
+  Index points() const { return static_cast<Index>(offset.size()) - 1; }
+  std::size_t bonds() const { return neighbor.size(); }
+  Index begin(Index i) const { return offset[i]; }
+  Index end(Index i) const { return offset[i + 1]; }
+};
+
+template <int Dim>
+Family build_family(const PointCloud<Dim>& cloud, double horizon);
+
+}  // namespace muppm

@@ -1,0 +1,28 @@
+// Material points on a uniform grid: the body, minus removed regions, plus a boundary layer of
+// ceil(horizon/spacing) rows outside each face that carries a load (formulation.md §7).
+#pragma once
+
+#include <vector>
+
+#include "muppm/core/types.hpp"
+#include "muppm/io/case.hpp"
+
+namespace muppm {
+
+template <int Dim>
+struct PointCloud {
+  Array<Vec<Dim>> position;    // reference positions X
+  std::vector<double> volume;  // V (2-D: spacing^2 * thickness)
+  // -1 for body points; otherwise the index into Case::boundaries of the layer the point belongs to.
+  std::vector<int> layer;
+  double spacing = 0.0;
+  double thickness = 1.0;  // 2-D out-of-plane thickness (1 in 3-D)
+
+  Index size() const { return static_cast<Index>(position.size()); }
+  bool in_body(Index i) const { return layer[i] < 0; }
+};
+
+template <int Dim>
+PointCloud<Dim> generate_points(const Case& c);
+
+}  // namespace muppm

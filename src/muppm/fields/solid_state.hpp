@@ -1,0 +1,54 @@
+// The skeleton's state: per-point arrays (structure of arrays), aligned with the point cloud.
+#pragma once
+
+#include "muppm/core/types.hpp"
+
+namespace muppm {
+
+template <int Dim>
+struct SolidState {
+  using V = Vec<Dim>;
+  using M = Mat<Dim>;
+  using R = Rot<Dim>;
+  using RM = RotMat<Dim>;
+
+  // Degrees of freedom and their rates.
+  Array<V> displacement, velocity, acceleration;
+  Array<R> micro_rotation, angular_velocity, angular_acceleration;
+  // Point masses and micro-inertias (per point, not per volume).
+  std::vector<double> mass, inertia;
+
+  // Kinematics (formulation.md §2): inverse solid shape tensor, strain (17), wryness (18).
+  Array<M> shape_inv;
+  std::vector<unsigned char> shape_ok;  // 0: too few intact bonds, no correspondence stress
+  Array<M> strain;
+  Array<RM> wryness;
+
+  // Constitutive results (§3) and the per-point factors of the force states (29)-(30).
+  Array<M> initial_stress;            // sigma_bar_0
+  std::vector<double> initial_stress_zz;  // 2-D out-of-plane part of sigma_bar_0 (output only)
+  Array<M> stress;                    // sigma_bar
+  Array<RM> couple_stress;            // m
+  Array<M> stress_shape;              // sigma_bar K^-1
+  Array<RM> couple_shape;             // m K^-1
+
+  // Internal and external force and moment per point (not per volume).
+  Array<V> force, external_force;
+  Array<R> moment, external_moment;
+  std::vector<double> energy_density;  // local + stabilization stored energy per unit volume
+
+  void resize(Index n) {
+    for (auto* a : {&displacement, &velocity, &acceleration, &force, &external_force}) a->assign(n, V::Zero());
+    for (auto* a : {&micro_rotation, &angular_velocity, &angular_acceleration, &moment, &external_moment})
+      a->assign(n, R::Zero());
+    for (auto* a : {&shape_inv, &strain, &initial_stress, &stress, &stress_shape}) a->assign(n, M::Zero());
+    for (auto* a : {&wryness, &couple_stress, &couple_shape}) a->assign(n, RM::Zero());
+    mass.assign(n, 0.0);
+    inertia.assign(n, 0.0);
+    shape_ok.assign(n, 0);
+    initial_stress_zz.assign(n, 0.0);
+    energy_density.assign(n, 0.0);
+  }
+};
+
+}  // namespace muppm

@@ -1,0 +1,112 @@
+// A case as the solver sees it: every key of docs/case-format.md resolved, defaults filled.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "muppm/loads/time_function.hpp"
+#include "muppm/physics/material.hpp"
+
+namespace muppm {
+
+using Triple = std::array<double, 3>;
+
+struct Box {
+  Triple min{0, 0, 0}, max{0, 0, 0};
+  bool contains(const double* x, int dim, double tol = 0.0) const {
+    for (int a = 0; a < dim; ++a)
+      if (x[a] < min[a] - tol || x[a] > max[a] + tol) return false;
+    return true;
+  }
+};
+
+struct Region {
+  std::string name;
+  Box box;
+  bool remove = false;  // points inside are not generated (holes, notches)
+};
+
+// A face of the domain box: axis 0..dim-1 and side -1 (min) or +1 (max).
+struct Face {
+  int axis = 0;
+  int side = -1;
+  std::string name;
+};
+
+enum class LoadKind { traction, displacement, velocity };
+
+struct ComponentLoad {
+  LoadKind kind;
+  int component;  // 0..dim-1
+  TimeFunctionPtr function;
+};
+
+struct BoundarySpec {
+  Face face;
+  std::vector<ComponentLoad> loads;
+};
+
+struct InitialSpec {
+  std::string region = "all";
+  std::optional<Triple> displacement, velocity, micro_rotation, angular_velocity;
+  std::optional<std::array<double, 9>> effective_stress;  // row-major 3x3
+};
+
+struct TimeSpec {
+  double end = 0.0;
+  std::optional<double> step;  // nullopt: automatic, safety x stable limit
+  double safety = 0.8;
+};
+
+struct PlotSpec {
+  bool enabled = false;
+  std::string field = "displacement";
+  std::string component = "magnitude";
+  double magnification = 1.0;
+};
+
+struct OutputSpec {
+  long every = 0;                 // snapshot every N steps (0: only at `times`, first and last)
+  std::vector<double> times;      // snapshot at the first step reaching each time
+  std::vector<std::string> fields;
+  long series_every = 10;         // series.csv row every N steps
+  PlotSpec plot;
+};
+
+struct Case {
+  std::string file;
+  std::string name;
+  int dim = 2;
+  double spacing = 0.0;
+  std::array<long, 3> points{1, 1, 1};
+  Box box;
+  double thickness = 1.0;
+  double horizon = 0.0;
+  MaterialSpec material;
+  Triple gravity{0, 0, 0};
+  std::vector<Region> regions;
+  std::vector<BoundarySpec> boundaries;
+  std::vector<InitialSpec> initial;
+  TimeSpec time;
+  OutputSpec output;
+  YAML::Node resolved;  // the case tree with every default written in
+
+  const Region* find_region(const std::string& region_name) const {
+    for (const auto& r : regions)
+      if (r.name == region_name) return &r;
+    return nullptr;
+  }
+  long layer_rows() const;  // rows of boundary-layer points: ceil(horizon / spacing)
+};
+
+// Reads and validates a case. Throws CaseError listing every problem found.
+Case read_case_file(const std::string& path);
+Case read_case_text(const std::string& text, const std::string& name = "<text>");
+
+extern const std::vector<std::string> known_output_fields;
+
+}  // namespace muppm

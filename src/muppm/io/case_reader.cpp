@@ -1,0 +1,471 @@
+// Reads a case file into a Case, reporting every problem at once (docs/case-format.md).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "muppm/io/case.hpp"
+#include "muppm/physics/solid_model.hpp"
+
+namespace muppm {
+
+const std::vector<std::string> known_output_fields = {
+    "displacement", "velocity", "micro_rotation", "angular_velocity", "stress", "couple_stress",
+    "strain", "strain_energy_density", "volume", "boundary_layer"};
+
+long Case::layer_rows() const {
+  return std::max<long>(1, static_cast<long>(std::ceil(horizon / spacing - 1e-6)));
+}
+
+namespace {
+
+const char* axis_names = "xyz";
+
+std::optional<int> component_index(const std::string& name, int dim) {
+  for (int a = 0; a < dim; ++a)
+    if (name.size() == 1 && name[0] == axis_names[a]) return a;
+  return std::nullopt;
+}
+
+std::optional<Face> face_from_name(const std::string& name, int dim) {
+  static const std::vector<std::pair<std::string, Face>> faces = {
+      {"left", {0, -1, "left"}},   {"right", {0, +1, "right"}}, {"bottom", {1, -1, "bottom"}},
+      {"top", {1, +1, "top"}},     {"back", {2, -1, "back"}},   {"front", {2, +1, "front"}},
+      {"-x", {0, -1, "left"}},     {"+x", {0, +1, "right"}},    {"-y", {1, -1, "bottom"}},
+      {"+y", {1, +1, "top"}},      {"-z", {2, -1, "back"}},     {"+z", {2, +1, "front"}}};
+  for (const auto& [n, f] : faces)
+    if (n == name && f.axis < dim) return f;
+  return std::nullopt;
+}
+
+class CaseReader {
+ public:
+  CaseReader(YAML::Node root, std::string file) : file_(std::move(file)), root_(root, "", diag_) {}
+
+  Case read() {
+    c_.file = file_;
+    c_.name = root_.string("name", std::filesystem::path(file_).stem().string());
+    root_.maybe_string("description");
+    read_dimension();
+    if (dim_ok_) {
+      read_domain();
+      read_horizon();
+      read_material();
+      read_gravity();
+      read_regions();
+      read_boundaries();
+      read_initial();
+      read_time();
+      read_output();
+    }
+    root_.finish();
+    if (!diag_.ok()) throw CaseError(file_, diag_.issues());
+    c_.resolved = root_.node();
+    return c_;
+  }
+
+ private:
+  int dim() const { return c_.dim; }
+
+  void read_dimension() {
+    auto d = root_.maybe_integer("dimension");
+    if (!d) {
+      if (!root_.has("dimension")) root_.error("dimension", "required key is missing (2 or 3)");
+      return;
+    }
+    if (*d != 2 && *d != 3) {
+      root_.error("dimension", fmt::format("must be 2 or 3, got {}", *d));
+      return;
+    }
+    c_.dim = static_cast<int>(*d);
+    dim_ok_ = true;
+  }
+
+  std::optional<Triple> read_vector(NodeReader& r, const std::string& key) {
+    auto values = r.maybe_numbers(key, static_cast<std::size_t>(dim()));
+    if (!values) return std::nullopt;
+    Triple t{0, 0, 0};
+    for (int a = 0; a < dim(); ++a) t[a] = (*values)[a];
+    return t;
+  }
+
+  // A rotation: a number in 2-D (about z), a list of 3 in 3-D.
+  std::optional<Triple> read_rotation(NodeReader& r, const std::string& key) {
+    if (!r.has(key)) {
+      r.mark_known(key);
+      return std::nullopt;
+    }
+    if (dim() == 2) {
+      auto v = r.maybe_number(key);
+      if (!v) return std::nullopt;
+      return Triple{*v, 0, 0};
+    }
+    auto values = r.maybe_numbers(key, 3);
+    if (!values) return std::nullopt;
+    return Triple{(*values)[0], (*values)[1], (*values)[2]};
+  }
+
+  std::optional<Box> read_box(NodeReader& parent, const std::string& key) {
+    if (!parent.has(key)) {
+      parent.mark_known(key);
+      parent.error(key, "required key is missing ({min: [...], max: [...]})");
+      return std::nullopt;
+    }
+    NodeReader r = parent.child(key);
+    auto lo = read_vector(r, "min");
+    auto hi = read_vector(r, "max");
+    if (!r.has("min")) r.error("min", "required key is missing");
+    if (!r.has("max")) r.error("max", "required key is missing");
+    r.finish();
+    if (!lo || !hi) return std::nullopt;
+    Box b{*lo, *hi};
+    for (int a = 0; a < dim(); ++a)
+      if (!(b.max[a] > b.min[a])) {
+        r.error("max", fmt::format("max must exceed min along {}", axis_names[a]));
+        return std::nullopt;
+      }
+    return b;
+  }
+
+  void read_domain() {
+    NodeReader r = root_.child("domain");
+    auto box = read_box(r, "box");
+    auto spacing = r.maybe_number("spacing");
+    auto points = r.maybe_numbers("points", static_cast<std::size_t>(dim()));
+    if (dim() == 2) {
+      c_.thickness = r.number("thickness", 1.0);
+      r.require_positive("thickness", c_.thickness);
+    } else if (r.has("thickness")) {
+      r.mark_known("thickness");
+      r.error("thickness", "only 2-D cases have a thickness");
+    }
+    if (spacing.has_value() == points.has_value()) {
+      if (!r.has("spacing") && !r.has("points")) r.error("spacing", "give either spacing or points");
+      else if (spacing && points) r.error("points", "give either spacing or points, not both");
+    }
+    r.finish();
+    if (!box) return;
+    c_.box = *box;
+    if (spacing) {
+      if (!r.require_positive("spacing", *spacing)) return;
+      c_.spacing = *spacing;
+      for (int a = 0; a < dim(); ++a) {
+        double length = box->max[a] - box->min[a];
+        long n = std::lround(length / *spacing);
+        if (n < 1 || std::abs(n * *spacing - length) > 1e-6 * length) {
+          r.error("spacing", fmt::format("box length {} along {} is not a whole number of spacings {} "
+                                         "(use domain.points to give the point counts)",
+                                         length, axis_names[a], *spacing));
+          return;
+        }
+        c_.points[a] = n;
+      }
+    } else if (points) {
+      for (int a = 0; a < dim(); ++a) {
+        double n = (*points)[a];
+        if (n < 1 || std::floor(n) != n) {
+          r.error("points", "point counts must be positive integers");
+          return;
+        }
+        c_.points[a] = static_cast<long>(n);
+      }
+      c_.spacing = (box->max[0] - box->min[0]) / c_.points[0];
+      for (int a = 1; a < dim(); ++a) {
+        double s = (box->max[a] - box->min[a]) / c_.points[a];
+        if (std::abs(s - c_.spacing) > 1e-9 * c_.spacing) {
+          r.error("points", fmt::format("the grid must be uniform: spacing {} along x but {} along {}",
+                                        c_.spacing, s, axis_names[a]));
+          return;
+        }
+      }
+      r.node()["spacing_resolved"] = c_.spacing;
+      r.mark_known("spacing_resolved");
+    }
+    domain_ok_ = c_.spacing > 0;
+  }
+
+  void read_horizon() {
+    root_.mark_known("horizon");
+    if (!root_.has("horizon")) {
+      root_.error("horizon", "required key is missing ({length: L} or {factor: F} times the spacing)");
+      return;
+    }
+    if (root_.raw("horizon").IsScalar()) {
+      auto v = root_.maybe_number("horizon");
+      if (v) c_.horizon = *v;
+    } else {
+      NodeReader r = root_.child("horizon");
+      auto length = r.maybe_number("length");
+      auto factor = r.maybe_number("factor");
+      if (length.has_value() == factor.has_value()) r.error("length", "give either length or factor");
+      r.finish();
+      if (length) c_.horizon = *length;
+      if (factor && domain_ok_) c_.horizon = *factor * c_.spacing;
+    }
+    if (!(c_.horizon > 0)) {
+      if (domain_ok_ || c_.horizon != 0) root_.error("horizon", "must be positive");
+      return;
+    }
+    if (domain_ok_ && c_.horizon < c_.spacing * (1.0 - 1e-9))
+      root_.error("horizon", fmt::format("horizon {} m is smaller than the grid spacing {} m: points would have no family",
+                                         c_.horizon, c_.spacing));
+  }
+
+  void read_material() {
+    if (!root_.has("material")) {
+      root_.mark_known("material");
+      root_.error("material", "required section is missing");
+      return;
+    }
+    NodeReader r = root_.child("material");
+    MaterialSpec& m = c_.material;
+    m.model = r.string("model", "micropolar_elastic");
+    auto model = solid_model_registry().find(m.model);
+    if (model == solid_model_registry().end()) r.error("model", fmt::format("unknown material model '{}'", m.model));
+
+    auto E = r.maybe_number("youngs_modulus");
+    auto nu = r.maybe_number("poissons_ratio");
+    auto K = r.maybe_number("bulk_modulus");
+    auto G = r.maybe_number("shear_modulus");
+    bool has_e = r.has("youngs_modulus") || r.has("poissons_ratio");
+    bool has_k = r.has("bulk_modulus") || r.has("shear_modulus");
+    if (has_e && has_k) {
+      r.error("bulk_modulus", "give either (youngs_modulus, poissons_ratio) or (bulk_modulus, shear_modulus), not both");
+    } else if (has_e) {
+      if (!r.has("youngs_modulus")) r.error("youngs_modulus", "required with poissons_ratio");
+      if (!r.has("poissons_ratio")) r.error("poissons_ratio", "required with youngs_modulus");
+      bool ok = E && nu && r.require_positive("youngs_modulus", *E) & r.require_range("poissons_ratio", *nu, -1.0, 0.5, true);
+      if (ok) {
+        m.shear = *E / (2.0 * (1.0 + *nu));
+        m.lambda = *E * *nu / ((1.0 + *nu) * (1.0 - 2.0 * *nu));
+      }
+    } else if (has_k) {
+      if (!r.has("bulk_modulus")) r.error("bulk_modulus", "required with shear_modulus");
+      if (!r.has("shear_modulus")) r.error("shear_modulus", "required with bulk_modulus");
+      bool ok = K && G && r.require_positive("bulk_modulus", *K) & r.require_positive("shear_modulus", *G);
+      if (ok) {
+        m.shear = *G;
+        m.lambda = *K - 2.0 * *G / 3.0;
+      }
+    } else {
+      r.error("youngs_modulus", "missing elastic moduli: give youngs_modulus and poissons_ratio, or bulk_modulus and shear_modulus");
+    }
+    m.cosserat_shear = r.number("cosserat_shear_modulus", 0.0);
+    r.require_non_negative("cosserat_shear_modulus", m.cosserat_shear);
+    m.cosserat_length = r.number("cosserat_length", c_.horizon);
+    r.require_positive("cosserat_length", m.cosserat_length);
+    m.stabilization = r.number("stabilization", 0.5);
+    r.require_non_negative("stabilization", m.stabilization);
+    m.solid_density = r.required_number("solid_density");
+    r.require_positive("solid_density", m.solid_density);
+    m.porosity = r.number("porosity", 0.0);
+    r.require_range("porosity", m.porosity, 0.0, 1.0, true);
+    m.micro_inertia_length = r.number("micro_inertia_length", m.cosserat_length / std::sqrt(6.0));
+    r.require_positive("micro_inertia_length", m.micro_inertia_length);
+    if (model != solid_model_registry().end()) model->second.read_extra(r, m);
+    r.finish();
+  }
+
+  void read_gravity() {
+    auto g = read_vector(root_, "gravity");
+    if (g) c_.gravity = *g;
+  }
+
+  void read_regions() {
+    if (!root_.has("regions")) {
+      root_.mark_known("regions");
+      return;
+    }
+    NodeReader regions = root_.child("regions");
+    for (const auto& entry : regions.node()) {
+      std::string name = entry.first.Scalar();
+      regions.mark_known(name);
+      if (name == "all") {
+        regions.error(name, "'all' is reserved for the whole body");
+        continue;
+      }
+      NodeReader r = regions.child(name);
+      Region region;
+      region.name = name;
+      auto box = read_box(r, "box");
+      region.remove = r.boolean("remove", false);
+      r.finish();
+      if (box) region.box = *box;
+      c_.regions.push_back(region);
+    }
+  }
+
+  void read_component_loads(NodeReader& parent, const std::string& key, LoadKind kind, BoundarySpec& b,
+                            std::vector<int>& claimed) {
+    if (!parent.has(key)) {
+      parent.mark_known(key);
+      return;
+    }
+    NodeReader r = parent.child(key);
+    for (const auto& entry : r.node()) {
+      std::string comp = entry.first.Scalar();
+      auto a = component_index(comp, dim());
+      if (!a) continue;  // reported by finish() as unknown
+      TimeFunctionPtr fn = read_time_function(r, comp);
+      if (claimed[*a]) {
+        r.error(comp, "this component of this face already has a load");
+        continue;
+      }
+      claimed[*a] = 1;
+      b.loads.push_back({kind, *a, fn});
+    }
+    r.finish();
+  }
+
+  void read_boundaries() {
+    for (NodeReader& r : root_.sequence("boundaries")) {
+      BoundarySpec b;
+      std::string face_name = r.string("face", "");
+      auto face = face_from_name(face_name, dim());
+      if (!face) {
+        r.error("face", fmt::format("unknown face '{}' (left, right, bottom, top{})", face_name,
+                                    dim() == 3 ? ", back, front" : ""));
+      } else {
+        b.face = *face;
+        for (const auto& other : c_.boundaries)
+          if (other.face.axis == face->axis && other.face.side == face->side)
+            r.error("face", fmt::format("face '{}' appears twice; list all its loads in one entry", face->name));
+      }
+      std::vector<int> claimed(3, 0);
+      read_component_loads(r, "traction", LoadKind::traction, b, claimed);
+      read_component_loads(r, "displacement", LoadKind::displacement, b, claimed);
+      read_component_loads(r, "velocity", LoadKind::velocity, b, claimed);
+      if (b.loads.empty()) r.error("face", "a boundary needs a traction, displacement or velocity");
+      r.finish();
+      if (face) c_.boundaries.push_back(b);
+    }
+  }
+
+  void read_initial() {
+    for (NodeReader& r : root_.sequence("initial")) {
+      InitialSpec s;
+      s.region = r.string("region", "all");
+      if (s.region != "all" && !c_.find_region(s.region)) r.error("region", fmt::format("no region named '{}'", s.region));
+      s.displacement = read_vector(r, "displacement");
+      s.velocity = read_vector(r, "velocity");
+      s.micro_rotation = read_rotation(r, "micro_rotation");
+      s.angular_velocity = read_rotation(r, "angular_velocity");
+      read_initial_stress(r, s);
+      r.finish();
+      c_.initial.push_back(s);
+    }
+  }
+
+  // effective_stress: a number (isotropic) or a dim x dim list of rows.
+  void read_initial_stress(NodeReader& r, InitialSpec& s) {
+    r.mark_known("effective_stress");
+    if (!r.has("effective_stress")) return;
+    YAML::Node node = r.raw("effective_stress");
+    std::array<double, 9> sigma{};
+    if (node.IsScalar()) {
+      auto v = r.maybe_number("effective_stress");
+      if (!v) return;
+      sigma[0] = sigma[4] = sigma[8] = *v;
+    } else {
+      bool ok = node.IsSequence() && node.size() == static_cast<std::size_t>(dim());
+      for (int a = 0; ok && a < dim(); ++a) {
+        ok = node[a].IsSequence() && node[a].size() == static_cast<std::size_t>(dim());
+        for (int b = 0; ok && b < dim(); ++b) {
+          auto v = parse_number(node[a][b]);
+          ok = v.has_value();
+          if (ok) sigma[3 * a + b] = *v;
+        }
+      }
+      if (!ok) {
+        r.error("effective_stress", fmt::format("expected a number or a {0}x{0} list of rows", dim()));
+        return;
+      }
+    }
+    s.effective_stress = sigma;
+  }
+
+  void read_time() {
+    if (!root_.has("time")) {
+      root_.mark_known("time");
+      root_.error("time", "required section is missing ({end: T})");
+      return;
+    }
+    NodeReader r = root_.child("time");
+    c_.time.end = r.required_number("end");
+    r.require_positive("end", c_.time.end);
+    r.mark_known("step");
+    if (r.has("step") && !(r.raw("step").IsScalar() && r.raw("step").Scalar() == "auto")) {
+      auto step = r.maybe_number("step");
+      if (step && r.require_positive("step", *step)) c_.time.step = *step;
+    } else if (!r.has("step")) {
+      r.node()["step"] = "auto";
+    }
+    c_.time.safety = r.number("safety", 0.8);
+    r.require_range("safety", c_.time.safety, 1e-6, 1.0);
+    r.finish();
+  }
+
+  void read_output() {
+    NodeReader r = root_.child("output");
+    OutputSpec& o = c_.output;
+    o.every = r.integer("every", 0);
+    r.require_non_negative("every", static_cast<double>(o.every));
+    if (auto times = r.maybe_numbers("times")) o.times = *times;
+    if (o.every == 0 && o.times.empty()) {
+      o.every = 100;
+      r.node()["every"] = 100;
+    }
+    o.fields = r.strings("fields", {"displacement", "velocity", "micro_rotation", "stress", "strain_energy_density"});
+    for (const auto& f : o.fields)
+      if (std::find(known_output_fields.begin(), known_output_fields.end(), f) == known_output_fields.end())
+        r.error("fields", fmt::format("unknown field '{}'", f));
+    o.series_every = r.integer("series_every", 10);
+    r.require_positive("series_every", static_cast<double>(o.series_every));
+    if (r.has("plot")) {
+      NodeReader p = r.child("plot");
+      o.plot.enabled = true;
+      o.plot.field = p.string("field", "displacement");
+      o.plot.component = p.string("component", "magnitude");
+      o.plot.magnification = p.number("magnification", 1.0);
+      p.require_non_negative("magnification", o.plot.magnification);
+      p.finish();
+    } else {
+      r.mark_known("plot");
+    }
+    r.finish();
+  }
+
+  std::string file_;
+  CaseDiagnostics diag_;
+  NodeReader root_;
+  Case c_;
+  bool dim_ok_ = false;
+  bool domain_ok_ = false;
+};
+
+Case read_yaml(const std::string& text, const std::string& name) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw CaseError(name, {{"(syntax)", e.mark.line + 1, "malformed YAML: " + e.msg}});
+  }
+  if (!root.IsMap()) throw CaseError(name, {{"(document)", 1, "a case file must be a map of keys"}});
+  return CaseReader(root, name).read();
+}
+
+}  // namespace
+
+Case read_case_text(const std::string& text, const std::string& name) { return read_yaml(text, name); }
+
+Case read_case_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(fmt::format("cannot open case file '{}'", path));
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return read_yaml(buffer.str(), path);
+}
+
+}  // namespace muppm

@@ -1,0 +1,18 @@
+// Assembles the point data of one snapshot from the state, by the field names of the case.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "muppm/discretization/point_cloud.hpp"
+#include "muppm/fields/solid_state.hpp"
+#include "muppm/io/vtu_writer.hpp"
+#include "muppm/physics/solid_model.hpp"
+
+namespace muppm {
+
+template <int Dim>
+std::string snapshot_vtu(const PointCloud<Dim>& cloud, const SolidState<Dim>& state, const SolidModel<Dim>& model,
+                         const std::vector<std::string>& fields);
+
+}  // namespace muppm

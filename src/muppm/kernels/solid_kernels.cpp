@@ -1,0 +1,134 @@
+#include "muppm/kernels/solid_kernels.hpp"
+
+namespace muppm {
+
+template <int Dim>
+void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s) {
+  const auto& X = mesh.cloud.position;
+  const auto& V = mesh.cloud.volume;
+  const Family& fam = mesh.family;
+  const Index n = mesh.cloud.size();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    Mat<Dim> K = Mat<Dim>::Zero();
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      if (!mesh.bonds.intact[b]) continue;
+      const Index j = fam.neighbor[b];
+      const Vec<Dim> xi = X[j] - X[i];
+      K.noalias() += (fam.influence[b] * V[j]) * xi * xi.transpose();  // K_i = sum rho w xi(x)xi V_j (§2)
+    }
+    Eigen::SelfAdjointEigenSolver<Mat<Dim>> eig;
+    eig.computeDirect(K, Eigen::EigenvaluesOnly);
+    const double lmax = eig.eigenvalues().maxCoeff();
+    const double lmin = eig.eigenvalues().minCoeff();
+    const bool ok = lmax > 0.0 && lmin > shape_rcond_min * lmax;
+    s.shape_ok[i] = ok ? 1 : 0;
+    s.shape_inv[i] = ok ? Mat<Dim>(K.inverse()) : Mat<Dim>::Zero();
+  }
+}
+
+template <int Dim>
+void compute_deformation(const SolidMesh<Dim>& mesh, SolidState<Dim>& s) {
+  const auto& X = mesh.cloud.position;
+  const auto& V = mesh.cloud.volume;
+  const Family& fam = mesh.family;
+  const Index n = mesh.cloud.size();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    if (!s.shape_ok[i]) {
+      s.strain[i].setZero();
+      s.wryness[i].setZero();
+      continue;
+    }
+    Mat<Dim> sum_u = Mat<Dim>::Zero();
+    RotMat<Dim> sum_w = RotMat<Dim>::Zero();
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      if (!mesh.bonds.intact[b]) continue;
+      const Index j = fam.neighbor[b];
+      const Vec<Dim> xi = X[j] - X[i];
+      const double wv = fam.influence[b] * V[j];
+      const Rot<Dim> mean_rot = 0.5 * (s.micro_rotation[i] + s.micro_rotation[j]);       // (6)
+      const Vec<Dim> composite = (s.displacement[j] - s.displacement[i]) - cross(mean_rot, xi);  // (3), (5)
+      const Rot<Dim> rel_rot = s.micro_rotation[j] - s.micro_rotation[i];               // (4)
+      sum_u.noalias() += wv * composite * xi.transpose();
+      sum_w.noalias() += wv * rel_rot * xi.transpose();
+    }
+    s.strain[i] = sum_u * s.shape_inv[i];   // (17)
+    s.wryness[i] = sum_w * s.shape_inv[i];  // (18)
+  }
+}
+
+template <int Dim>
+void compute_stresses(const SolidModel<Dim>& model, SolidState<Dim>& s) {
+  const Index n = static_cast<Index>(s.strain.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    if (!s.shape_ok[i]) {
+      s.stress[i].setZero();
+      s.couple_stress[i].setZero();
+      s.stress_shape[i].setZero();
+      s.couple_shape[i].setZero();
+      continue;
+    }
+    model.stress(s.strain[i], s.wryness[i], s.initial_stress[i], s.stress[i], s.couple_stress[i]);  // (22)-(23)
+    s.stress_shape[i] = s.stress[i] * s.shape_inv[i];
+    s.couple_shape[i] = s.couple_stress[i] * s.shape_inv[i];
+  }
+}
+
+template <int Dim>
+void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s,
+                             bool with_energy) {
+  const auto& X = mesh.cloud.position;
+  const auto& V = mesh.cloud.volume;
+  const Family& fam = mesh.family;
+  const Index n = mesh.cloud.size();
+  // T^s_ij - T^s_ji = (G/2) c w (2 R-tilde) / |xi| with the R of both ends (32)-(33), §4.
+  const double half_gcu = 0.5 * stab.G * stab.c_u;
+  const double half_gct = 0.5 * stab.G * stab.c_theta;
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    Vec<Dim> force = Vec<Dim>::Zero();
+    Rot<Dim> moment = Rot<Dim>::Zero();
+    double stab_energy = 0.0;
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      if (!mesh.bonds.intact[b]) continue;
+      const Index j = fam.neighbor[b];
+      const double w = fam.influence[b];
+      const Vec<Dim> xi = X[j] - X[i];
+      const double inv_len = 1.0 / xi.norm();
+      const Vec<Dim> rel_u = s.displacement[j] - s.displacement[i];
+      const Rot<Dim> mean_rot = 0.5 * (s.micro_rotation[i] + s.micro_rotation[j]);
+      const Vec<Dim> composite = rel_u - cross(mean_rot, xi);
+      const Rot<Dim> rel_rot = s.micro_rotation[j] - s.micro_rotation[i];
+      // T_ij - T_ji from (29): w (sigma_i K_i^-1 + sigma_j K_j^-1) xi + stabilization.
+      const Vec<Dim> t_net = w * ((s.stress_shape[i] + s.stress_shape[j]) * xi) +
+                             (half_gcu * w * inv_len) * (2.0 * composite - (s.strain[i] + s.strain[j]) * xi);
+      // M_ij - M_ji from (30).
+      const Rot<Dim> m_net = w * ((s.couple_shape[i] + s.couple_shape[j]) * xi) +
+                             (half_gct * w * inv_len) * (2.0 * rel_rot - (s.wryness[i] + s.wryness[j]) * xi);
+      const Vec<Dim> deformed_bond = xi + rel_u;  // Y_ij (§5)
+      force += V[j] * t_net;                                          // (8)
+      moment += V[j] * (m_net + 0.5 * cross(deformed_bond, t_net));  // (11)
+      if (with_energy) {
+        const Vec<Dim> r1 = composite - s.strain[i] * xi;  // (32)
+        const Rot<Dim> r2 = rel_rot - s.wryness[i] * xi;    // (33)
+        stab_energy += 0.25 * stab.G * w * inv_len * V[j] * (stab.c_u * r1.squaredNorm() + stab.c_theta * r2.squaredNorm());
+      }
+    }
+    s.force[i] = V[i] * force;
+    s.moment[i] = V[i] * moment;
+    if (with_energy) s.energy_density[i] = stab_energy;
+  }
+}
+
+template void compute_shape_tensors<2>(const SolidMesh<2>&, SolidState<2>&);
+template void compute_shape_tensors<3>(const SolidMesh<3>&, SolidState<3>&);
+template void compute_deformation<2>(const SolidMesh<2>&, SolidState<2>&);
+template void compute_deformation<3>(const SolidMesh<3>&, SolidState<3>&);
+template void compute_stresses<2>(const SolidModel<2>&, SolidState<2>&);
+template void compute_stresses<3>(const SolidModel<3>&, SolidState<3>&);
+template void compute_internal_forces<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&, bool);
+template void compute_internal_forces<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&, bool);
+
+}  // namespace muppm

@@ -1,0 +1,43 @@
+// Loops over points and bonds for the dry skeleton (formulation.md §2-§5). Each point gathers
+// from its own full family, so there are no atomics and sums never depend on the thread count.
+#pragma once
+
+#include "muppm/discretization/family.hpp"
+#include "muppm/discretization/point_cloud.hpp"
+#include "muppm/fields/bond_state.hpp"
+#include "muppm/fields/solid_state.hpp"
+#include "muppm/physics/solid_model.hpp"
+#include "muppm/physics/stabilization.hpp"
+
+namespace muppm {
+
+// Smallest eigenvalue ratio lambda_min/lambda_max of K_i below which a point carries no
+// correspondence stress (formulation.md §2); tested in tests/unit/test_kinematics.cpp.
+inline constexpr double shape_rcond_min = 1e-2;
+
+template <int Dim>
+struct SolidMesh {
+  const PointCloud<Dim>& cloud;
+  const Family& family;
+  const BondState& bonds;
+};
+
+// Solid shape tensor K_i over intact bonds, its inverse and the conditioning flag (§2).
+template <int Dim>
+void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s);
+
+// Nonlocal strain (17) and wryness (18) from the current u and theta.
+template <int Dim>
+void compute_deformation(const SolidMesh<Dim>& mesh, SolidState<Dim>& s);
+
+// Effective stress, couple stress (22)-(23) and the factors sigma K^-1, m K^-1 of (29)-(30).
+template <int Dim>
+void compute_stresses(const SolidModel<Dim>& model, SolidState<Dim>& s);
+
+// Net force (8) and moment (11) of each point from the stabilized states (29)-(30); with
+// `with_energy`, also the stored energy density (local + stabilization) of each point.
+template <int Dim>
+void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s,
+                             bool with_energy);
+
+}  // namespace muppm

@@ -1,0 +1,52 @@
+#include "muppm/loads/boundary_loads.hpp"
+
+namespace muppm {
+
+template <int Dim>
+BoundaryLoads<Dim>::BoundaryLoads(const Case& c, const PointCloud<Dim>& cloud) {
+  const double layer_thickness = static_cast<double>(c.layer_rows()) * c.spacing;
+  for (const auto& b : c.boundaries)
+    for (const auto& load : b.loads) owned_.push_back(load.function);
+  for (Index i = 0; i < cloud.size(); ++i) {
+    const int layer = cloud.layer[i];
+    if (layer < 0) continue;
+    for (const auto& load : c.boundaries[layer].loads) {
+      if (load.kind == LoadKind::traction)
+        tractions_.push_back({i, load.component, cloud.volume[i] / layer_thickness, load.function.get()});
+      else
+        prescribed_.push_back({i, load.component, load.kind, load.function.get()});
+    }
+  }
+}
+
+template <int Dim>
+void BoundaryLoads<Dim>::add_tractions(double t, Array<Vec<Dim>>& external_force) const {
+  for (const auto& tr : tractions_) external_force[tr.point][tr.component] += tr.scale * tr.function->value(t);
+}
+
+template <int Dim>
+void BoundaryLoads<Dim>::prescribe_step_velocity(double t, double dt, const Array<Vec<Dim>>& displacement,
+                                                 Array<Vec<Dim>>& velocity) const {
+  for (const auto& p : prescribed_) {
+    double& v = velocity[p.point][p.component];
+    if (p.kind == LoadKind::velocity) v = p.function->value(t + 0.5 * dt);
+    else v = (p.function->value(t + dt) - displacement[p.point][p.component]) / dt;
+  }
+}
+
+template <int Dim>
+void BoundaryLoads<Dim>::prescribe_velocity(double t, Array<Vec<Dim>>& velocity) const {
+  for (const auto& p : prescribed_)
+    velocity[p.point][p.component] = p.kind == LoadKind::velocity ? p.function->value(t) : p.function->rate(t);
+}
+
+template <int Dim>
+void BoundaryLoads<Dim>::prescribe_displacement(double t, Array<Vec<Dim>>& displacement) const {
+  for (const auto& p : prescribed_)
+    if (p.kind == LoadKind::displacement) displacement[p.point][p.component] = p.function->value(t);
+}
+
+template class BoundaryLoads<2>;
+template class BoundaryLoads<3>;
+
+}  // namespace muppm

@@ -1,0 +1,44 @@
+// Pointwise skeleton constitutive models: strain and wryness in, effective stress and couple
+// stress out. A model is a file that registers itself (see micropolar_elastic.cpp); the kernels
+// and the time loop only see this interface.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "muppm/core/types.hpp"
+#include "muppm/io/node_reader.hpp"
+#include "muppm/physics/material.hpp"
+
+namespace muppm {
+
+template <int Dim>
+class SolidModel {
+ public:
+  virtual ~SolidModel() = default;
+  // Effective stress sigma_bar and couple stress m from strain eps and wryness kappa, with the
+  // initial effective stress sigma0 (formulation.md §3).
+  virtual void stress(const Mat<Dim>& eps, const RotMat<Dim>& kappa, const Mat<Dim>& sigma0,
+                      Mat<Dim>& sigma, RotMat<Dim>& couple) const = 0;
+  // Stored energy per unit volume whose derivatives are the stresses above.
+  virtual double energy_density(const Mat<Dim>& eps, const RotMat<Dim>& kappa, const Mat<Dim>& sigma0) const = 0;
+  // Out-of-plane normal stress in plane strain (2-D output only).
+  virtual double out_of_plane_stress(const Mat<Dim>& eps, double sigma0_zz) const = 0;
+};
+
+struct SolidModelEntry {
+  // Reads the model's own keys beyond the shared elastic constants (may be empty).
+  std::function<void(NodeReader&, MaterialSpec&)> read_extra;
+  std::function<std::unique_ptr<SolidModel<2>>(const MaterialSpec&)> make2;
+  std::function<std::unique_ptr<SolidModel<3>>(const MaterialSpec&)> make3;
+};
+
+std::map<std::string, SolidModelEntry>& solid_model_registry();
+bool register_solid_model(const std::string& name, SolidModelEntry entry);
+
+template <int Dim>
+std::unique_ptr<SolidModel<Dim>> make_solid_model(const MaterialSpec& spec);
+
+}  // namespace muppm

@@ -1,0 +1,186 @@
+#include "muppm/solvers/explicit_dynamics.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace muppm {
+
+template <int Dim>
+ExplicitDynamics<Dim>::ExplicitDynamics(const Case& c)
+    : case_(c),
+      cloud_(generate_points<Dim>(c)),
+      family_(build_family<Dim>(cloud_, c.horizon)),
+      bonds_(family_),
+      model_(make_solid_model<Dim>(c.material)),
+      stab_(stabilization_micromoduli(Dim, c.material, c.horizon, cloud_.thickness)),
+      loads_(c, cloud_) {
+  const Index n = cloud_.size();
+  state_.resize(n);
+  for (Index i = 0; i < n; ++i) {
+    state_.mass[i] = c.material.dry_density() * cloud_.volume[i];
+    state_.inertia[i] = c.material.micro_inertia() * cloud_.volume[i];
+  }
+  apply_initial_conditions();
+  compute_shape_tensors(mesh(), state_);
+  refresh(true);
+  choose_time_step();
+}
+
+template <int Dim>
+void ExplicitDynamics<Dim>::apply_initial_conditions() {
+  for (const auto& init : case_.initial) {
+    const Region* region = init.region == "all" ? nullptr : case_.find_region(init.region);
+    for (Index i = 0; i < cloud_.size(); ++i) {
+      if (region && !region->box.contains(cloud_.position[i].data(), Dim, 1e-12)) continue;
+      for (int a = 0; a < Dim; ++a) {
+        if (init.displacement) state_.displacement[i][a] = (*init.displacement)[a];
+        if (init.velocity) state_.velocity[i][a] = (*init.velocity)[a];
+      }
+      for (int a = 0; a < DimTraits<Dim>::rot; ++a) {
+        if (init.micro_rotation) state_.micro_rotation[i][a] = (*init.micro_rotation)[a];
+        if (init.angular_velocity) state_.angular_velocity[i][a] = (*init.angular_velocity)[a];
+      }
+      if (init.effective_stress) {
+        const auto& s = *init.effective_stress;
+        for (int a = 0; a < Dim; ++a)
+          for (int b = 0; b < Dim; ++b) state_.initial_stress[i](a, b) = s[3 * a + b];
+        state_.initial_stress_zz[i] = s[8];
+      }
+    }
+  }
+  loads_.prescribe_displacement(0.0, state_.displacement);
+  loads_.prescribe_velocity(0.0, state_.velocity);
+}
+
+template <int Dim>
+void ExplicitDynamics<Dim>::choose_time_step() {
+  stable_ = stable_time_step(mesh(), case_.material, stab_, case_.horizon);
+  const double limit = stable_.value();
+  double chosen = case_.time.safety * limit;
+  if (case_.time.step) {
+    if (*case_.time.step > limit) {
+      const YAML::Node time_node = case_.resolved["time"];
+      const int line = time_node && time_node["step"] ? time_node["step"].Mark().line + 1 : 0;
+      throw CaseError(case_.file, {{"time.step", line,
+                                    fmt::format("step {:.4g} s exceeds the stable limit {:.4g} s "
+                                                "(translation {:.4g} s, rotation {:.4g} s); use at most {:.4g} s or 'auto'",
+                                                *case_.time.step, limit, stable_.translation, stable_.rotation, limit)}});
+    }
+    chosen = *case_.time.step;
+  }
+  // Land exactly on time.end with equal steps no longer than the chosen one.
+  total_steps_ = std::max<long>(1, static_cast<long>(std::ceil(case_.time.end / chosen - 1e-9)));
+  dt_ = case_.time.end / static_cast<double>(total_steps_);
+}
+
+template <int Dim>
+void ExplicitDynamics<Dim>::refresh(bool with_energy) {
+  compute_deformation(mesh(), state_);
+  compute_stresses(*model_, state_);
+  compute_internal_forces(mesh(), stab_, state_, with_energy);
+  if (with_energy) store_energy_density();
+  update_accelerations();
+}
+
+template <int Dim>
+void ExplicitDynamics<Dim>::store_energy_density() {
+  const Index n = cloud_.size();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i)
+    if (state_.shape_ok[i])
+      state_.energy_density[i] += model_->energy_density(state_.strain[i], state_.wryness[i], state_.initial_stress[i]);
+}
+
+template <int Dim>
+void ExplicitDynamics<Dim>::update_accelerations() {
+  const Index n = cloud_.size();
+  Vec<Dim> gravity;
+  for (int a = 0; a < Dim; ++a) gravity[a] = case_.gravity[a];
+  for (Index i = 0; i < n; ++i) {
+    state_.external_force[i] = state_.mass[i] * gravity;
+    state_.external_moment[i].setZero();
+  }
+  loads_.add_tractions(time_, state_.external_force);
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    state_.acceleration[i] = (state_.force[i] + state_.external_force[i]) / state_.mass[i];
+    state_.angular_acceleration[i] = (state_.moment[i] + state_.external_moment[i]) / state_.inertia[i];
+  }
+}
+
+template <int Dim>
+void ExplicitDynamics<Dim>::step(bool with_energy) {
+  auto& s = state_;
+  const Index n = cloud_.size();
+  const double dt = dt_;
+  previous_velocity_ = s.velocity;  // copies into buffers kept from the previous step
+  previous_force_ = s.force;
+  previous_angular_velocity_ = s.angular_velocity;
+  previous_moment_ = s.moment;
+
+  // Half-step velocities; prescribed components take the load's motion over the step.
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    s.velocity[i] += 0.5 * dt * s.acceleration[i];
+    s.angular_velocity[i] += 0.5 * dt * s.angular_acceleration[i];
+  }
+  loads_.prescribe_step_velocity(time_, dt, s.displacement, s.velocity);
+  half_velocity_ = s.velocity;
+  half_angular_velocity_ = s.angular_velocity;
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    s.displacement[i] += dt * s.velocity[i];
+    s.micro_rotation[i] += dt * s.angular_velocity[i];
+  }
+  time_ += dt;
+  ++steps_done_;
+
+  compute_deformation(mesh(), s);
+  compute_stresses(*model_, s);
+  compute_internal_forces(mesh(), stab_, s, with_energy);
+  if (with_energy) store_energy_density();
+  update_accelerations();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    s.velocity[i] = half_velocity_[i] + 0.5 * dt * s.acceleration[i];
+    s.angular_velocity[i] = half_angular_velocity_[i] + 0.5 * dt * s.angular_acceleration[i];
+  }
+  loads_.prescribe_velocity(time_, s.velocity);
+
+  // External work of the step: dW = sum [m (v_new - v_old) - dt/2 (f_old + f_new)] . v_half, with f
+  // the internal force. For a free component this is exactly the applied force (traction, gravity)
+  // times the displacement increment; for a prescribed one, the reaction's work.
+  double work = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : work)
+  for (Index i = 0; i < n; ++i) {
+    const Vec<Dim> impulse = s.mass[i] * (s.velocity[i] - previous_velocity_[i]) - 0.5 * dt * (previous_force_[i] + s.force[i]);
+    const Rot<Dim> angular_impulse = s.inertia[i] * (s.angular_velocity[i] - previous_angular_velocity_[i]) -
+                                     0.5 * dt * (previous_moment_[i] + s.moment[i]);
+    work += impulse.dot(half_velocity_[i]) + angular_impulse.dot(half_angular_velocity_[i]);
+  }
+  external_work_ += work;
+}
+
+template <int Dim>
+Energies ExplicitDynamics<Dim>::energies() const {
+  Energies e;
+  e.external_work = external_work_;
+  const Index n = cloud_.size();
+  double kin = 0.0, kin_rot = 0.0, strain = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : kin, kin_rot, strain)
+  for (Index i = 0; i < n; ++i) {
+    kin += 0.5 * state_.mass[i] * state_.velocity[i].squaredNorm();
+    kin_rot += 0.5 * state_.inertia[i] * state_.angular_velocity[i].squaredNorm();
+    strain += cloud_.volume[i] * state_.energy_density[i];
+  }
+  e.kinetic = kin + kin_rot;
+  e.kinetic_rotation = kin_rot;
+  e.strain = strain;
+  return e;
+}
+
+template class ExplicitDynamics<2>;
+template class ExplicitDynamics<3>;
+
+}  // namespace muppm

@@ -1,0 +1,80 @@
+// Explicit dynamics of the dry micropolar skeleton: central differences (velocity Verlet) for
+// displacement and micro-rotation (formulation.md §8), with boundary-layer loads (§7).
+#pragma once
+
+#include <memory>
+
+#include "muppm/discretization/family.hpp"
+#include "muppm/discretization/point_cloud.hpp"
+#include "muppm/fields/bond_state.hpp"
+#include "muppm/fields/solid_state.hpp"
+#include "muppm/io/case.hpp"
+#include "muppm/kernels/solid_kernels.hpp"
+#include "muppm/loads/boundary_loads.hpp"
+#include "muppm/solvers/stable_step.hpp"
+
+namespace muppm {
+
+struct Energies {
+  double kinetic = 0.0;           // translational + rotational
+  double kinetic_rotation = 0.0;  // the rotational part
+  double strain = 0.0;            // stored energy (local + stabilization)
+  double external_work = 0.0;     // work done on the body by loads, reactions and gravity
+};
+
+template <int Dim>
+class ExplicitDynamics {
+ public:
+  // Builds points, families and state, applies initial conditions and chooses dt.
+  // Throws CaseError (key time.step) when a given dt exceeds the stable limit.
+  explicit ExplicitDynamics(const Case& c);
+
+  // One step of length dt(); with `with_energy`, the stored energy is evaluated at the new state.
+  void step(bool with_energy);
+  Energies energies() const;  // valid after construction and after step(true)
+
+  const Case& spec() const { return case_; }
+  const PointCloud<Dim>& cloud() const { return cloud_; }
+  const Family& family() const { return family_; }
+  const SolidState<Dim>& state() const { return state_; }
+  SolidState<Dim>& state() { return state_; }
+  const SolidModel<Dim>& model() const { return *model_; }
+  const Stabilization& stabilization() const { return stab_; }
+  const StableStep& stable_step() const { return stable_; }
+  SolidMesh<Dim> mesh() const { return {cloud_, family_, bonds_}; }
+  double dt() const { return dt_; }
+  double time() const { return time_; }
+  long steps_done() const { return steps_done_; }
+  long total_steps() const { return total_steps_; }
+
+  // Recomputes stresses and forces at the current state (after editing the state by hand).
+  void refresh(bool with_energy = true);
+
+ private:
+  void apply_initial_conditions();
+  void choose_time_step();
+  void update_accelerations();
+  void store_energy_density();
+
+  Case case_;
+  PointCloud<Dim> cloud_;
+  Family family_;
+  BondState bonds_;
+  SolidState<Dim> state_;
+  std::unique_ptr<SolidModel<Dim>> model_;
+  Stabilization stab_;
+  BoundaryLoads<Dim> loads_;
+  StableStep stable_;
+  double dt_ = 0.0;
+  double time_ = 0.0;
+  long steps_done_ = 0;
+  long total_steps_ = 0;
+  double external_work_ = 0.0;
+  // Buffers of the previous step, kept to account the external work without allocating.
+  Array<Vec<Dim>> previous_velocity_, previous_force_;
+  Array<Rot<Dim>> previous_angular_velocity_, previous_moment_;
+  Array<Vec<Dim>> half_velocity_;
+  Array<Rot<Dim>> half_angular_velocity_;
+};
+
+}  // namespace muppm

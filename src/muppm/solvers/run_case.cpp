@@ -1,0 +1,226 @@
+#include "muppm/solvers/run_case.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "muppm/io/atomic_file.hpp"
+#include "muppm/io/snapshot.hpp"
+#include "muppm/io/vtu_writer.hpp"
+#include "muppm/solvers/explicit_dynamics.hpp"
+
+namespace muppm {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// A progress line on stderr, at most once a second (carriage return on a terminal).
+class Progress {
+ public:
+  Progress(bool enabled, long total) : enabled_(enabled), total_(total), tty_(::isatty(2)) {}
+  void update(long step, double t, bool force = false) {
+    if (!enabled_) return;
+    const double elapsed = seconds_since(start_);
+    if (!force && elapsed - last_ < (tty_ ? 1.0 : 5.0)) return;
+    last_ = elapsed;
+    const double rate = step / std::max(elapsed, 1e-9);
+    const double eta = rate > 0 ? (total_ - step) / rate : 0.0;
+    fmt::print(stderr, "{}step {}/{} ({:.0f}%)  t = {:.4e} s  {:.0f} steps/s  ETA {:.1f} s{}", tty_ ? "\r" : "", step,
+               total_, 100.0 * step / total_, t, rate, eta, tty_ ? "   " : "\n");
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (enabled_ && tty_) fmt::print(stderr, "\n");
+  }
+
+ private:
+  bool enabled_;
+  long total_;
+  bool tty_;
+  Clock::time_point start_ = Clock::now();
+  double last_ = -1e9;
+};
+
+// Snapshot every N steps, at the first step reaching each listed time, and at the last step.
+class SnapshotSchedule {
+ public:
+  SnapshotSchedule(const OutputSpec& o, long total, double dt) : every_(o.every), total_(total), dt_(dt), times_(o.times) {
+    std::sort(times_.begin(), times_.end());
+  }
+  bool due(long step, double t) {
+    bool hit = step == 0 || step == total_ || (every_ > 0 && step % every_ == 0);
+    while (next_ < times_.size() && t >= times_[next_] - 1e-6 * dt_) {
+      hit = true;
+      ++next_;
+    }
+    return hit;
+  }
+
+ private:
+  long every_, total_;
+  double dt_;
+  std::vector<double> times_;
+  std::size_t next_ = 0;
+};
+
+template <int Dim>
+class Runner {
+ public:
+  Runner(const Case& c, const RunOptions& o) : case_(c), options_(o), sim_(c), dir_(o.out_dir) {}
+
+  RunSummary run() {
+    std::filesystem::create_directories(std::filesystem::path(dir_) / "fields");
+    write_resolved_case();
+    describe();
+    write_log();
+    const long total = sim_.total_steps();
+    SnapshotSchedule schedule(case_.output, total, sim_.dt());
+    Progress progress(options_.progress, total);
+    const Energies e0 = sim_.energies();
+    initial_energy_ = e0.kinetic + e0.strain;
+    record(e0);
+    if (schedule.due(0, 0.0)) snapshot();
+    const auto t0 = Clock::now();
+    for (long k = 1; k <= total; ++k) {
+      const bool series_step = k % case_.output.series_every == 0 || k == total;
+      const bool snap = schedule.due(k, k * sim_.dt());
+      sim_.step(series_step || snap);
+      if (series_step || snap) {
+        const Energies e = sim_.energies();
+        record(e);
+        check_stability(e);
+      }
+      if (snap) snapshot();
+      progress.update(k, sim_.time());
+    }
+    progress.update(total, sim_.time(), true);
+    progress.finish();
+    RunSummary summary;
+    summary.steps = total;
+    summary.loop_seconds = seconds_since(t0);
+    summary.points = static_cast<std::size_t>(sim_.cloud().size());
+    summary.bonds = sim_.family().bonds();
+    summary.bond_steps_per_second = summary.bonds * static_cast<double>(total) / std::max(summary.loop_seconds, 1e-12);
+    log_.push_back(fmt::format("time loop: {} steps in {:.3f} s ({:.1f} steps/s)", total, summary.loop_seconds,
+                               total / std::max(summary.loop_seconds, 1e-12)));
+    log_.push_back(fmt::format("bond-steps per second: {:.4e} ({} directed bonds)", summary.bond_steps_per_second, summary.bonds));
+    log_.push_back("finished");
+    write_log();
+    write_series();
+    return summary;
+  }
+
+ private:
+  void write_resolved_case() {
+    YAML::Emitter out;
+    out << case_.resolved;
+    write_file_atomic(dir_ + "/case.yaml", std::string("# resolved case: every default filled in by muppm ") +
+                                               MUPPM_VERSION + "\n" + out.c_str() + "\n");
+  }
+
+  void describe() {
+    const auto& m = case_.material;
+    const auto& st = sim_.stable_step();
+    const auto& stab = sim_.stabilization();
+    Index body = 0;
+    for (Index i = 0; i < sim_.cloud().size(); ++i) body += sim_.cloud().in_body(i) ? 1 : 0;
+    log_.push_back(fmt::format("muppm {} run of {}", MUPPM_VERSION, case_.file));
+    log_.push_back(fmt::format("dimension {}; threads {}", Dim, omp_get_max_threads()));
+    log_.push_back(fmt::format("points: {} ({} body, {} in boundary layers of {} rows)", sim_.cloud().size(), body,
+                               sim_.cloud().size() - body, case_.layer_rows()));
+    log_.push_back(fmt::format("spacing {:.6g} m; horizon {:.6g} m ({:.4g} spacings){}", case_.spacing, case_.horizon,
+                               case_.horizon / case_.spacing,
+                               Dim == 2 ? fmt::format("; thickness {:.6g} m", case_.thickness) : ""));
+    log_.push_back(fmt::format("bonds: {} directed ({:.1f} per point)", sim_.family().bonds(),
+                               double(sim_.family().bonds()) / sim_.cloud().size()));
+    log_.push_back(fmt::format("material {}: lambda {:.6g} Pa, mu {:.6g} Pa (E {:.6g} Pa, nu {:.4g}), mu_c {:.6g} Pa, l {:.6g} m, G {:.4g}",
+                               m.model, m.lambda, m.shear, m.youngs(), m.poisson(), m.cosserat_shear, m.cosserat_length,
+                               m.stabilization));
+    log_.push_back(fmt::format("density (1-phi) rho_s = {:.6g} kg/m^3; micro-inertia {:.6g} kg/m (l_I = {:.6g} m)",
+                               m.dry_density(), m.micro_inertia(), m.micro_inertia_length));
+    log_.push_back(fmt::format("stabilization micromoduli: c_u {:.6g}, c_theta {:.6g}", stab.c_u, stab.c_theta));
+    log_.push_back(fmt::format("wave speeds: P {:.6g} m/s, S {:.6g} m/s", std::sqrt(m.p_wave_modulus() / m.dry_density()),
+                               std::sqrt(m.shear / m.dry_density())));
+    log_.push_back(fmt::format("stable step (Silling-Askari): translation {:.6g} s (point {}), rotation {:.6g} s (point {})",
+                               st.translation, st.translation_point, st.rotation, st.rotation_point));
+    log_.push_back(fmt::format("time step {:.6g} s ({}; {:.3f} of the stable limit), {} steps to t = {:.6g} s",
+                               sim_.dt(), case_.time.step ? "given, evened to land on time.end" : fmt::format("automatic, safety {}", case_.time.safety),
+                               sim_.dt() / st.value(), sim_.total_steps(), case_.time.end));
+  }
+
+  void write_log() {
+    std::string text;
+    for (const auto& line : log_) text += line + "\n";
+    write_file_atomic(dir_ + "/run.log", text);
+  }
+
+  void record(const Energies& e) {
+    series_.push_back({sim_.time(), static_cast<double>(sim_.steps_done()), e.kinetic, e.kinetic_rotation, e.strain,
+                       e.external_work, e.kinetic + e.strain - e.external_work - initial_energy_});
+    max_scale_ = std::max({max_scale_, std::abs(initial_energy_) + std::abs(e.external_work)});
+  }
+
+  void write_series() {
+    std::string csv = "time,step,kinetic,kinetic_rotation,strain,external_work,energy_balance\n";
+    for (const auto& row : series_) {
+      csv += fmt::format("{:.9e},{:.0f}", row[0], row[1]);
+      for (std::size_t k = 2; k < row.size(); ++k) csv += fmt::format(",{:.9e}", row[k]);
+      csv += "\n";
+    }
+    write_file_atomic(dir_ + "/series.csv", csv);
+  }
+
+  void snapshot() {
+    const std::string name = fmt::format("fields/step_{:08d}.vtu", sim_.steps_done());
+    write_file_atomic(dir_ + "/" + name, snapshot_vtu(sim_.cloud(), sim_.state(), sim_.model(), case_.output.fields));
+    snapshots_.emplace_back(sim_.time(), name);
+    write_file_atomic(dir_ + "/fields.pvd", pvd_document(snapshots_));
+    write_series();
+  }
+
+  // NaN anywhere, or an energy far above all the energy that ever went in, means the step is unstable.
+  void check_stability(const Energies& e) {
+    const double total = e.kinetic + e.strain;
+    const bool finite = std::isfinite(total) && std::isfinite(e.external_work);
+    if (finite && total <= 100.0 * max_scale_ + 1e-300) return;
+    const std::string why = finite ? fmt::format("energy {:.4g} J exceeds 100x the energy put in ({:.4g} J)", total, max_scale_)
+                                   : std::string("energy is not finite (NaN or inf)");
+    log_.push_back(fmt::format("UNSTABLE at step {} (t = {:.6g} s): {}", sim_.steps_done(), sim_.time(), why));
+    write_log();
+    write_series();
+    throw InstabilityError(fmt::format("run went unstable at step {} (t = {:.6g} s): {}; results so far are in {}",
+                                       sim_.steps_done(), sim_.time(), why, dir_));
+  }
+
+  const Case& case_;
+  RunOptions options_;
+  ExplicitDynamics<Dim> sim_;
+  std::string dir_;
+  std::vector<std::string> log_;
+  std::vector<std::vector<double>> series_;
+  std::vector<std::pair<double, std::string>> snapshots_;
+  double initial_energy_ = 0.0;
+  double max_scale_ = 0.0;
+};
+
+}  // namespace
+
+RunSummary run_case(const Case& c, const RunOptions& options) {
+  if (options.threads > 0) omp_set_num_threads(options.threads);
+  if (c.dim == 2) return Runner<2>(c, options).run();
+  return Runner<3>(c, options).run();
+}
+
+void check_case(const Case& c) {
+  if (c.dim == 2) ExplicitDynamics<2> sim(c);
+  else ExplicitDynamics<3> sim(c);
+}
+
+}  // namespace muppm

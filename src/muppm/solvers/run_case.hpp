@@ -1,0 +1,31 @@
+// The driver of a run: builds the solver for the case's dimension, steps it to the end and
+// writes the run directory (case.yaml, run.log, fields/*.vtu, fields.pvd, series.csv).
+#pragma once
+
+#include <string>
+
+#include "muppm/io/case.hpp"
+
+namespace muppm {
+
+struct RunOptions {
+  std::string out_dir;
+  int threads = 0;        // 0: OpenMP's default
+  bool progress = true;   // progress line on stderr
+};
+
+struct RunSummary {
+  long steps = 0;
+  double loop_seconds = 0.0;
+  double bond_steps_per_second = 0.0;
+  std::size_t points = 0, bonds = 0;
+};
+
+// Throws InstabilityError (after writing what it had) when the run goes unstable.
+RunSummary run_case(const Case& c, const RunOptions& options);
+
+// Validates a case as far as a run would before its first step (points, families, stable step).
+// Throws CaseError on the first failing check.
+void check_case(const Case& c);
+
+}  // namespace muppm
