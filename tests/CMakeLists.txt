@@ -1,1 +1,30 @@
 find_package(GTest REQUIRED)
+include(GoogleTest)
+
+function(muppm_gtest name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  add_executable(muppm_${name} ${sources})
+  target_include_directories(muppm_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(muppm_${name} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,muppm_lib>" GTest::gtest_main)
+  gtest_discover_tests(muppm_${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${name})
+endfunction()
+
+muppm_gtest(unit)
+muppm_gtest(verification)
+
+set(MUPPM_BIN $<TARGET_FILE:muppm>)
+set(PY /usr/bin/python3)
+
+add_test(NAME cli.check_broken_cases
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_broken_cases.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/cli/broken)
+add_test(NAME cli.check_good_cases
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_good_cases.sh ${MUPPM_BIN} ${PROJECT_SOURCE_DIR}/cases)
+add_test(NAME cli.unstable_run_stops
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/unstable_run_stops.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_BINARY_DIR}/cli-unstable)
+add_test(NAME verification.V12_thread_determinism
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/thread_determinism.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/v12)
+add_test(NAME io.vtk_reader_reads_output
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/io/vtk_reader.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/io ${CMAKE_CURRENT_BINARY_DIR}/vtk-read)
+add_test(NAME regression.demo_wave_2d
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/demo_wave_2d.sh ${MUPPM_BIN} ${PY} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/demo-smoke)

@@ -11,12 +11,16 @@ void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s) {
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     Mat<Dim> K = Mat<Dim>::Zero();
+    Mat<Dim> K_weighted = Mat<Dim>::Zero();
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       if (!mesh.bonds.intact[b]) continue;
       const Index j = fam.neighbor[b];
       const Vec<Dim> xi = X[j] - X[i];
-      K.noalias() += (fam.influence[b] * V[j]) * xi * xi.transpose();  // K_i = sum rho w xi(x)xi V_j (§2)
+      const Mat<Dim> outer = (fam.influence[b] * V[j]) * xi * xi.transpose();
+      K += outer;  // K_i = sum rho w xi(x)xi V_j (§2)
+      K_weighted += outer / xi.norm();
     }
+    s.shape_weighted[i] = K_weighted;
     Eigen::SelfAdjointEigenSolver<Mat<Dim>> eig;
     eig.computeDirect(K, Eigen::EigenvaluesOnly);
     const double lmax = eig.eigenvalues().maxCoeff();
@@ -28,7 +32,7 @@ void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s) {
 }
 
 template <int Dim>
-void compute_deformation(const SolidMesh<Dim>& mesh, SolidState<Dim>& s) {
+void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s) {
   const auto& X = mesh.cloud.position;
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
@@ -38,10 +42,12 @@ void compute_deformation(const SolidMesh<Dim>& mesh, SolidState<Dim>& s) {
     if (!s.shape_ok[i]) {
       s.strain[i].setZero();
       s.wryness[i].setZero();
+      s.stab_stress[i].setZero();
+      s.stab_couple[i].setZero();
       continue;
     }
-    Mat<Dim> sum_u = Mat<Dim>::Zero();
-    RotMat<Dim> sum_w = RotMat<Dim>::Zero();
+    Mat<Dim> sum_u = Mat<Dim>::Zero(), sum_u_weighted = Mat<Dim>::Zero();
+    RotMat<Dim> sum_w = RotMat<Dim>::Zero(), sum_w_weighted = RotMat<Dim>::Zero();
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       if (!mesh.bonds.intact[b]) continue;
       const Index j = fam.neighbor[b];
@@ -50,11 +56,20 @@ void compute_deformation(const SolidMesh<Dim>& mesh, SolidState<Dim>& s) {
       const Rot<Dim> mean_rot = 0.5 * (s.micro_rotation[i] + s.micro_rotation[j]);       // (6)
       const Vec<Dim> composite = (s.displacement[j] - s.displacement[i]) - cross(mean_rot, xi);  // (3), (5)
       const Rot<Dim> rel_rot = s.micro_rotation[j] - s.micro_rotation[i];               // (4)
-      sum_u.noalias() += wv * composite * xi.transpose();
-      sum_w.noalias() += wv * rel_rot * xi.transpose();
+      const Mat<Dim> du = wv * composite * xi.transpose();
+      const RotMat<Dim> dw = wv * rel_rot * xi.transpose();
+      const double inv_len = 1.0 / xi.norm();
+      sum_u += du;
+      sum_w += dw;
+      sum_u_weighted += inv_len * du;
+      sum_w_weighted += inv_len * dw;
     }
     s.strain[i] = sum_u * s.shape_inv[i];   // (17)
     s.wryness[i] = sum_w * s.shape_inv[i];  // (18)
+    // Z = (G/2) c sum w R (x) xi / |xi| V_j: the part of the stabilization energy's gradient that
+    // flows through eps_i and kappa_i (formulation.md §4, consistency term).
+    s.stab_stress[i] = (0.5 * stab.G * stab.c_u) * (sum_u_weighted - s.strain[i] * s.shape_weighted[i]);
+    s.stab_couple[i] = (0.5 * stab.G * stab.c_theta) * (sum_w_weighted - s.wryness[i] * s.shape_weighted[i]);
   }
 }
 
@@ -71,8 +86,8 @@ void compute_stresses(const SolidModel<Dim>& model, SolidState<Dim>& s) {
       continue;
     }
     model.stress(s.strain[i], s.wryness[i], s.initial_stress[i], s.stress[i], s.couple_stress[i]);  // (22)-(23)
-    s.stress_shape[i] = s.stress[i] * s.shape_inv[i];
-    s.couple_shape[i] = s.couple_stress[i] * s.shape_inv[i];
+    s.stress_shape[i] = (s.stress[i] - s.stab_stress[i]) * s.shape_inv[i];
+    s.couple_shape[i] = (s.couple_stress[i] - s.stab_couple[i]) * s.shape_inv[i];
   }
 }
 
@@ -101,7 +116,7 @@ void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& st
       const Rot<Dim> mean_rot = 0.5 * (s.micro_rotation[i] + s.micro_rotation[j]);
       const Vec<Dim> composite = rel_u - cross(mean_rot, xi);
       const Rot<Dim> rel_rot = s.micro_rotation[j] - s.micro_rotation[i];
-      // T_ij - T_ji from (29): w (sigma_i K_i^-1 + sigma_j K_j^-1) xi + stabilization.
+      // T_ij - T_ji from (29): w ((sigma-Z)_i K_i^-1 + (sigma-Z)_j K_j^-1) xi + stabilization.
       const Vec<Dim> t_net = w * ((s.stress_shape[i] + s.stress_shape[j]) * xi) +
                              (half_gcu * w * inv_len) * (2.0 * composite - (s.strain[i] + s.strain[j]) * xi);
       // M_ij - M_ji from (30).
@@ -124,8 +139,8 @@ void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& st
 
 template void compute_shape_tensors<2>(const SolidMesh<2>&, SolidState<2>&);
 template void compute_shape_tensors<3>(const SolidMesh<3>&, SolidState<3>&);
-template void compute_deformation<2>(const SolidMesh<2>&, SolidState<2>&);
-template void compute_deformation<3>(const SolidMesh<3>&, SolidState<3>&);
+template void compute_deformation<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&);
+template void compute_deformation<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&);
 template void compute_stresses<2>(const SolidModel<2>&, SolidState<2>&);
 template void compute_stresses<3>(const SolidModel<3>&, SolidState<3>&);
 template void compute_internal_forces<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&, bool);

@@ -26,11 +26,13 @@ struct SolidMesh {
 template <int Dim>
 void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s);
 
-// Nonlocal strain (17) and wryness (18) from the current u and theta.
+// Nonlocal strain (17) and wryness (18) from the current u and theta, and the consistency
+// stresses Z of the stabilization (formulation.md §4).
 template <int Dim>
-void compute_deformation(const SolidMesh<Dim>& mesh, SolidState<Dim>& s);
+void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s);
 
-// Effective stress, couple stress (22)-(23) and the factors sigma K^-1, m K^-1 of (29)-(30).
+// Effective stress, couple stress (22)-(23) and the factors (sigma - Z) K^-1, (m - Z_theta) K^-1
+// of the force and moment states (29)-(30).
 template <int Dim>
 void compute_stresses(const SolidModel<Dim>& model, SolidState<Dim>& s);
 

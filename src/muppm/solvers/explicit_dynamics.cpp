@@ -76,7 +76,7 @@ void ExplicitDynamics<Dim>::choose_time_step() {
 
 template <int Dim>
 void ExplicitDynamics<Dim>::refresh(bool with_energy) {
-  compute_deformation(mesh(), state_);
+  compute_deformation(mesh(), stab_, state_);
   compute_stresses(*model_, state_);
   compute_internal_forces(mesh(), stab_, state_, with_energy);
   if (with_energy) store_energy_density();
@@ -136,7 +136,7 @@ void ExplicitDynamics<Dim>::step(bool with_energy) {
   time_ += dt;
   ++steps_done_;
 
-  compute_deformation(mesh(), s);
+  compute_deformation(mesh(), stab_, s);
   compute_stresses(*model_, s);
   compute_internal_forces(mesh(), stab_, s, with_energy);
   if (with_energy) store_energy_density();

@@ -1,0 +1,212 @@
+// V1 (patch test), V2 (rigid motion) and V3 (checkerboard modes) of validation.md, and the
+// shape-tensor conditioning threshold of formulation.md §2.
+#include <gtest/gtest.h>
+
+#include "support/fields.hpp"
+#include "support/test_cases.hpp"
+
+using namespace muppm;
+
+namespace {
+
+template <int Dim>
+struct Linear {
+  Mat<Dim> H;       // u = H X + c
+  Vec<Dim> c;
+  Rot<Dim> theta0;  // theta = theta0 + g X
+  RotMat<Dim> g;
+};
+
+template <int Dim>
+Linear<Dim> sample_field(bool symmetric_h) {
+  Linear<Dim> f;
+  f.H = Mat<Dim>::Zero();
+  for (int a = 0; a < Dim; ++a)
+    for (int b = 0; b < Dim; ++b) f.H(a, b) = 1e-3 * (1.0 + a + 2.0 * b) * (a == b ? 1.0 : 0.3);
+  if (symmetric_h) f.H = 0.5 * (f.H + f.H.transpose()).eval();
+  f.c.setConstant(2e-4);
+  for (int k = 0; k < DimTraits<Dim>::rot; ++k) f.theta0[k] = 3e-4 * (k + 1);
+  for (int k = 0; k < DimTraits<Dim>::rot; ++k)
+    for (int b = 0; b < Dim; ++b) f.g(k, b) = 0.02 * (1.0 + k - 0.5 * b);
+  return f;
+}
+
+template <int Dim>
+void set_linear(ExplicitDynamics<Dim>& sim, const Linear<Dim>& f) {
+  auto& s = sim.state();
+  for (Index i = 0; i < sim.cloud().size(); ++i) {
+    const Vec<Dim>& x = sim.cloud().position[i];
+    s.displacement[i] = f.H * x + f.c;
+    s.micro_rotation[i] = f.theta0 + f.g * x;
+  }
+  sim.refresh(true);
+}
+
+template <int Dim>
+test::Block block(double mu_c) {
+  test::Block b;
+  b.dim = Dim;
+  b.nx = b.ny = b.nz = (Dim == 2 ? 16 : 14);
+  b.mu_c = mu_c;
+  return b;
+}
+
+// Scale of one point's force: |sigma| V / dx, summed over ~bonds terms.
+template <int Dim>
+double force_scale(const ExplicitDynamics<Dim>& sim, Index i) {
+  return sim.state().stress[i].norm() * sim.cloud().volume[i] / sim.spec().spacing;
+}
+
+template <int Dim>
+void patch_test(double mu_c) {
+  ExplicitDynamics<Dim> sim(test::block_case(block<Dim>(mu_c)));
+  const auto f = sample_field<Dim>(true);
+  set_linear(sim, f);
+  const auto& s = sim.state();
+  int checked = 0;
+  for (Index i = 0; i < sim.cloud().size(); ++i) {
+    if (!test::interior(sim, i)) continue;  // a horizon inside: exact kinematics
+    ++checked;
+    const Mat<Dim> eps_exact = f.H - skew(s.micro_rotation[i]);  // (17) on u = HX + c, theta linear
+    EXPECT_LT((s.strain[i] - eps_exact).norm(), 1e-10 * eps_exact.norm()) << i;
+    EXPECT_LT((s.wryness[i] - f.g).norm(), 1e-10 * f.g.norm()) << i;
+    // Net force = V div(sigma); the only varying part is -2 mu_c W(theta(X)): div_a = 2 mu_c e_abk g_kb.
+    Vec<Dim> div = Vec<Dim>::Zero();
+    if constexpr (Dim == 2) div = 2.0 * mu_c * Vec<2>(f.g(0, 1), -f.g(0, 0));
+    else
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          for (int k = 0; k < 3; ++k) {
+            const double e = (a == b || b == k || a == k) ? 0.0 : (((a + 1) % 3 == b) ? 1.0 : -1.0);
+            div[a] += 2.0 * mu_c * e * f.g(k, b);
+          }
+    if (!test::interior(sim, i, 2.0)) continue;  // two horizons inside: every neighbour exact too
+    const double scale = force_scale(sim, i);
+    EXPECT_LT((s.force[i] - sim.cloud().volume[i] * div).norm(), 1e-10 * scale) << i;
+    if (mu_c == 0.0) EXPECT_LT(s.moment[i].norm(), 1e-10 * scale * sim.spec().spacing) << i;
+  }
+  EXPECT_GT(checked, 10);
+}
+
+}  // namespace
+
+TEST(V1PatchTest, AffineDisplacementLinearRotation2D) { patch_test<2>(0.0); }
+TEST(V1PatchTest, AffineDisplacementLinearRotation3D) { patch_test<3>(0.0); }
+TEST(V1PatchTest, CosseratForceIsDivergenceOfStress2D) { patch_test<2>(1e9); }
+TEST(V1PatchTest, CosseratForceIsDivergenceOfStress3D) { patch_test<3>(1e9); }
+
+TEST(V1PatchTest, NonSymmetricGradientWithMatchingRotation) {
+  ExplicitDynamics<2> sim(test::block_case(block<2>(1e9)));
+  auto f = sample_field<2>(false);
+  f.g.setZero();
+  f.theta0[0] = 0.5 * (f.H(1, 0) - f.H(0, 1));  // the rotation of the skew part of H
+  set_linear(sim, f);
+  for (Index i = 0; i < sim.cloud().size(); ++i) {
+    if (!test::interior(sim, i)) continue;
+    const auto& e = sim.state().strain[i];
+    EXPECT_LT(std::abs(e(0, 1) - e(1, 0)), 1e-12);  // matching theta: symmetric strain
+    if (test::interior(sim, i, 2.0)) EXPECT_LT(sim.state().force[i].norm(), 1e-10 * force_scale(sim, i));
+  }
+}
+
+template <int Dim>
+void rigid_motion_test() {
+  ExplicitDynamics<Dim> sim(test::block_case(block<Dim>(1e9)));
+  Linear<Dim> f;
+  f.c.setConstant(1e-3);
+  for (int k = 0; k < DimTraits<Dim>::rot; ++k) f.theta0[k] = 2e-4 * (k + 1);
+  f.H = skew(f.theta0);  // u = theta0 x X + c
+  f.g.setZero();
+  set_linear(sim, f);
+  const auto& s = sim.state();
+  const double typical = 1e9 * 2e-4 * sim.cloud().volume[0] / sim.spec().spacing;
+  for (Index i = 0; i < sim.cloud().size(); ++i) {  // every point, boundary included
+    EXPECT_LT(s.strain[i].norm(), 1e-14);
+    EXPECT_LT(s.wryness[i].norm(), 1e-14);
+    EXPECT_LT(s.force[i].norm(), 1e-12 * typical);
+    EXPECT_LT(s.moment[i].norm(), 1e-12 * typical * sim.spec().spacing);
+    EXPECT_LT(s.energy_density[i], 1e-20);
+  }
+}
+
+TEST(V2RigidMotion, TranslationAndRotationAreStressFree2D) { rigid_motion_test<2>(); }
+TEST(V2RigidMotion, TranslationAndRotationAreStressFree3D) { rigid_motion_test<3>(); }
+
+namespace {
+
+template <int Dim>
+int parity(const ExplicitDynamics<Dim>& sim, Index i) {
+  int p = 0;
+  for (int a = 0; a < Dim; ++a) p += static_cast<int>(std::lround(sim.cloud().position[i][a] / sim.spec().spacing - 0.5));
+  return p % 2 == 0 ? 1 : -1;
+}
+
+struct CheckerboardResult {
+  double max_interior_energy = 0.0;
+  double min_restoring = 1e300;  // min over interior points of -(f . u) / |u|^2 (positive: restoring)
+};
+
+template <int Dim>
+CheckerboardResult checkerboard(double G, double mu_c, bool rotation) {
+  auto b = block<Dim>(mu_c);
+  b.G = G;
+  ExplicitDynamics<Dim> sim(test::block_case(b));
+  auto& s = sim.state();
+  for (Index i = 0; i < sim.cloud().size(); ++i) {
+    if (rotation) s.micro_rotation[i].setConstant(1e-3 * parity(sim, i));
+    else s.displacement[i].setConstant(1e-6 * parity(sim, i));
+  }
+  sim.refresh(true);
+  CheckerboardResult r;
+  for (Index i = 0; i < sim.cloud().size(); ++i) {
+    if (!test::interior(sim, i)) continue;
+    r.max_interior_energy = std::max(r.max_interior_energy, s.energy_density[i]);
+    const double work = rotation ? s.moment[i].dot(s.micro_rotation[i]) / s.micro_rotation[i].squaredNorm()
+                                 : s.force[i].dot(s.displacement[i]) / s.displacement[i].squaredNorm();
+    r.min_restoring = std::min(r.min_restoring, -work);
+  }
+  return r;
+}
+
+}  // namespace
+
+template <int Dim>
+void checkerboard_test() {
+  // Without stabilization the checkerboard in u is a zero-energy mode of the correspondence model ...
+  auto bare = checkerboard<Dim>(0.0, 1e9, false);
+  auto stab = checkerboard<Dim>(0.5, 1e9, false);
+  EXPECT_LT(bare.max_interior_energy, 1e-12 * stab.max_interior_energy);
+  // ... and the stabilization resists it at every interior point.
+  EXPECT_GT(stab.min_restoring, 0.0);
+  // Same for micro-rotations when mu_c = 0 (no Cosserat coupling to resist it).
+  auto bare_r = checkerboard<Dim>(0.0, 0.0, true);
+  auto stab_r = checkerboard<Dim>(0.5, 0.0, true);
+  EXPECT_LT(bare_r.max_interior_energy, 1e-12 * stab_r.max_interior_energy);
+  EXPECT_GT(stab_r.min_restoring, 0.0);
+}
+
+TEST(V3ZeroEnergyModes, CheckerboardsAreResisted2D) { checkerboard_test<2>(); }
+TEST(V3ZeroEnergyModes, CheckerboardsAreResisted3D) { checkerboard_test<3>(); }
+
+TEST(ShapeTensor, PointsWithCollinearFamiliesCarryNoCorrespondenceStress) {
+  // A one-point-wide strip: every family is collinear, so K is singular.
+  test::Block b;
+  b.nx = 10;
+  b.ny = 1;
+  ExplicitDynamics<2> sim(test::block_case(b));
+  for (Index i = 0; i < sim.cloud().size(); ++i) {
+    EXPECT_EQ(sim.state().shape_ok[i], 0);
+    sim.state().displacement[i][0] = 1e-4 * sim.cloud().position[i][0];
+  }
+  sim.refresh(true);
+  for (Index i = 0; i < sim.cloud().size(); ++i) {
+    EXPECT_TRUE(std::isfinite(sim.state().force[i].norm()));
+    EXPECT_EQ(sim.state().stress[i].norm(), 0.0);
+  }
+  // The bond springs of the stabilization still hold the strip together: the ends are pulled in.
+  EXPECT_GT(sim.state().force[0][0], 0.0);
+  // A two-dimensional block is well conditioned everywhere, corners included.
+  test::Block full;
+  ExplicitDynamics<2> block_sim(test::block_case(full));
+  for (Index i = 0; i < block_sim.cloud().size(); ++i) EXPECT_EQ(block_sim.state().shape_ok[i], 1);
+}
