@@ -112,9 +112,8 @@ void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& st
       const double w = fam.influence[b];
       const Vec<Dim> xi = X[j] - X[i];
       const double inv_len = 1.0 / xi.norm();
-      const Vec<Dim> rel_u = s.displacement[j] - s.displacement[i];
       const Rot<Dim> mean_rot = 0.5 * (s.micro_rotation[i] + s.micro_rotation[j]);
-      const Vec<Dim> composite = rel_u - cross(mean_rot, xi);
+      const Vec<Dim> composite = (s.displacement[j] - s.displacement[i]) - cross(mean_rot, xi);
       const Rot<Dim> rel_rot = s.micro_rotation[j] - s.micro_rotation[i];
       // T_ij - T_ji from (29): w ((sigma-Z)_i K_i^-1 + (sigma-Z)_j K_j^-1) xi + stabilization.
       const Vec<Dim> t_net = w * ((s.stress_shape[i] + s.stress_shape[j]) * xi) +
@@ -122,9 +121,11 @@ void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& st
       // M_ij - M_ji from (30).
       const Rot<Dim> m_net = w * ((s.couple_shape[i] + s.couple_shape[j]) * xi) +
                              (half_gct * w * inv_len) * (2.0 * rel_rot - (s.wryness[i] + s.wryness[j]) * xi);
-      const Vec<Dim> deformed_bond = xi + rel_u;  // Y_ij (§5)
-      force += V[j] * t_net;                                          // (8)
-      moment += V[j] * (m_net + 0.5 * cross(deformed_bond, t_net));  // (11)
+      // (11) with the reference bond xi in place of Y = xi + U: the states are small-deformation
+      // ones, and only xi makes the moment the exact derivative of the stored energy
+      // (docs/formulation.md §5; V5 fails with Y).
+      force += V[j] * t_net;                                // (8)
+      moment += V[j] * (m_net + 0.5 * cross(xi, t_net));  // (11)
       if (with_energy) {
         const Vec<Dim> r1 = composite - s.strain[i] * xi;  // (32)
         const Rot<Dim> r2 = rel_rot - s.wryness[i] * xi;    // (33)
