@@ -7,7 +7,7 @@ function(muppm_gtest name)
   target_include_directories(muppm_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(muppm_${name} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,muppm_lib>" GTest::gtest_main)
   gtest_discover_tests(muppm_${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS ${name})
+                       PROPERTIES LABELS ${name} ENVIRONMENT OMP_NUM_THREADS=1)
 endfunction()
 
 muppm_gtest(unit)

@@ -60,6 +60,7 @@ struct TimeSpec {
   double end = 0.0;
   std::optional<double> step;  // nullopt: automatic, safety x stable limit
   double safety = 0.8;
+  bool override_stable_limit = false;  // expert: accept a step above the computed limit
 };
 
 struct PlotSpec {

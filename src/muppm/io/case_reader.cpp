@@ -404,6 +404,7 @@ class CaseReader {
     }
     c_.time.safety = r.number("safety", 0.8);
     r.require_range("safety", c_.time.safety, 1e-6, 1.0);
+    c_.time.override_stable_limit = r.boolean("override_stable_limit", false);
     r.finish();
   }
 

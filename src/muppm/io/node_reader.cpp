@@ -58,7 +58,8 @@ std::optional<double> NodeReader::maybe_number(const std::string& key) {
   if (!has(key)) return std::nullopt;
   auto value = parse_number(raw(key));
   if (!value) {
-    error(key, fmt::format("expected a number, got '{}'", raw(key).IsScalar() ? raw(key).Scalar() : "a map or list"));
+    error(key, fmt::format("expected a number in SI units, got '{}' (write 5 GPa as 5.0e9)",
+                           raw(key).IsScalar() ? raw(key).Scalar() : "a map or list"));
     return std::nullopt;
   }
   return value;

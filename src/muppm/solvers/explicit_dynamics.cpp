@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "muppm/core/deterministic_sum.hpp"
+
 namespace muppm {
 
 template <int Dim>
@@ -59,7 +61,7 @@ void ExplicitDynamics<Dim>::choose_time_step() {
   const double limit = stable_.value();
   double chosen = case_.time.safety * limit;
   if (case_.time.step) {
-    if (*case_.time.step > limit) {
+    if (*case_.time.step > limit && !case_.time.override_stable_limit) {
       const YAML::Node time_node = case_.resolved["time"];
       const int line = time_node && time_node["step"] ? time_node["step"].Mark().line + 1 : 0;
       throw CaseError(case_.file, {{"time.step", line,
@@ -151,15 +153,13 @@ void ExplicitDynamics<Dim>::step(bool with_energy) {
   // External work of the step: dW = sum [m (v_new - v_old) - dt/2 (f_old + f_new)] . v_half, with f
   // the internal force. For a free component this is exactly the applied force (traction, gravity)
   // times the displacement increment; for a prescribed one, the reaction's work.
-  double work = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : work)
-  for (Index i = 0; i < n; ++i) {
+  const auto work = deterministic_sums<1>(n, [&](Index i) {
     const Vec<Dim> impulse = s.mass[i] * (s.velocity[i] - previous_velocity_[i]) - 0.5 * dt * (previous_force_[i] + s.force[i]);
     const Rot<Dim> angular_impulse = s.inertia[i] * (s.angular_velocity[i] - previous_angular_velocity_[i]) -
                                      0.5 * dt * (previous_moment_[i] + s.moment[i]);
-    work += impulse.dot(half_velocity_[i]) + angular_impulse.dot(half_angular_velocity_[i]);
-  }
-  external_work_ += work;
+    return std::array<double, 1>{impulse.dot(half_velocity_[i]) + angular_impulse.dot(half_angular_velocity_[i])};
+  });
+  external_work_ += work[0];
 }
 
 template <int Dim>
@@ -167,13 +167,12 @@ Energies ExplicitDynamics<Dim>::energies() const {
   Energies e;
   e.external_work = external_work_;
   const Index n = cloud_.size();
-  double kin = 0.0, kin_rot = 0.0, strain = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : kin, kin_rot, strain)
-  for (Index i = 0; i < n; ++i) {
-    kin += 0.5 * state_.mass[i] * state_.velocity[i].squaredNorm();
-    kin_rot += 0.5 * state_.inertia[i] * state_.angular_velocity[i].squaredNorm();
-    strain += cloud_.volume[i] * state_.energy_density[i];
-  }
+  const auto sums = deterministic_sums<3>(n, [&](Index i) {
+    return std::array<double, 3>{0.5 * state_.mass[i] * state_.velocity[i].squaredNorm(),
+                                 0.5 * state_.inertia[i] * state_.angular_velocity[i].squaredNorm(),
+                                 cloud_.volume[i] * state_.energy_density[i]};
+  });
+  const double kin = sums[0], kin_rot = sums[1], strain = sums[2];
   e.kinetic = kin + kin_rot;
   e.kinetic_rotation = kin_rot;
   e.strain = strain;

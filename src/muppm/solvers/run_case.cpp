@@ -153,6 +153,8 @@ class Runner {
     log_.push_back(fmt::format("time step {:.6g} s ({}; {:.3f} of the stable limit), {} steps to t = {:.6g} s",
                                sim_.dt(), case_.time.step ? "given, evened to land on time.end" : fmt::format("automatic, safety {}", case_.time.safety),
                                sim_.dt() / st.value(), sim_.total_steps(), case_.time.end));
+    if (sim_.dt() > st.value())
+      log_.push_back("WARNING: time.override_stable_limit lets the step exceed the stable limit; the run may go unstable");
   }
 
   void write_log() {

@@ -1,0 +1,33 @@
+# Thin wrapper: every target installs what is missing (scripts/install-deps.sh), then builds.
+BUILD ?= build
+JOBS ?= $(shell nproc)
+CMAKE_FLAGS ?=
+PY := /usr/bin/python3
+
+.PHONY: all deps build demo test bench validate clean
+
+all: build
+
+deps:
+	bash scripts/install-deps.sh
+
+build: deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+	cmake --build $(BUILD) -j $(JOBS)
+
+demo: build
+	$(BUILD)/bin/muppm run cases/demo-wave-2d.yaml --out out/demo-wave-2d
+	$(PY) tools/plot_fields.py out/demo-wave-2d
+	@echo "demo: results in out/demo-wave-2d (fields.pvd for ParaView, figures/*.png, series.csv, run.log)"
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	bash bench/run.sh $(BUILD)/bin/muppm
+
+validate: build
+	cd $(BUILD) && ctest --output-on-failure -L verification -V | grep -E "^[0-9]-D|Passed|Failed|tests passed"
+
+clean:
+	rm -rf $(BUILD) out

@@ -1,0 +1,33 @@
+// Sums over points that give the same bits for any thread count: fixed blocks summed in
+// parallel, then the block sums added in order (an OpenMP reduction's order depends on threads).
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "muppm/core/types.hpp"
+
+namespace muppm {
+
+template <int N, class Term>
+std::array<double, N> deterministic_sums(Index n, Term&& term) {
+  constexpr Index block = 1024;
+  const Index blocks = (n + block - 1) / block;
+  std::vector<std::array<double, N>> partial(blocks);
+#pragma omp parallel for schedule(static)
+  for (Index k = 0; k < blocks; ++k) {
+    std::array<double, N> acc{};
+    const Index end = std::min(n, (k + 1) * block);
+    for (Index i = k * block; i < end; ++i) {
+      const std::array<double, N> t = term(i);
+      for (int c = 0; c < N; ++c) acc[c] += t[c];
+    }
+    partial[k] = acc;
+  }
+  std::array<double, N> total{};
+  for (const auto& p : partial)
+    for (int c = 0; c < N; ++c) total[c] += p[c];
+  return total;
+}
+
+}  // namespace muppm
