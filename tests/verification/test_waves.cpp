@@ -82,3 +82,53 @@ TEST(V4ElasticWaves, PAndSWaveSpeeds2D) {
 TEST(V4ElasticWaves, PAndSWaveSpeeds3D) {
   check_speeds<3>({0.01, 2.0, 0.6, 0.1, 1.5e-4, 5.0e-4}, {0.01, 2.0, 0.6, 0.1, 1.5e-4, 6.0e-4});
 }
+
+// The boundary layers transmit the loads they carry (formulation.md §7): a traction sigma on a
+// face sends a plane stress wave of amplitude sigma into a wide plate (uniaxial strain at its
+// centre until the release waves from the free sides arrive), and a face pulled at speed v0 sends
+// one of amplitude rho c_p v0 (the acoustic impedance). Both are averaged over a band the front
+// (smoothed by a 30 us ramp) has fully passed at 100 us.
+namespace {
+
+// Mean sigma_yy over the band y_lo < y < y_hi around the plate's centre line.
+double stress_behind_front(const std::string& load, double y_lo, double y_hi) {
+  test::Block b;
+  b.nx = 120;  // 0.6 m wide: the side release waves reach the centre after 160 us
+  b.ny = 60;   // 0.3 m tall
+  b.end = 1.0e-4;
+  b.extra = "boundaries:\n" + load;
+  ExplicitDynamics<2> sim(test::block_case(b));
+  while (sim.steps_done() < sim.total_steps()) sim.step(false);
+  double sum = 0.0;
+  int count = 0;
+  for (Index i = 0; i < sim.cloud().size(); ++i) {
+    const auto& x = sim.cloud().position[i];
+    if (sim.cloud().in_body(i) && x[1] > y_lo && x[1] < y_hi && std::abs(x[0] - 0.3) < 0.05) {
+      sum += sim.state().stress[i](1, 1);
+      ++count;
+    }
+  }
+  return sum / count;
+}
+
+}  // namespace
+
+TEST(BoundaryLayers, TractionLayerTransmitsTheAppliedStress) {
+  const double sigma = 1.0e6;
+  const double measured = stress_behind_front(
+      "  - face: top\n    traction: {y: {function: ramp_hold, value: 1.0e6, ramp_time: 3.0e-5}}\n", 0.19, 0.27);
+  std::printf("traction 1 MPa on top: stress behind the front %.4g Pa (%+.2f %%)\n", measured, 100 * (measured / sigma - 1));
+  EXPECT_NEAR(measured / sigma, 1.0, 0.03);
+}
+
+TEST(BoundaryLayers, VelocityLayerLaunchesTheImpedanceStress) {
+  test::Block b;
+  const auto m = test::block_case(b).material;
+  const double v0 = 0.1;
+  const double expected = m.dry_density() * std::sqrt(m.p_wave_modulus() / m.dry_density()) * v0;
+  const double measured = stress_behind_front(
+      "  - face: bottom\n    velocity: {y: {function: ramp_hold, value: -0.1, ramp_time: 3.0e-5}}\n", 0.03, 0.11);
+  std::printf("bottom pulled at 0.1 m/s: stress behind the front %.4g Pa, rho c_p v0 = %.4g Pa (%+.2f %%)\n", measured,
+              expected, 100 * (measured / expected - 1));
+  EXPECT_NEAR(measured / expected, 1.0, 0.03);
+}
