@@ -86,7 +86,10 @@ TEST(CaseReader, ReportsEveryErrorWithLineAndKey) {
   for (const auto& i : issues) EXPECT_GT(i.line, 0) << i.key;
   // The density error points at the density line.
   for (const auto& i : issues)
-    if (i.key == "material.solid_density") EXPECT_EQ(i.line, 12);
+    if (i.key == "material.solid_density") {
+
+      EXPECT_EQ(i.line, 12);
+    }
 }
 
 TEST(CaseReader, MissingModulusAndSections) {

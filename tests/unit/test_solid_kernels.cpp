@@ -83,7 +83,9 @@ void patch_test(double mu_c) {
     if (!test::interior(sim, i, 2.0)) continue;  // two horizons inside: every neighbour exact too
     const double scale = force_scale(sim, i);
     EXPECT_LT((s.force[i] - sim.cloud().volume[i] * div).norm(), 1e-10 * scale) << i;
-    if (mu_c == 0.0) EXPECT_LT(s.moment[i].norm(), 1e-10 * scale * sim.spec().spacing) << i;
+    if (mu_c == 0.0) {
+      EXPECT_LT(s.moment[i].norm(), 1e-10 * scale * sim.spec().spacing) << i;
+    }
   }
   EXPECT_GT(checked, 10);
 }
@@ -105,7 +107,10 @@ TEST(V1PatchTest, NonSymmetricGradientWithMatchingRotation) {
     if (!test::interior(sim, i)) continue;
     const auto& e = sim.state().strain[i];
     EXPECT_LT(std::abs(e(0, 1) - e(1, 0)), 1e-12);  // matching theta: symmetric strain
-    if (test::interior(sim, i, 2.0)) EXPECT_LT(sim.state().force[i].norm(), 1e-10 * force_scale(sim, i));
+    if (test::interior(sim, i, 2.0)) {
+
+      EXPECT_LT(sim.state().force[i].norm(), 1e-10 * force_scale(sim, i));
+    }
   }
 }
 

@@ -108,30 +108,25 @@ void stable_step_is_conservative(double G, double mu_c, int n) {
   std::printf("dim %d G %.2f mu_c %.2g: dt_bound / dt_true = %.3f\n", Dim, G, mu_c, dt_bound / dt_true);
 }
 
-}  // namespace
 
 // Rigid modes: two translations + a rigid rotation with matching theta (2-D); 3 + 3 in 3-D.
 // Without stabilization the checkerboard family of modes is nearly free (only the patch's
 // boundary holds it), so the softest deformation mode drops by orders of magnitude.
-TEST(V3StiffnessSpectrum, OnlyRigidModesAreFree2D) {
-  auto stabilized = spectrum<2>(0.5, 10);
-  auto bare = spectrum<2>(0.0, 10);
-  std::printf("2-D softest deformation / stiffest: G=0.5 %.3e, G=0 %.3e\n", stabilized.first_deformation_ratio,
+template <int Dim>
+void only_rigid_modes_are_free(int n) {
+  auto stabilized = spectrum<Dim>(0.5, n);
+  auto bare = spectrum<Dim>(0.0, n);
+  std::printf("%d-D softest deformation / stiffest: G=0.5 %.3e, G=0 %.3e\n", Dim, stabilized.first_deformation_ratio,
               bare.first_deformation_ratio);
-  EXPECT_EQ(stabilized.zero_modes, 3);
+  EXPECT_EQ(stabilized.zero_modes, Dim == 2 ? 3 : 6);
   EXPECT_GT(stabilized.first_deformation_ratio, 1e-4);
   EXPECT_LT(bare.first_deformation_ratio, 0.1 * stabilized.first_deformation_ratio);
 }
 
-TEST(V3StiffnessSpectrum, OnlyRigidModesAreFree3D) {
-  auto stabilized = spectrum<3>(0.5, 5);
-  auto bare = spectrum<3>(0.0, 5);
-  std::printf("3-D softest deformation / stiffest: G=0.5 %.3e, G=0 %.3e\n", stabilized.first_deformation_ratio,
-              bare.first_deformation_ratio);
-  EXPECT_EQ(stabilized.zero_modes, 6);
-  EXPECT_GT(stabilized.first_deformation_ratio, 1e-4);
-  EXPECT_LT(bare.first_deformation_ratio, 0.1 * stabilized.first_deformation_ratio);
-}
+}  // namespace
+
+TEST(V3StiffnessSpectrum, OnlyRigidModesAreFree2D) { only_rigid_modes_are_free<2>(10); }
+TEST(V3StiffnessSpectrum, OnlyRigidModesAreFree3D) { only_rigid_modes_are_free<3>(5); }
 
 TEST(StableStep, SillingAskariBoundIsConservative2D) {
   stable_step_is_conservative<2>(0.5, 1e9, 10);
