@@ -41,6 +41,11 @@ struct SolidState {
   Array<R> moment, external_moment;
   std::vector<double> energy_density;  // local + stabilization stored energy per unit volume
 
+  // Fracture (§6): damage (47), the fractured flag (sticky), crack width (49), and whether the
+  // point's bonds may break (0 in boundary layers and no-fail regions).
+  std::vector<double> damage, crack_width;
+  std::vector<unsigned char> fractured, can_fail;
+
   void resize(Index n) {
     for (auto* a : {&displacement, &velocity, &acceleration, &force, &external_force}) a->assign(n, V::Zero());
     for (auto* a : {&micro_rotation, &angular_velocity, &angular_acceleration, &moment, &external_moment})
@@ -52,6 +57,10 @@ struct SolidState {
     shape_ok.assign(n, 0);
     initial_stress_zz.assign(n, 0.0);
     energy_density.assign(n, 0.0);
+    damage.assign(n, 0.0);
+    crack_width.assign(n, 0.0);
+    fractured.assign(n, 0);
+    can_fail.assign(n, 1);
   }
 };
 

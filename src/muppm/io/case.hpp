@@ -27,7 +27,21 @@ struct Box {
 struct Region {
   std::string name;
   Box box;
-  bool remove = false;  // points inside are not generated (holes, notches)
+  bool remove = false;   // points inside are not generated (holes, notches)
+  bool no_fail = false;  // bonds of points inside never break
+};
+
+// A pre-crack: a segment from `origin` to origin + edge_a (2-D), or the parallelogram
+// origin + s edge_a + t edge_b, s, t in [0, 1] (3-D). Bonds crossing it are broken at t = 0.
+struct Precrack {
+  Triple origin{0, 0, 0}, edge_a{0, 0, 0}, edge_b{0, 0, 0};
+};
+
+struct FractureSpec {
+  bool enabled = false;
+  double energy_release_rate = 0.0;  // G_cr (J/m^2)
+  double critical_damage = 0.35;     // D_cr
+  std::vector<Precrack> precracks;
 };
 
 // A face of the domain box: axis 0..dim-1 and side -1 (min) or +1 (max).
@@ -92,6 +106,7 @@ struct Case {
   std::vector<Region> regions;
   std::vector<BoundarySpec> boundaries;
   std::vector<InitialSpec> initial;
+  FractureSpec fracture;
   TimeSpec time;
   OutputSpec output;
   YAML::Node resolved;  // the case tree with every default written in

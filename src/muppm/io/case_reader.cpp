@@ -13,7 +13,7 @@ namespace muppm {
 
 const std::vector<std::string> known_output_fields = {
     "displacement", "velocity", "micro_rotation", "angular_velocity", "stress", "couple_stress",
-    "strain", "strain_energy_density", "volume", "boundary_layer"};
+    "strain", "strain_energy_density", "volume", "boundary_layer", "damage", "fractured", "crack_width"};
 
 long Case::layer_rows() const {
   return std::max<long>(1, static_cast<long>(std::ceil(horizon / spacing - 1e-6)));
@@ -57,6 +57,7 @@ class CaseReader {
       read_regions();
       read_boundaries();
       read_initial();
+      read_fracture();
       read_time();
       read_output();
     }
@@ -291,6 +292,7 @@ class CaseReader {
       region.name = name;
       auto box = read_box(r, "box");
       region.remove = r.boolean("remove", false);
+      region.no_fail = r.boolean("no_fail", false);
       r.finish();
       if (box) region.box = *box;
       c_.regions.push_back(region);
@@ -384,6 +386,46 @@ class CaseReader {
       }
     }
     s.effective_stress = sigma;
+  }
+
+  void read_fracture() {
+    root_.mark_known("fracture");
+    if (!root_.has("fracture")) return;
+    NodeReader r = root_.child("fracture");
+    FractureSpec& f = c_.fracture;
+    f.enabled = true;
+    f.energy_release_rate = r.required_number("energy_release_rate");
+    r.require_positive("energy_release_rate", f.energy_release_rate);
+    f.critical_damage = r.number("critical_damage", 0.35);
+    r.require_range("critical_damage", f.critical_damage, 0.0, 1.0);
+    for (NodeReader& p : r.sequence("precracks")) {
+      Precrack crack;
+      if (dim() == 2) {
+        auto from = read_vector(p, "from");
+        auto to = read_vector(p, "to");
+        if (!p.has("from")) p.error("from", "required key is missing");
+        if (!p.has("to")) p.error("to", "required key is missing");
+        if (from && to) {
+          crack.origin = *from;
+          for (int a = 0; a < 2; ++a) crack.edge_a[a] = (*to)[a] - (*from)[a];
+          if (std::hypot(crack.edge_a[0], crack.edge_a[1]) <= 0) p.error("to", "a pre-crack needs two distinct ends");
+        }
+      } else {
+        auto origin = read_vector(p, "origin");
+        auto ea = read_vector(p, "edge_a");
+        auto eb = read_vector(p, "edge_b");
+        for (const char* k : {"origin", "edge_a", "edge_b"})
+          if (!p.has(k)) p.error(k, "required key is missing (3-D pre-cracks are parallelograms)");
+        if (origin && ea && eb) {
+          crack.origin = *origin;
+          crack.edge_a = *ea;
+          crack.edge_b = *eb;
+        }
+      }
+      p.finish();
+      f.precracks.push_back(crack);
+    }
+    r.finish();
   }
 
   void read_time() {

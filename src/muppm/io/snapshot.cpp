@@ -75,6 +75,9 @@ std::string snapshot_vtu(const PointCloud<Dim>& cloud, const SolidState<Dim>& s,
     } else if (f == "strain_energy_density") arrays.push_back(PointArray{f, 1, std::vector<double>(s.energy_density)});
     else if (f == "volume") arrays.push_back(PointArray{f, 1, std::vector<double>(cloud.volume)});
     else if (f == "boundary_layer") ints.push_back(PointIntArray{f, cloud.layer});
+    else if (f == "damage") arrays.push_back(PointArray{f, 1, std::vector<double>(s.damage)});
+    else if (f == "crack_width") arrays.push_back(PointArray{f, 1, std::vector<double>(s.crack_width)});
+    else if (f == "fractured") ints.push_back(PointIntArray{f, std::vector<int>(s.fractured.begin(), s.fractured.end())});
   }
   return vtu_document(positions, arrays, ints);
 }

@@ -3,13 +3,14 @@
 namespace muppm {
 
 template <int Dim>
-void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s) {
+void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const std::vector<Index>* only) {
   const auto& X = mesh.cloud.position;
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
-  const Index n = mesh.cloud.size();
+  const Index n = only ? static_cast<Index>(only->size()) : mesh.cloud.size();
 #pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
+  for (Index k = 0; k < n; ++k) {
+    const Index i = only ? (*only)[k] : k;
     Mat<Dim> K = Mat<Dim>::Zero();
     Mat<Dim> K_weighted = Mat<Dim>::Zero();
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
@@ -93,7 +94,7 @@ void compute_stresses(const SolidModel<Dim>& model, SolidState<Dim>& s) {
 
 template <int Dim>
 void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s,
-                             bool with_energy) {
+                             bool with_energy, const BondWorkStep<Dim>* work_step) {
   const auto& X = mesh.cloud.position;
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
@@ -126,6 +127,13 @@ void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& st
       // (docs/formulation.md §5; V5 fails with Y).
       force += V[j] * t_net;                                // (8)
       moment += V[j] * (m_net + 0.5 * cross(xi, t_net));  // (11)
+      if (work_step && composite.dot(xi) > 0.0) {           // (44), only while the bond opens
+        const auto& vh = work_step->half_velocity;
+        const auto& wh = work_step->half_angular_velocity;
+        const Vec<Dim> d_composite = work_step->dt * ((vh[j] - vh[i]) - cross(Rot<Dim>(0.5 * (wh[i] + wh[j])), xi));
+        const Rot<Dim> d_rel_rot = work_step->dt * (wh[j] - wh[i]);
+        work_step->work[b] += t_net.dot(d_composite) + m_net.dot(d_rel_rot);
+      }
       if (with_energy) {
         const Vec<Dim> r1 = composite - s.strain[i] * xi;  // (32)
         const Rot<Dim> r2 = rel_rot - s.wryness[i] * xi;    // (33)
@@ -138,13 +146,15 @@ void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& st
   }
 }
 
-template void compute_shape_tensors<2>(const SolidMesh<2>&, SolidState<2>&);
-template void compute_shape_tensors<3>(const SolidMesh<3>&, SolidState<3>&);
+template void compute_shape_tensors<2>(const SolidMesh<2>&, SolidState<2>&, const std::vector<Index>*);
+template void compute_shape_tensors<3>(const SolidMesh<3>&, SolidState<3>&, const std::vector<Index>*);
 template void compute_deformation<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&);
 template void compute_deformation<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&);
 template void compute_stresses<2>(const SolidModel<2>&, SolidState<2>&);
 template void compute_stresses<3>(const SolidModel<3>&, SolidState<3>&);
-template void compute_internal_forces<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&, bool);
-template void compute_internal_forces<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&, bool);
+template void compute_internal_forces<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&, bool,
+                                         const BondWorkStep<2>*);
+template void compute_internal_forces<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&, bool,
+                                         const BondWorkStep<3>*);
 
 }  // namespace muppm

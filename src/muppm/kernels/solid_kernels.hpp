@@ -22,9 +22,10 @@ struct SolidMesh {
   const BondState& bonds;
 };
 
-// Solid shape tensor K_i over intact bonds, its inverse and the conditioning flag (§2).
+// Solid shape tensor K_i over intact bonds, its inverse and the conditioning flag (§2), for every
+// point or, with `only`, for the listed points (those that lost bonds).
 template <int Dim>
-void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s);
+void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const std::vector<Index>* only = nullptr);
 
 // Nonlocal strain (17) and wryness (18) from the current u and theta, and the consistency
 // stresses Z of the stabilization (formulation.md §4).
@@ -36,10 +37,21 @@ void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, 
 template <int Dim>
 void compute_stresses(const SolidModel<Dim>& model, SolidState<Dim>& s);
 
+// What the force pass needs to accumulate the bond work (44) of the step just taken: the
+// half-step velocities that moved the points (so dU~ = dt (v_j - v_i - mean(omega) x xi)).
+template <int Dim>
+struct BondWorkStep {
+  const Array<Vec<Dim>>& half_velocity;
+  const Array<Rot<Dim>>& half_angular_velocity;
+  double dt;
+  std::vector<double>& work;
+};
+
 // Net force (8) and moment (11) of each point from the stabilized states (29)-(30); with
-// `with_energy`, also the stored energy density (local + stabilization) of each point.
+// `with_energy`, also the stored energy density (local + stabilization) of each point; with
+// `work_step`, adds (T_ij - T_ji) . dU~ + (M_ij - M_ji) . dOmega to W_ij of every stretched bond (44).
 template <int Dim>
 void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s,
-                             bool with_energy);
+                             bool with_energy, const BondWorkStep<Dim>* work_step = nullptr);
 
 }  // namespace muppm

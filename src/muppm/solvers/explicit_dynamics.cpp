@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "muppm/core/deterministic_sum.hpp"
+#include "muppm/physics/bond_breakage.hpp"
 
 namespace muppm {
 
@@ -24,6 +25,7 @@ ExplicitDynamics<Dim>::ExplicitDynamics(const Case& c)
     state_.inertia[i] = c.material.micro_inertia() * cloud_.volume[i];
   }
   apply_initial_conditions();
+  set_up_fracture();
   compute_shape_tensors(mesh(), state_);
   refresh(true);
   choose_time_step();
@@ -53,6 +55,37 @@ void ExplicitDynamics<Dim>::apply_initial_conditions() {
   }
   loads_.prescribe_displacement(0.0, state_.displacement);
   loads_.prescribe_velocity(0.0, state_.velocity);
+}
+
+// Boundary layers and no-fail regions never fail; pre-cracks are cut before the first step.
+template <int Dim>
+void ExplicitDynamics<Dim>::set_up_fracture() {
+  if (!case_.fracture.enabled) {
+    std::fill(state_.can_fail.begin(), state_.can_fail.end(), 0);
+    return;
+  }
+  fracture_.critical_work =
+      critical_bond_energy(Dim, case_.fracture.energy_release_rate, case_.horizon, cloud_.thickness);  // (45)
+  fracture_.critical_damage = case_.fracture.critical_damage;
+  for (Index i = 0; i < cloud_.size(); ++i) {
+    bool fails = cloud_.in_body(i);
+    for (const auto& r : case_.regions)
+      if (r.no_fail && r.box.contains(cloud_.position[i].data(), Dim, 1e-12)) fails = false;
+    state_.can_fail[i] = fails ? 1 : 0;
+  }
+  apply_precracks(cloud_, family_, bonds_, state_, case_.fracture.precracks);
+  for (unsigned char intact : bonds_.intact) broken_bonds_ += intact ? 0 : 1;
+  update_damage(mesh(), state_, fracture_);
+}
+
+template <int Dim>
+void ExplicitDynamics<Dim>::fracture_update() {
+  const Breakage broken = break_bonds(cloud_, family_, bonds_, state_, fracture_);
+  if (broken.points.empty()) return;
+  broken_bonds_ += broken.bonds;
+  dissipated_ += broken.released;
+  compute_shape_tensors(mesh(), state_, &broken.points);
+  update_damage(mesh(), state_, fracture_, &broken.points);  // both ends of a broken bond are listed
 }
 
 template <int Dim>
@@ -140,7 +173,12 @@ void ExplicitDynamics<Dim>::step(bool with_energy) {
 
   compute_deformation(mesh(), stab_, s);
   compute_stresses(*model_, s);
-  compute_internal_forces(mesh(), stab_, s, with_energy);
+  if (case_.fracture.enabled) {
+    const BondWorkStep<Dim> work_step{half_velocity_, half_angular_velocity_, dt, bonds_.work};
+    compute_internal_forces(mesh(), stab_, s, with_energy, &work_step);
+  } else {
+    compute_internal_forces(mesh(), stab_, s, with_energy);
+  }
   if (with_energy) store_energy_density();
   update_accelerations();
 #pragma omp parallel for schedule(static)
@@ -160,12 +198,14 @@ void ExplicitDynamics<Dim>::step(bool with_energy) {
     return std::array<double, 1>{impulse.dot(half_velocity_[i]) + angular_impulse.dot(half_angular_velocity_[i])};
   });
   external_work_ += work[0];
+  if (case_.fracture.enabled) fracture_update();
 }
 
 template <int Dim>
 Energies ExplicitDynamics<Dim>::energies() const {
   Energies e;
   e.external_work = external_work_;
+  e.dissipated = dissipated_;
   const Index n = cloud_.size();
   const auto sums = deterministic_sums<3>(n, [&](Index i) {
     return std::array<double, 3>{0.5 * state_.mass[i] * state_.velocity[i].squaredNorm(),

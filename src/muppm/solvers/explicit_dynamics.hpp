@@ -9,6 +9,7 @@
 #include "muppm/fields/bond_state.hpp"
 #include "muppm/fields/solid_state.hpp"
 #include "muppm/io/case.hpp"
+#include "muppm/kernels/fracture_kernels.hpp"
 #include "muppm/kernels/solid_kernels.hpp"
 #include "muppm/loads/boundary_loads.hpp"
 #include "muppm/solvers/stable_step.hpp"
@@ -20,6 +21,7 @@ struct Energies {
   double kinetic_rotation = 0.0;  // the rotational part
   double strain = 0.0;            // stored energy (local + stabilization)
   double external_work = 0.0;     // work done on the body by loads, reactions and gravity
+  double dissipated = 0.0;        // sum over broken pairs of W_ij V_i V_j (bond work at breakage)
 };
 
 template <int Dim>
@@ -41,6 +43,12 @@ class ExplicitDynamics {
   const SolidModel<Dim>& model() const { return *model_; }
   const Stabilization& stabilization() const { return stab_; }
   const StableStep& stable_step() const { return stable_; }
+  const BondState& bonds() const { return bonds_; }
+  bool fracture_enabled() const { return case_.fracture.enabled; }
+  const FractureParams& fracture_params() const { return fracture_; }
+  long broken_bonds() const { return broken_bonds_; }
+  // Recomputes the crack width (49) of fractured points at the current state (for output).
+  void update_crack_width() { muppm::update_crack_width(mesh(), state_); }
   SolidMesh<Dim> mesh() const { return {cloud_, family_, bonds_}; }
   double dt() const { return dt_; }
   double time() const { return time_; }
@@ -52,6 +60,8 @@ class ExplicitDynamics {
 
  private:
   void apply_initial_conditions();
+  void set_up_fracture();
+  void fracture_update();
   void choose_time_step();
   void update_accelerations();
   void store_energy_density();
@@ -70,6 +80,9 @@ class ExplicitDynamics {
   long steps_done_ = 0;
   long total_steps_ = 0;
   double external_work_ = 0.0;
+  double dissipated_ = 0.0;
+  long broken_bonds_ = 0;
+  FractureParams fracture_;
   // Buffers of the previous step, kept to account the external work without allocating.
   Array<Vec<Dim>> previous_velocity_, previous_force_;
   Array<Rot<Dim>> previous_angular_velocity_, previous_moment_;

@@ -165,21 +165,23 @@ class Runner {
 
   void record(const Energies& e) {
     series_.push_back({sim_.time(), static_cast<double>(sim_.steps_done()), e.kinetic, e.kinetic_rotation, e.strain,
-                       e.external_work, e.kinetic + e.strain - e.external_work - initial_energy_});
+                       e.external_work, e.kinetic + e.strain - e.external_work - initial_energy_, e.dissipated,
+                       static_cast<double>(sim_.broken_bonds())});
     max_scale_ = std::max({max_scale_, std::abs(initial_energy_) + std::abs(e.external_work)});
   }
 
   void write_series() {
-    std::string csv = "time,step,kinetic,kinetic_rotation,strain,external_work,energy_balance\n";
+    std::string csv = "time,step,kinetic,kinetic_rotation,strain,external_work,energy_balance,dissipated,broken_bonds\n";
     for (const auto& row : series_) {
       csv += fmt::format("{:.9e},{:.0f}", row[0], row[1]);
-      for (std::size_t k = 2; k < row.size(); ++k) csv += fmt::format(",{:.9e}", row[k]);
-      csv += "\n";
+      for (std::size_t k = 2; k + 1 < row.size(); ++k) csv += fmt::format(",{:.9e}", row[k]);
+      csv += fmt::format(",{:.0f}\n", row.back());
     }
     write_file_atomic(dir_ + "/series.csv", csv);
   }
 
   void snapshot() {
+    if (sim_.fracture_enabled()) sim_.update_crack_width();
     const std::string name = fmt::format("fields/step_{:08d}.vtu", sim_.steps_done());
     write_file_atomic(dir_ + "/" + name, snapshot_vtu(sim_.cloud(), sim_.state(), sim_.model(), case_.output.fields));
     snapshots_.emplace_back(sim_.time(), name);

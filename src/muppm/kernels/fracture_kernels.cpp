@@ -1,0 +1,147 @@
+#include "muppm/kernels/fracture_kernels.hpp"
+
+namespace muppm {
+
+template <int Dim>
+Breakage break_bonds(const PointCloud<Dim>& cloud, const Family& fam, BondState& bonds, const SolidState<Dim>& s,
+                     const FractureParams& params) {
+  const Index n = fam.points();
+  std::vector<int> lost(n, 0);
+  std::vector<double> released(n, 0.0);
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    if (!s.can_fail[i]) continue;
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Index j = fam.neighbor[b];
+      if (!bonds.intact[b] || !s.can_fail[j]) continue;
+      const double w = std::max(bonds.work[b], bonds.work[fam.reverse[b]]);
+      if (w >= params.critical_work) {  // (46)
+        bonds.intact[b] = 0;
+        ++lost[i];
+        released[i] += 0.5 * w * cloud.volume[i] * cloud.volume[j];  // half of the pair from each end
+      }
+    }
+  }
+  Breakage result;
+  for (Index i = 0; i < n; ++i)
+    if (lost[i]) {
+      result.points.push_back(i);
+      result.bonds += lost[i];
+      result.released += released[i];
+    }
+  return result;
+}
+
+template <>
+bool crosses<2>(const Vec<2>& a, const Vec<2>& b, const Precrack& c) {
+  const Vec<2> p(c.origin[0], c.origin[1]);
+  const Vec<2> r(c.edge_a[0], c.edge_a[1]);
+  const Vec<2> d = b - a;
+  const double denom = d[0] * r[1] - d[1] * r[0];
+  if (denom == 0.0) return false;  // parallel
+  const Vec<2> ap = p - a;
+  const double t = (ap[0] * r[1] - ap[1] * r[0]) / denom;  // along the bond
+  const double u = (ap[0] * d[1] - ap[1] * d[0]) / denom;  // along the crack
+  return t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0;
+}
+
+template <>
+bool crosses<3>(const Vec<3>& a, const Vec<3>& b, const Precrack& c) {
+  const Vec<3> p(c.origin[0], c.origin[1], c.origin[2]);
+  const Vec<3> ea(c.edge_a[0], c.edge_a[1], c.edge_a[2]);
+  const Vec<3> eb(c.edge_b[0], c.edge_b[1], c.edge_b[2]);
+  const Vec<3> normal = ea.cross(eb);
+  const Vec<3> d = b - a;
+  const double denom = normal.dot(d);
+  if (denom == 0.0) return false;
+  const double t = normal.dot(p - a) / denom;
+  if (t < 0.0 || t > 1.0) return false;
+  const Vec<3> hit = a + t * d - p;
+  // Coordinates of the hit in the (ea, eb) basis.
+  const double aa = ea.dot(ea), ab = ea.dot(eb), bb = eb.dot(eb);
+  const double ha = hit.dot(ea), hb = hit.dot(eb);
+  const double det = aa * bb - ab * ab;
+  const double s = (ha * bb - hb * ab) / det;
+  const double q = (hb * aa - ha * ab) / det;
+  return s >= 0.0 && s <= 1.0 && q >= 0.0 && q <= 1.0;
+}
+
+template <int Dim>
+std::vector<Index> apply_precracks(const PointCloud<Dim>& cloud, const Family& fam, BondState& bonds,
+                                   SolidState<Dim>& s, const std::vector<Precrack>& cracks) {
+  std::vector<Index> touched;
+  if (cracks.empty()) return touched;
+  for (Index i = 0; i < cloud.size(); ++i) {
+    bool cut = false;
+    for (Index b = fam.begin(i); b < fam.end(i); ++b)
+      for (const auto& c : cracks)
+        if (bonds.intact[b] && crosses<Dim>(cloud.position[i], cloud.position[fam.neighbor[b]], c)) {
+          bonds.intact[b] = 0;
+          cut = true;
+        }
+    if (cut) {
+      s.fractured[i] = 1;
+      touched.push_back(i);
+    }
+  }
+  return touched;
+}
+
+template <int Dim>
+void update_damage(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const FractureParams& params,
+                   const std::vector<Index>* only) {
+  const Family& fam = mesh.family;
+  const auto& V = mesh.cloud.volume;
+  const Index n = only ? static_cast<Index>(only->size()) : mesh.cloud.size();
+#pragma omp parallel for schedule(static)
+  for (Index k = 0; k < n; ++k) {
+    const Index i = only ? (*only)[k] : k;
+    double all = 0.0, intact = 0.0;
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const double wv = fam.influence[b] * V[fam.neighbor[b]];
+      all += wv;
+      intact += mesh.bonds.intact[b] ? wv : 0.0;
+    }
+    s.damage[i] = all > 0.0 ? 1.0 - intact / all : 0.0;  // (47)
+    if (s.damage[i] >= params.critical_damage) s.fractured[i] = 1;
+  }
+}
+
+template <int Dim>
+void update_crack_width(const SolidMesh<Dim>& mesh, SolidState<Dim>& s) {
+  const Family& fam = mesh.family;
+  const auto& X = mesh.cloud.position;
+  const Index n = mesh.cloud.size();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    double sum = 0.0;
+    int broken = 0;
+    if (s.fractured[i]) {
+      for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+        if (mesh.bonds.intact[b]) continue;
+        const Index j = fam.neighbor[b];
+        const Vec<Dim> xi = X[j] - X[i];
+        const Rot<Dim> mean_rot = 0.5 * (s.micro_rotation[i] + s.micro_rotation[j]);
+        const Vec<Dim> composite = (s.displacement[j] - s.displacement[i]) - cross(mean_rot, xi);
+        sum += std::max(0.0, composite.dot(xi) / xi.norm());  // (48)
+        ++broken;
+      }
+    }
+    s.crack_width[i] = broken > 0 ? sum / broken : 0.0;  // (49)
+  }
+}
+
+template Breakage break_bonds<2>(const PointCloud<2>&, const Family&, BondState&, const SolidState<2>&,
+                                 const FractureParams&);
+template Breakage break_bonds<3>(const PointCloud<3>&, const Family&, BondState&, const SolidState<3>&,
+                                 const FractureParams&);
+template std::vector<Index> apply_precracks<2>(const PointCloud<2>&, const Family&, BondState&, SolidState<2>&,
+                                               const std::vector<Precrack>&);
+template std::vector<Index> apply_precracks<3>(const PointCloud<3>&, const Family&, BondState&, SolidState<3>&,
+                                               const std::vector<Precrack>&);
+template void update_damage<2>(const SolidMesh<2>&, SolidState<2>&, const FractureParams&, const std::vector<Index>*);
+template void update_damage<3>(const SolidMesh<3>&, SolidState<3>&, const FractureParams&, const std::vector<Index>*);
+template void update_crack_width<2>(const SolidMesh<2>&, SolidState<2>&);
+template void update_crack_width<3>(const SolidMesh<3>&, SolidState<3>&);
+
+}  // namespace muppm

@@ -1,0 +1,49 @@
+// Fracture update after the solid step (formulation.md §6): breakage by the bond energy criterion,
+// damage (47), fractured points, bond apertures (48) and crack width (49); pre-cracks at t = 0.
+#pragma once
+
+#include <vector>
+
+#include "muppm/io/case.hpp"
+#include "muppm/kernels/solid_kernels.hpp"
+
+namespace muppm {
+
+struct FractureParams {
+  double critical_work = 0.0;     // W_cr (45)
+  double critical_damage = 0.35;  // D_cr
+};
+
+struct Breakage {
+  std::vector<Index> points;  // points that lost a bond
+  long bonds = 0;             // directed bonds broken
+  double released = 0.0;      // sum over the broken pairs of W_ij V_i V_j (J)
+};
+
+// Breaks every intact bond whose work reached W_cr (both ends together: the larger of W_ij and
+// W_ji decides, and both endpoints must be allowed to fail).
+template <int Dim>
+Breakage break_bonds(const PointCloud<Dim>& cloud, const Family& family, BondState& bonds, const SolidState<Dim>& s,
+                     const FractureParams& params);
+
+// Breaks the bonds whose segment X_i X_j crosses a pre-crack; their endpoints become fractured.
+template <int Dim>
+std::vector<Index> apply_precracks(const PointCloud<Dim>& cloud, const Family& family, BondState& bonds,
+                                   SolidState<Dim>& s, const std::vector<Precrack>& cracks);
+
+// Damage (47) and the fractured flag (damage >= D_cr, never cleared) of every point or, with
+// `only`, of the listed points.
+template <int Dim>
+void update_damage(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const FractureParams& params,
+                   const std::vector<Index>* only = nullptr);
+
+// Crack width (49) at fractured points: the mean opening max(0, U~ . xi / |xi|) (48) of the
+// point's broken bonds; zero elsewhere.
+template <int Dim>
+void update_crack_width(const SolidMesh<Dim>& mesh, SolidState<Dim>& s);
+
+// Whether the segment a -> b crosses the pre-crack (2-D: segments; 3-D: a parallelogram).
+template <int Dim>
+bool crosses(const Vec<Dim>& a, const Vec<Dim>& b, const Precrack& crack);
+
+}  // namespace muppm
