@@ -22,6 +22,7 @@ struct SolidState {
   Array<M> shape_inv;
   Array<M> shape_weighted;  // K'_i = sum rho w xi(x)xi / |xi| V_j, the stabilization's shape tensor
   std::vector<unsigned char> shape_ok;  // 0: too few intact bonds, no correspondence stress
+  std::vector<double> shape_min_initial;  // lambda_min(K_i) with every bond intact (0: not yet set)
   Array<M> strain;
   Array<RM> wryness;
 
@@ -55,6 +56,7 @@ struct SolidState {
     mass.assign(n, 0.0);
     inertia.assign(n, 0.0);
     shape_ok.assign(n, 0);
+    shape_min_initial.assign(n, 0.0);
     initial_stress_zz.assign(n, 0.0);
     energy_density.assign(n, 0.0);
     damage.assign(n, 0.0);

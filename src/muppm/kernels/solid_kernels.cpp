@@ -26,7 +26,8 @@ void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const
     eig.computeDirect(K, Eigen::EigenvaluesOnly);
     const double lmax = eig.eigenvalues().maxCoeff();
     const double lmin = eig.eigenvalues().minCoeff();
-    const bool ok = lmax > 0.0 && lmin > shape_rcond_min * lmax;
+    if (s.shape_min_initial[i] == 0.0) s.shape_min_initial[i] = lmin;  // first call: the intact family
+    const bool ok = lmax > 0.0 && lmin > shape_rcond_min * lmax && lmin >= shape_retained_min * s.shape_min_initial[i];
     s.shape_ok[i] = ok ? 1 : 0;
     s.shape_inv[i] = ok ? Mat<Dim>(K.inverse()) : Mat<Dim>::Zero();
   }

@@ -11,9 +11,12 @@
 
 namespace muppm {
 
-// Smallest eigenvalue ratio lambda_min/lambda_max of K_i below which a point carries no
-// correspondence stress (formulation.md §2); tested in tests/unit/test_kinematics.cpp.
+// A point carries correspondence stress only while its shape tensor K_i is well conditioned
+// (formulation.md §2): lambda_min(K_i) >= shape_rcond_min lambda_max(K_i), and, once bonds break,
+// lambda_min(K_i) >= shape_retained_min lambda_min(K_i at t = 0). The second keeps a damaged point
+// no stiffer than a free-surface point of the intact body, for which the stable step holds.
 inline constexpr double shape_rcond_min = 1e-2;
+inline constexpr double shape_retained_min = 0.5;
 
 template <int Dim>
 struct SolidMesh {

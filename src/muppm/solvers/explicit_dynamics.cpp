@@ -25,6 +25,7 @@ ExplicitDynamics<Dim>::ExplicitDynamics(const Case& c)
     state_.inertia[i] = c.material.micro_inertia() * cloud_.volume[i];
   }
   apply_initial_conditions();
+  compute_shape_tensors(mesh(), state_);  // intact families: sets the reference lambda_min
   set_up_fracture();
   compute_shape_tensors(mesh(), state_);
   refresh(true);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "muppm/analysis/crack_metrics.hpp"
 #include "muppm/io/atomic_file.hpp"
 #include "muppm/io/snapshot.hpp"
 #include "muppm/io/vtu_writer.hpp"
@@ -146,8 +147,12 @@ class Runner {
     log_.push_back(fmt::format("density (1-phi) rho_s = {:.6g} kg/m^3; micro-inertia {:.6g} kg/m (l_I = {:.6g} m)",
                                m.dry_density(), m.micro_inertia(), m.micro_inertia_length));
     log_.push_back(fmt::format("stabilization micromoduli: c_u {:.6g}, c_theta {:.6g}", stab.c_u, stab.c_theta));
-    log_.push_back(fmt::format("wave speeds: P {:.6g} m/s, S {:.6g} m/s", std::sqrt(m.p_wave_modulus() / m.dry_density()),
-                               std::sqrt(m.shear / m.dry_density())));
+    const double cp = std::sqrt(m.p_wave_modulus() / m.dry_density()), cs = std::sqrt(m.shear / m.dry_density());
+    log_.push_back(fmt::format("wave speeds: P {:.6g} m/s, S {:.6g} m/s, Rayleigh {:.6g} m/s", cp, cs, rayleigh_speed(cp, cs)));
+    if (sim_.fracture_enabled())
+      log_.push_back(fmt::format("fracture: G_cr {:.6g} J/m^2, W_cr {:.6g} J/m^6, D_cr {:.4g}; {} bonds cut by {} pre-crack(s)",
+                                 case_.fracture.energy_release_rate, sim_.fracture_params().critical_work,
+                                 case_.fracture.critical_damage, sim_.broken_bonds(), case_.fracture.precracks.size()));
     log_.push_back(fmt::format("stable step (Silling-Askari): translation {:.6g} s (point {}), rotation {:.6g} s (point {})",
                                st.translation, st.translation_point, st.rotation, st.rotation_point));
     log_.push_back(fmt::format("time step {:.6g} s ({}; {:.3f} of the stable limit), {} steps to t = {:.6g} s",
@@ -164,18 +169,35 @@ class Runner {
   }
 
   void record(const Energies& e) {
-    series_.push_back({sim_.time(), static_cast<double>(sim_.steps_done()), e.kinetic, e.kinetic_rotation, e.strain,
-                       e.external_work, e.kinetic + e.strain - e.external_work - initial_energy_, e.dissipated,
-                       static_cast<double>(sim_.broken_bonds())});
+    std::vector<double> row{sim_.time(), static_cast<double>(sim_.steps_done()), e.kinetic, e.kinetic_rotation, e.strain,
+                            e.external_work, e.kinetic + e.strain - e.external_work - initial_energy_, e.dissipated,
+                            static_cast<double>(sim_.broken_bonds())};
+    if (sim_.fracture_enabled()) {
+      const CrackMetrics cm = measure_cracks(case_, sim_.cloud(), sim_.state());
+      last_cracks_ = cm;
+      // Tip speed: the leading tip's advance over the last few series rows.
+      tip_history_.emplace_back(sim_.time(), cm.lead_x);
+      if (tip_history_.size() > 6) tip_history_.erase(tip_history_.begin());
+      const auto& [t0, x0] = tip_history_.front();
+      const double speed = sim_.time() > t0 ? (cm.lead_x - x0) / (sim_.time() - t0) : 0.0;
+      row.insert(row.end(), {static_cast<double>(cm.tips.size()), static_cast<double>(cm.branch_count), cm.length,
+                             cm.lead_x, cm.lead_y, speed});
+    }
+    series_.push_back(std::move(row));
     max_scale_ = std::max({max_scale_, std::abs(initial_energy_) + std::abs(e.external_work)});
   }
 
   void write_series() {
-    std::string csv = "time,step,kinetic,kinetic_rotation,strain,external_work,energy_balance,dissipated,broken_bonds\n";
+    std::string csv = "time,step,kinetic,kinetic_rotation,strain,external_work,energy_balance,dissipated,broken_bonds";
+    if (sim_.fracture_enabled()) csv += ",crack_tips,branch_count,crack_length,tip_x,tip_y,tip_speed";
+    csv += "\n";
     for (const auto& row : series_) {
       csv += fmt::format("{:.9e},{:.0f}", row[0], row[1]);
-      for (std::size_t k = 2; k + 1 < row.size(); ++k) csv += fmt::format(",{:.9e}", row[k]);
-      csv += fmt::format(",{:.0f}\n", row.back());
+      for (std::size_t k = 2; k < row.size(); ++k) {
+        const bool count = k == 8 || k == 9 || k == 10;  // broken_bonds, crack_tips, branch_count
+        csv += count ? fmt::format(",{:.0f}", row[k]) : fmt::format(",{:.9e}", row[k]);
+      }
+      csv += "\n";
     }
     write_file_atomic(dir_ + "/series.csv", csv);
   }
@@ -186,7 +208,15 @@ class Runner {
     write_file_atomic(dir_ + "/" + name, snapshot_vtu(sim_.cloud(), sim_.state(), sim_.model(), case_.output.fields));
     snapshots_.emplace_back(sim_.time(), name);
     write_file_atomic(dir_ + "/fields.pvd", pvd_document(snapshots_));
+    if (sim_.fracture_enabled()) write_crack_profile();
     write_series();
+  }
+
+  // The branch-count profile (bands met by each vertical line) at every snapshot.
+  void write_crack_profile() {
+    const CrackMetrics cm = measure_cracks(case_, sim_.cloud(), sim_.state());
+    for (const auto& [x, bands] : cm.profile) profile_ += fmt::format("{:.9e},{:.9e},{}\n", sim_.time(), x, bands);
+    write_file_atomic(dir_ + "/crack_profile.csv", "time,x,bands\n" + profile_);
   }
 
   // NaN anywhere, or an energy far above all the energy that ever went in, means the step is unstable.
@@ -212,6 +242,9 @@ class Runner {
   std::vector<std::pair<double, std::string>> snapshots_;
   double initial_energy_ = 0.0;
   double max_scale_ = 0.0;
+  CrackMetrics last_cracks_;
+  std::vector<std::pair<double, double>> tip_history_;
+  std::string profile_;
 };
 
 }  // namespace
