@@ -19,6 +19,12 @@ material:
   stabilization: 0.5
   solid_density: 2000.0          # kg/m^3
   porosity: 0.2
+regions:
+  # One horizon along the loaded faces never fails: the traction layers end at the plate's corners,
+  # where the stress concentrates and, unguarded, damages the corners before the crack runs
+  # (docs/examples.md). The paper shows no damage there.
+  top_guard: {box: {min: [-1.0, 0.38], max: [2.0, 1.0]}, no_fail: true}
+  bottom_guard: {box: {min: [-1.0, -1.0], max: [2.0, 0.02]}, no_fail: true}
 fracture:
   energy_release_rate: 500.0       # J/m^2 (calibrated, docs/examples.md)
   critical_damage: 0.35

@@ -34,8 +34,11 @@ UNITS = {
     "strain_energy_density": "J/m$^3$",
     "volume": "m$^3$",
     "boundary_layer": "-",
+    "damage": "-",
+    "fractured": "-",
+    "crack_width": "mm",
 }
-SCALE = {"micro_rotation": 180.0 / np.pi, "stress": 1e-6}
+SCALE = {"micro_rotation": 180.0 / np.pi, "stress": 1e-6, "crack_width": 1e3}
 VECTOR_COMPONENTS = {"x": 0, "y": 1, "z": 2}
 TENSOR_COMPONENTS = {a + b: 3 * i + j for i, a in enumerate("xyz") for j, b in enumerate("xyz")}
 

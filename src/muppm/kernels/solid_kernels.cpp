@@ -100,14 +100,16 @@ void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& st
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
   const Index n = mesh.cloud.size();
-  // T^s_ij - T^s_ji = (G/2) c w (2 R-tilde) / |xi| with the R of both ends (32)-(33), §4.
-  const double half_gcu = 0.5 * stab.G * stab.c_u;
-  const double half_gct = 0.5 * stab.G * stab.c_theta;
+  // T^s_ij - T^s_ji = (c w / 2|xi|) (G_i R1_ij - G_j R1_ji) with R1_ji = -U~_ij + eps_j xi (32)-(33),
+  // G_i = G, or the spring-only factor at points without correspondence stress (§4).
+  const double half_cu = 0.5 * stab.c_u;
+  const double half_ct = 0.5 * stab.c_theta;
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     Vec<Dim> force = Vec<Dim>::Zero();
     Rot<Dim> moment = Rot<Dim>::Zero();
     double stab_energy = 0.0;
+    const double g_i = stab.factor(s.shape_ok[i]);
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       if (!mesh.bonds.intact[b]) continue;
       const Index j = fam.neighbor[b];
@@ -118,11 +120,12 @@ void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& st
       const Vec<Dim> composite = (s.displacement[j] - s.displacement[i]) - cross(mean_rot, xi);
       const Rot<Dim> rel_rot = s.micro_rotation[j] - s.micro_rotation[i];
       // T_ij - T_ji from (29): w ((sigma-Z)_i K_i^-1 + (sigma-Z)_j K_j^-1) xi + stabilization.
+      const double g_j = stab.factor(s.shape_ok[j]);
       const Vec<Dim> t_net = w * ((s.stress_shape[i] + s.stress_shape[j]) * xi) +
-                             (half_gcu * w * inv_len) * (2.0 * composite - (s.strain[i] + s.strain[j]) * xi);
+                             (half_cu * w * inv_len) * (g_i * (composite - s.strain[i] * xi) + g_j * (composite - s.strain[j] * xi));
       // M_ij - M_ji from (30).
       const Rot<Dim> m_net = w * ((s.couple_shape[i] + s.couple_shape[j]) * xi) +
-                             (half_gct * w * inv_len) * (2.0 * rel_rot - (s.wryness[i] + s.wryness[j]) * xi);
+                             (half_ct * w * inv_len) * (g_i * (rel_rot - s.wryness[i] * xi) + g_j * (rel_rot - s.wryness[j] * xi));
       // (11) with the reference bond xi in place of Y = xi + U: the states are small-deformation
       // ones, and only xi makes the moment the exact derivative of the stored energy
       // (docs/formulation.md §5; V5 fails with Y).
@@ -138,7 +141,7 @@ void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& st
       if (with_energy) {
         const Vec<Dim> r1 = composite - s.strain[i] * xi;  // (32)
         const Rot<Dim> r2 = rel_rot - s.wryness[i] * xi;    // (33)
-        stab_energy += 0.25 * stab.G * w * inv_len * V[j] * (stab.c_u * r1.squaredNorm() + stab.c_theta * r2.squaredNorm());
+        stab_energy += 0.25 * g_i * w * inv_len * V[j] * (stab.c_u * r1.squaredNorm() + stab.c_theta * r2.squaredNorm());
       }
     }
     s.force[i] = V[i] * force;

@@ -11,6 +11,11 @@ struct Stabilization {
   double c_u = 0.0;      // translation micromodulus
   double c_theta = 0.0;  // micro-rotation micromodulus
   double G = 0.0;        // dimensionless factor
+  // A point without correspondence stress (ill-conditioned K, §2) keeps only these springs; it
+  // takes them at full strength (factor 1: the bulk stiffness of c_u) rather than G, so that it
+  // stays a material point instead of a loosely held one (formulation.md §6, decisions).
+  double spring_only = 1.0;
+  double factor(bool has_correspondence) const { return has_correspondence ? G : spring_only; }
 };
 
 // c_u: 3-D 18K/(pi d^4); 2-D 12(lambda+mu)/(pi d^3 h). c_theta: 3 mu l^2/(pi d^4) or /(pi d^3 h).
