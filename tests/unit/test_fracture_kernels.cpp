@@ -117,7 +117,7 @@ TEST(CrackWidth, OpeningOfAPrecrackIsTheJumpOfNormalDisplacement) {
   const double jump = 1e-4;
   for (Index i = 0; i < sim.cloud().size(); ++i)
     if (sim.cloud().position[i][1] > 0.03) sim.state().displacement[i][1] = jump;
-  sim.update_crack_width();
+  sim.update_fracture_output();
   double largest = 0.0;
   for (Index i = 0; i < sim.cloud().size(); ++i) {
     const double w = sim.state().crack_width[i];

@@ -45,6 +45,7 @@ struct SolidState {
   // Fracture (§6): damage (47), the fractured flag (sticky), crack width (49), and whether the
   // point's bonds may break (0 in boundary layers and no-fail regions).
   std::vector<double> damage, crack_width;
+  std::vector<double> work_ratio;  // largest W_ij / W_cr over the point's intact bonds (output)
   std::vector<unsigned char> fractured, can_fail;
 
   void resize(Index n) {
@@ -61,6 +62,7 @@ struct SolidState {
     energy_density.assign(n, 0.0);
     damage.assign(n, 0.0);
     crack_width.assign(n, 0.0);
+    work_ratio.assign(n, 0.0);
     fractured.assign(n, 0);
     can_fail.assign(n, 1);
   }

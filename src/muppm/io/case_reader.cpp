@@ -13,7 +13,7 @@ namespace muppm {
 
 const std::vector<std::string> known_output_fields = {
     "displacement", "velocity", "micro_rotation", "angular_velocity", "stress", "couple_stress",
-    "strain", "strain_energy_density", "volume", "boundary_layer", "damage", "fractured", "crack_width"};
+    "strain", "strain_energy_density", "volume", "boundary_layer", "damage", "fractured", "crack_width", "bond_work_ratio"};
 
 long Case::layer_rows() const {
   return std::max<long>(1, static_cast<long>(std::ceil(horizon / spacing - 1e-6)));

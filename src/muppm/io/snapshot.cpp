@@ -77,6 +77,7 @@ std::string snapshot_vtu(const PointCloud<Dim>& cloud, const SolidState<Dim>& s,
     else if (f == "boundary_layer") ints.push_back(PointIntArray{f, cloud.layer});
     else if (f == "damage") arrays.push_back(PointArray{f, 1, std::vector<double>(s.damage)});
     else if (f == "crack_width") arrays.push_back(PointArray{f, 1, std::vector<double>(s.crack_width)});
+    else if (f == "bond_work_ratio") arrays.push_back(PointArray{f, 1, std::vector<double>(s.work_ratio)});
     else if (f == "fractured") ints.push_back(PointIntArray{f, std::vector<int>(s.fractured.begin(), s.fractured.end())});
   }
   return vtu_document(positions, arrays, ints);

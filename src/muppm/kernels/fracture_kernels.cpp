@@ -135,6 +135,21 @@ template Breakage break_bonds<2>(const PointCloud<2>&, const Family&, BondState&
                                  const FractureParams&);
 template Breakage break_bonds<3>(const PointCloud<3>&, const Family&, BondState&, const SolidState<3>&,
                                  const FractureParams&);
+template <int Dim>
+void update_work_ratio(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, double critical_work) {
+  const Family& fam = mesh.family;
+  const Index n = mesh.cloud.size();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    double most = 0.0;
+    for (Index b = fam.begin(i); b < fam.end(i); ++b)
+      if (mesh.bonds.intact[b]) most = std::max(most, mesh.bonds.work[b]);
+    s.work_ratio[i] = most / critical_work;
+  }
+}
+
+template void update_work_ratio<2>(const SolidMesh<2>&, SolidState<2>&, double);
+template void update_work_ratio<3>(const SolidMesh<3>&, SolidState<3>&, double);
 template std::vector<Index> apply_precracks<2>(const PointCloud<2>&, const Family&, BondState&, SolidState<2>&,
                                                const std::vector<Precrack>&);
 template std::vector<Index> apply_precracks<3>(const PointCloud<3>&, const Family&, BondState&, SolidState<3>&,

@@ -42,6 +42,10 @@ void update_damage(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const Fractur
 template <int Dim>
 void update_crack_width(const SolidMesh<Dim>& mesh, SolidState<Dim>& s);
 
+// The largest W_ij / W_cr over each point's intact bonds: how close the point is to breaking.
+template <int Dim>
+void update_work_ratio(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, double critical_work);
+
 // Whether the segment a -> b crosses the pre-crack (2-D: segments; 3-D: a parallelogram).
 template <int Dim>
 bool crosses(const Vec<Dim>& a, const Vec<Dim>& b, const Precrack& crack);

@@ -47,8 +47,11 @@ class ExplicitDynamics {
   bool fracture_enabled() const { return case_.fracture.enabled; }
   const FractureParams& fracture_params() const { return fracture_; }
   long broken_bonds() const { return broken_bonds_; }
-  // Recomputes the crack width (49) of fractured points at the current state (for output).
-  void update_crack_width() { muppm::update_crack_width(mesh(), state_); }
+  // Recomputes the crack width (49) and the bond-work ratio at the current state (for output).
+  void update_fracture_output() {
+    muppm::update_crack_width(mesh(), state_);
+    muppm::update_work_ratio(mesh(), state_, fracture_.critical_work);
+  }
   SolidMesh<Dim> mesh() const { return {cloud_, family_, bonds_}; }
   double dt() const { return dt_; }
   double time() const { return time_; }

@@ -203,7 +203,7 @@ class Runner {
   }
 
   void snapshot() {
-    if (sim_.fracture_enabled()) sim_.update_crack_width();
+    if (sim_.fracture_enabled()) sim_.update_fracture_output();
     const std::string name = fmt::format("fields/step_{:08d}.vtu", sim_.steps_done());
     write_file_atomic(dir_ + "/" + name, snapshot_vtu(sim_.cloud(), sim_.state(), sim_.model(), case_.output.fields));
     snapshots_.emplace_back(sim_.time(), name);
