@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
 """Plots a field of a muppm run on the deformed configuration, one PNG per snapshot.
 
-usage: plot_fields.py RUN_DIR [--field F] [--component C] [--magnification M] [--out DIR]
+usage: plot_fields.py RUN_DIR [--field F] [--component C] [--magnification M] [--limits LO HI] [--out DIR]
 
 Defaults come from the run's case.yaml (output.plot), else velocity magnitude at magnification 1.
 Positions are X + M u (the reference points displaced by M times the displacement). Components:
 x, y, z, magnitude for vectors; xx, xy, yx, yy, zz, ... for tensors; micro_rotation is drawn in
 degrees (about z in 2-D; its magnitude in 3-D unless a component is named). 3-D runs show the
-points of the mid-plane z slice. Reads the files with VTK's XML reader.
+points of the mid-plane z slice. The colour limits are the same for every snapshot: [0, 1] for
+damage, else the 0.5 and 99.5 percentiles over all snapshots (a few detached, spinning points
+would otherwise flatten the map), or --limits. Reads the files with VTK's XML reader.
 """
 import argparse
 import os
@@ -90,6 +92,7 @@ def main():
     ap.add_argument("--field")
     ap.add_argument("--component")
     ap.add_argument("--magnification", type=float)
+    ap.add_argument("--limits", nargs=2, type=float, metavar=("LO", "HI"))
     ap.add_argument("--out")
     args = ap.parse_args()
     defaults, dim = plot_defaults(args.run)
@@ -119,8 +122,13 @@ def main():
             spacing = np.min(np.diff(np.unique(np.round(pts[:, 2], 12))))
             keep = np.abs(pts[:, 2] - zmid) <= 0.5 * spacing + 1e-12
         frames.append((t, name, xy[keep], value[keep]))
-    lo = min(float(np.min(v)) for *_, v in frames)
-    hi = max(float(np.max(v)) for *_, v in frames)
+    every = np.concatenate([v for *_, v in frames])
+    if args.limits:
+        lo, hi = args.limits
+    elif field == "damage":
+        lo, hi = 0.0, 1.0
+    else:
+        lo, hi = (float(q) for q in np.percentile(every, [0.5, 99.5]))
     if hi <= lo:
         hi = lo + 1e-30
     written = []
