@@ -74,7 +74,8 @@ TEST(Breakage, BothEndsBreakTogetherAndLayersNeverFail) {
   for (Index i = 0; i < sim.cloud().size(); ++i)
     for (Index k = fam.begin(i); k < fam.end(i); ++k)
       if (i < fam.neighbor[k]) bonds.work[k] = 2.0 * sim.fracture_params().critical_work;
-  Breakage broken = break_bonds(sim.cloud(), fam, bonds, sim.state(), sim.fracture_params());
+  Breakage broken;
+  break_bonds(sim.cloud(), fam, bonds, sim.state(), sim.fracture_params(), broken);
   EXPECT_GT(broken.bonds, 0);
   for (Index i = 0; i < sim.cloud().size(); ++i)
     for (Index k = fam.begin(i); k < fam.end(i); ++k) {

@@ -3,11 +3,13 @@
 namespace muppm {
 
 template <int Dim>
-Breakage break_bonds(const PointCloud<Dim>& cloud, const Family& fam, BondState& bonds, const SolidState<Dim>& s,
-                     const FractureParams& params) {
+void break_bonds(const PointCloud<Dim>& cloud, const Family& fam, BondState& bonds, const SolidState<Dim>& s,
+                 const FractureParams& params, Breakage& result) {
   const Index n = fam.points();
-  std::vector<int> lost(n, 0);
-  std::vector<double> released(n, 0.0);
+  auto& lost = result.lost_per_point;
+  auto& released = result.released_per_point;
+  lost.assign(n, 0);
+  released.assign(n, 0.0);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     if (!s.can_fail[i]) continue;
@@ -22,14 +24,15 @@ Breakage break_bonds(const PointCloud<Dim>& cloud, const Family& fam, BondState&
       }
     }
   }
-  Breakage result;
+  result.points.clear();
+  result.bonds = 0;
+  result.released = 0.0;
   for (Index i = 0; i < n; ++i)
     if (lost[i]) {
       result.points.push_back(i);
       result.bonds += lost[i];
       result.released += released[i];
     }
-  return result;
 }
 
 template <>
@@ -131,10 +134,10 @@ void update_crack_width(const SolidMesh<Dim>& mesh, SolidState<Dim>& s) {
   }
 }
 
-template Breakage break_bonds<2>(const PointCloud<2>&, const Family&, BondState&, const SolidState<2>&,
-                                 const FractureParams&);
-template Breakage break_bonds<3>(const PointCloud<3>&, const Family&, BondState&, const SolidState<3>&,
-                                 const FractureParams&);
+template void break_bonds<2>(const PointCloud<2>&, const Family&, BondState&, const SolidState<2>&,
+                             const FractureParams&, Breakage&);
+template void break_bonds<3>(const PointCloud<3>&, const Family&, BondState&, const SolidState<3>&,
+                             const FractureParams&, Breakage&);
 template <int Dim>
 void update_work_ratio(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, double critical_work) {
   const Family& fam = mesh.family;

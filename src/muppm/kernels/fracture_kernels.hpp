@@ -18,13 +18,16 @@ struct Breakage {
   std::vector<Index> points;  // points that lost a bond
   long bonds = 0;             // directed bonds broken
   double released = 0.0;      // sum over the broken pairs of W_ij V_i V_j (J)
+  // Per-point scratch, kept between steps so the time loop does not allocate.
+  std::vector<int> lost_per_point;
+  std::vector<double> released_per_point;
 };
 
 // Breaks every intact bond whose work reached W_cr (both ends together: the larger of W_ij and
-// W_ji decides, and both endpoints must be allowed to fail).
+// W_ji decides, and both endpoints must be allowed to fail). Fills `result` (reusing its storage).
 template <int Dim>
-Breakage break_bonds(const PointCloud<Dim>& cloud, const Family& family, BondState& bonds, const SolidState<Dim>& s,
-                     const FractureParams& params);
+void break_bonds(const PointCloud<Dim>& cloud, const Family& family, BondState& bonds, const SolidState<Dim>& s,
+                 const FractureParams& params, Breakage& result);
 
 // Breaks the bonds whose segment X_i X_j crosses a pre-crack; their endpoints become fractured.
 template <int Dim>

@@ -81,12 +81,12 @@ void ExplicitDynamics<Dim>::set_up_fracture() {
 
 template <int Dim>
 void ExplicitDynamics<Dim>::fracture_update() {
-  const Breakage broken = break_bonds(cloud_, family_, bonds_, state_, fracture_);
-  if (broken.points.empty()) return;
-  broken_bonds_ += broken.bonds;
-  dissipated_ += broken.released;
-  compute_shape_tensors(mesh(), state_, &broken.points);
-  update_damage(mesh(), state_, fracture_, &broken.points);  // both ends of a broken bond are listed
+  break_bonds(cloud_, family_, bonds_, state_, fracture_, breakage_);
+  if (breakage_.points.empty()) return;
+  broken_bonds_ += breakage_.bonds;
+  dissipated_ += breakage_.released;
+  compute_shape_tensors(mesh(), state_, &breakage_.points);
+  update_damage(mesh(), state_, fracture_, &breakage_.points);  // both ends of a broken bond are listed
 }
 
 template <int Dim>

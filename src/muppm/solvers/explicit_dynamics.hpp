@@ -86,6 +86,7 @@ class ExplicitDynamics {
   double dissipated_ = 0.0;
   long broken_bonds_ = 0;
   FractureParams fracture_;
+  Breakage breakage_;  // reused every step
   // Buffers of the previous step, kept to account the external work without allocating.
   Array<Vec<Dim>> previous_velocity_, previous_force_;
   Array<Rot<Dim>> previous_angular_velocity_, previous_moment_;
