@@ -27,7 +27,8 @@ bench: build
 	bash bench/run.sh $(BUILD)/bin/muppm
 
 validate: build
-	cd $(BUILD) && ctest --output-on-failure -L verification -V | grep -E "^[0-9]-D|Passed|Failed|tests passed"
+	cd $(BUILD) && ctest --output-on-failure -L verification -V | grep -E "^[0-9]-D|^dim|Passed|Failed|tests passed"
+	bash scripts/validate-examples.sh $(BUILD)/bin/muppm
 
 clean:
 	rm -rf $(BUILD) out
