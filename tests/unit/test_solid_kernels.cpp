@@ -215,3 +215,27 @@ TEST(ShapeTensor, PointsWithCollinearFamiliesCarryNoCorrespondenceStress) {
   ExplicitDynamics<2> block_sim(test::block_case(full));
   for (Index i = 0; i < block_sim.cloud().size(); ++i) EXPECT_EQ(block_sim.state().shape_ok[i], 1);
 }
+
+TEST(InitialStress, UniformInitialStressIsCarriedAndBalancedInside) {
+  // sigma0 = -50 kPa (isotropic) with u = 0: every point carries it, interior points are in
+  // equilibrium, and the free faces are pushed outward (a pre-compressed body wants to expand).
+  test::Block b;
+  b.nx = b.ny = 14;
+  b.extra = "initial:\n  - effective_stress: -5.0e4\n";
+  ExplicitDynamics<2> sim(test::block_case(b));
+  const auto& s = sim.state();
+  const double scale = 5.0e4 * sim.cloud().volume[0] / sim.spec().spacing;
+  for (Index i = 0; i < sim.cloud().size(); ++i) {
+    EXPECT_LT((s.stress[i] + 5.0e4 * Mat<2>::Identity()).norm(), 1e-9);
+    EXPECT_LT(std::abs(s.energy_density[i]), 1e-20);  // sigma0 : eps = 0 at zero strain
+    if (test::interior(sim, i, 2.0)) {
+      EXPECT_LT(s.force[i].norm(), 1e-10 * scale);
+    }
+  }
+  const Index right = test::nearest_point(sim, Vec<2>(0.07, 0.035));  // on the right face
+  const Index left = test::nearest_point(sim, Vec<2>(0.0, 0.035));
+  EXPECT_GT(s.force[right][0], 0.0);
+  EXPECT_LT(s.force[left][0], 0.0);
+  // A 2-D isotropic value also sets the plane-strain sigma_zz.
+  EXPECT_DOUBLE_EQ(s.initial_stress_zz[0], -5.0e4);
+}
