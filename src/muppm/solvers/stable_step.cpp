@@ -8,7 +8,7 @@ namespace muppm {
 // Translation: C_ij = (c(M) + G c_u / 2) / |xi| with c(M) the bond micromodulus of modulus
 // M = lambda + 2 mu + mu_c (the P-wave modulus plus the Cosserat shear stiffening).
 // Rotation:    C_ij = (c_theta + G c_theta / 2) / |xi| plus the local Cosserat term 4 mu_c,
-// the stiffness of a uniform micro-rotation (V6). tests/verification/test_stable_step.cpp checks
+// the stiffness of a uniform micro-rotation (V6). tests/verification/test_stiffness_spectrum.cpp (StableStep) checks
 // against the largest eigenfrequency of the assembled operator that the bound is conservative.
 template <int Dim>
 StableStep stable_time_step(const SolidMesh<Dim>& mesh, const MaterialSpec& m, const Stabilization& stab,
