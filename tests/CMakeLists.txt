@@ -29,6 +29,6 @@ add_test(NAME io.vtk_reader_reads_output
 add_test(NAME regression.demo_wave_2d
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/demo_wave_2d.sh ${MUPPM_BIN} ${PY} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/demo-smoke)
 add_test(NAME regression.ex2a_smoke
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/ex2a_smoke.sh ${MUPPM_BIN} ${PY} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ex2a-smoke)
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/crack_smoke.sh ${MUPPM_BIN} ${PY} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ex2a-smoke ex2a-smoke tip_x)
 add_test(NAME regression.ex2b_smoke
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/ex2b_smoke.sh ${MUPPM_BIN} ${PY} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ex2b-smoke)
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/crack_smoke.sh ${MUPPM_BIN} ${PY} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ex2b-smoke ex2b-smoke tip_speed)

@@ -3,17 +3,19 @@
 #pragma once
 
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "muppm/core/types.hpp"
 
 namespace muppm {
 
+// `partial` is scratch for the block sums; pass one kept between calls to avoid allocating.
 template <int N, class Term>
-std::array<double, N> deterministic_sums(Index n, Term&& term) {
+std::array<double, N> deterministic_sums(Index n, Term&& term, std::vector<std::array<double, N>>& partial) {
   constexpr Index block = 1024;
   const Index blocks = (n + block - 1) / block;
-  std::vector<std::array<double, N>> partial(blocks);
+  partial.resize(blocks);
 #pragma omp parallel for schedule(static)
   for (Index k = 0; k < blocks; ++k) {
     std::array<double, N> acc{};
@@ -28,6 +30,12 @@ std::array<double, N> deterministic_sums(Index n, Term&& term) {
   for (const auto& p : partial)
     for (int c = 0; c < N; ++c) total[c] += p[c];
   return total;
+}
+
+template <int N, class Term>
+std::array<double, N> deterministic_sums(Index n, Term&& term) {
+  std::vector<std::array<double, N>> partial;
+  return deterministic_sums<N>(n, std::forward<Term>(term), partial);
 }
 
 }  // namespace muppm

@@ -77,8 +77,8 @@ struct TimeSpec {
   bool override_stable_limit = false;  // expert: accept a step above the computed limit
 };
 
+// Read (and validated) for tools/plot_fields.py, which takes it from the resolved case.yaml.
 struct PlotSpec {
-  bool enabled = false;
   std::string field = "displacement";
   std::string component = "magnitude";
   double magnification = 1.0;

@@ -468,7 +468,6 @@ class CaseReader {
     r.require_positive("series_every", static_cast<double>(o.series_every));
     if (r.has("plot")) {
       NodeReader p = r.child("plot");
-      o.plot.enabled = true;
       o.plot.field = p.string("field", "displacement");
       o.plot.component = p.string("component", "magnitude");
       o.plot.magnification = p.number("magnification", 1.0);

@@ -197,7 +197,7 @@ void ExplicitDynamics<Dim>::step(bool with_energy) {
     const Rot<Dim> angular_impulse = s.inertia[i] * (s.angular_velocity[i] - previous_angular_velocity_[i]) -
                                      0.5 * dt * (previous_moment_[i] + s.moment[i]);
     return std::array<double, 1>{impulse.dot(half_velocity_[i]) + angular_impulse.dot(half_angular_velocity_[i])};
-  });
+  }, work_blocks_);
   external_work_ += work[0];
   if (case_.fracture.enabled) fracture_update();
 }

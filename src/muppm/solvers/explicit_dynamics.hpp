@@ -2,6 +2,7 @@
 // displacement and micro-rotation (formulation.md §8), with boundary-layer loads (§7).
 #pragma once
 
+#include <array>
 #include <memory>
 
 #include "muppm/discretization/family.hpp"
@@ -90,6 +91,7 @@ class ExplicitDynamics {
   // Buffers of the previous step, kept to account the external work without allocating.
   Array<Vec<Dim>> previous_velocity_, previous_force_;
   Array<Rot<Dim>> previous_angular_velocity_, previous_moment_;
+  std::vector<std::array<double, 1>> work_blocks_;
   Array<Vec<Dim>> half_velocity_;
   Array<Rot<Dim>> half_angular_velocity_;
 };

@@ -173,8 +173,8 @@ class Runner {
                             e.external_work, e.kinetic + e.strain - e.external_work - initial_energy_, e.dissipated,
                             static_cast<double>(sim_.broken_bonds())};
     if (sim_.fracture_enabled()) {
-      const CrackMetrics cm = measure_cracks(case_, sim_.cloud(), sim_.state());
-      last_cracks_ = cm;
+      last_cracks_ = measure_cracks(case_, sim_.cloud(), sim_.state());
+      const CrackMetrics& cm = last_cracks_;
       // Tip speed: the leading tip's advance over the last few series rows.
       tip_history_.emplace_back(sim_.time(), cm.lead_x);
       if (tip_history_.size() > 6) tip_history_.erase(tip_history_.begin());
@@ -212,10 +212,10 @@ class Runner {
     write_series();
   }
 
-  // The branch-count profile (bands met by each vertical line) at every snapshot.
+  // The branch-count profile (bands met by each vertical line) at every snapshot; a snapshot step
+  // always records a series row first, so last_cracks_ is this step's.
   void write_crack_profile() {
-    const CrackMetrics cm = measure_cracks(case_, sim_.cloud(), sim_.state());
-    for (const auto& [x, bands] : cm.profile) profile_ += fmt::format("{:.9e},{:.9e},{}\n", sim_.time(), x, bands);
+    for (const auto& [x, bands] : last_cracks_.profile) profile_ += fmt::format("{:.9e},{:.9e},{}\n", sim_.time(), x, bands);
     write_file_atomic(dir_ + "/crack_profile.csv", "time,x,bands\n" + profile_);
   }
 
