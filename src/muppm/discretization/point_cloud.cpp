@@ -2,28 +2,36 @@
 
 #include <fmt/format.h>
 
+#include <unordered_map>
+
 namespace muppm {
 
 namespace {
 
 // Which boundary layer, if any, holds the grid cell k (indices outside [0, n) lie outside the body).
+// A cell outside two (or three) faces is generated only when one of them is a symmetry face and
+// all of them have layers: it belongs to the symmetry layer, as the mirror image of the other
+// face's layer (formulation.md §7); other corners are not generated.
 template <int Dim>
 int layer_of(const std::array<long, 3>& k, const Case& c, long rows) {
-  int outside_axis = -1;
+  int layer = -1, outside = 0;
+  bool symmetric = false;
   for (int a = 0; a < Dim; ++a) {
-    if (k[a] < 0 || k[a] >= c.points[a]) {
-      if (outside_axis >= 0) return -2;  // a corner region outside two faces: not generated
-      outside_axis = a;
-    }
+    if (k[a] >= 0 && k[a] < c.points[a]) continue;
+    const int side = k[a] < 0 ? -1 : +1;
+    const long depth = side < 0 ? -k[a] : k[a] - c.points[a] + 1;
+    if (depth > rows) return -2;
+    int found = -2;
+    for (std::size_t b = 0; b < c.boundaries.size(); ++b)
+      if (c.boundaries[b].face.axis == a && c.boundaries[b].face.side == side) found = static_cast<int>(b);
+    if (found < 0) return -2;
+    ++outside;
+    const bool sym = c.boundaries[found].symmetry;
+    if (layer < 0 || (sym && !symmetric)) layer = found;
+    symmetric = symmetric || sym;
   }
-  if (outside_axis < 0) return -1;
-  const int a = outside_axis;
-  const int side = k[a] < 0 ? -1 : +1;
-  const long depth = side < 0 ? -k[a] : k[a] - c.points[a] + 1;
-  if (depth > rows) return -2;
-  for (std::size_t b = 0; b < c.boundaries.size(); ++b)
-    if (c.boundaries[b].face.axis == a && c.boundaries[b].face.side == side) return static_cast<int>(b);
-  return -2;
+  if (outside > 1 && !symmetric) return -2;
+  return layer;
 }
 
 }  // namespace
@@ -44,6 +52,13 @@ PointCloud<Dim> generate_points(const Case& c) {
   }
   // Lexicographic order with x fastest keeps neighbours close in memory.
   std::array<long, 3> k{0, 0, 0};
+  std::unordered_map<long long, Index> index_of;  // grid cell -> point, for the mirror images
+  std::vector<std::array<long, 3>> cell_of_point;
+  auto key = [&](const std::array<long, 3>& cell) {
+    long long h = 0;
+    for (int a = 2; a >= 0; --a) h = h * (c.points[a] + 2 * rows + 1) + (cell[a] + rows);
+    return h;
+  };
   for (k[2] = lo[2]; k[2] < hi[2]; ++k[2])
     for (k[1] = lo[1]; k[1] < hi[1]; ++k[1])
       for (k[0] = lo[0]; k[0] < hi[0]; ++k[0]) {
@@ -57,10 +72,34 @@ PointCloud<Dim> generate_points(const Case& c) {
             if (r.remove && r.box.contains(x.data(), Dim)) removed = true;
           if (removed) continue;
         }
+        index_of[key(k)] = static_cast<Index>(cloud.position.size());
+        cell_of_point.push_back(k);
         cloud.position.push_back(x);
         cloud.volume.push_back(vol);
         cloud.layer.push_back(layer);
       }
+  // Symmetry layers: each point's image is its cell reflected across every symmetry face it lies
+  // outside of (two faces at a corner).
+  for (Index i = 0; i < static_cast<Index>(cloud.position.size()); ++i) {
+    const int layer = cloud.layer[i];
+    if (layer < 0 || !c.boundaries[layer].symmetry) continue;
+    std::array<long, 3> image = cell_of_point[i];
+    unsigned axes = 0;
+    for (const auto& b : c.boundaries) {
+      const int a = b.face.axis;
+      const bool outside = b.face.side < 0 ? image[a] < 0 : image[a] >= c.points[a];
+      if (!b.symmetry || !outside) continue;
+      image[a] = b.face.side < 0 ? -1 - image[a] : 2 * c.points[a] - 1 - image[a];
+      axes |= 1u << a;
+    }
+    const auto found = index_of.find(key(image));
+    const bool image_ok = found != index_of.end() &&
+                          (cloud.layer[found->second] < 0 || !c.boundaries[cloud.layer[found->second]].symmetry);
+    if (!image_ok)
+      throw Error(fmt::format("the symmetry face '{}' mirrors a point that is not generated (a removed region "
+                              "within one horizon of the face?)", c.boundaries[layer].face.name));
+    cloud.mirrors.push_back({i, found->second, axes});
+  }
   if (cloud.position.empty()) throw Error("the case generates no material points");
   if (cloud.position.size() > static_cast<std::size_t>(std::numeric_limits<Index>::max()))
     throw Error(fmt::format("{} points exceed the index range", cloud.position.size()));

@@ -9,6 +9,13 @@
 
 namespace muppm {
 
+// A point of a symmetry layer and its mirror image in the body (formulation.md §7).
+struct MirrorPair {
+  Index point;  // the layer point
+  Index image;   // the point reflected across the face(s): a body point or another layer's
+  unsigned axes;  // bit a set: reflected across the face normal to axis a
+};
+
 template <int Dim>
 struct PointCloud {
   Array<Vec<Dim>> position;    // reference positions X
@@ -17,6 +24,7 @@ struct PointCloud {
   std::vector<int> layer;
   double spacing = 0.0;
   double thickness = 1.0;  // 2-D out-of-plane thickness (1 in 3-D)
+  std::vector<MirrorPair> mirrors;  // the points of symmetry layers, each with its image
 
   Index size() const { return static_cast<Index>(position.size()); }
   bool in_body(Index i) const { return layer[i] < 0; }

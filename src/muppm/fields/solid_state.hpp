@@ -40,6 +40,9 @@ struct SolidState {
   // Internal and external force and moment per point (not per volume).
   Array<V> force, external_force;
   Array<R> moment, external_moment;
+  // The pore water's push on the skeleton, -sum (P_ij - P_ji) V_j of (8), (11) (zero when dry).
+  Array<V> pore_force;
+  Array<R> pore_moment;
   std::vector<double> energy_density;  // local + stabilization stored energy per unit volume
 
   // Fracture (§6): damage (47), the fractured flag (sticky), crack width (49), and whether the
@@ -49,8 +52,8 @@ struct SolidState {
   std::vector<unsigned char> fractured, can_fail;
 
   void resize(Index n) {
-    for (auto* a : {&displacement, &velocity, &acceleration, &force, &external_force}) a->assign(n, V::Zero());
-    for (auto* a : {&micro_rotation, &angular_velocity, &angular_acceleration, &moment, &external_moment})
+    for (auto* a : {&displacement, &velocity, &acceleration, &force, &external_force, &pore_force}) a->assign(n, V::Zero());
+    for (auto* a : {&micro_rotation, &angular_velocity, &angular_acceleration, &moment, &external_moment, &pore_moment})
       a->assign(n, R::Zero());
     for (auto* a : {&shape_inv, &shape_weighted, &strain, &initial_stress, &stress, &stab_stress, &stress_shape}) a->assign(n, M::Zero());
     for (auto* a : {&wryness, &couple_stress, &stab_couple, &couple_shape}) a->assign(n, RM::Zero());

@@ -10,6 +10,7 @@
 
 #include "muppm/loads/time_function.hpp"
 #include "muppm/physics/material.hpp"
+#include "muppm/physics/pore_water.hpp"
 
 namespace muppm {
 
@@ -62,12 +63,23 @@ struct ComponentLoad {
 struct BoundarySpec {
   Face face;
   std::vector<ComponentLoad> loads;
+  TimeFunctionPtr pressure;  // prescribed pore pressure of the layer points (Pa), or null
+  TimeFunctionPtr flux;      // water flux into the body through the face (m/s), or null
+  bool symmetry = false;     // the layer mirrors the body: a plane of symmetry (§7)
 };
 
 struct InitialSpec {
   std::string region = "all";
   std::optional<Triple> displacement, velocity, micro_rotation, angular_velocity;
   std::optional<std::array<double, 9>> effective_stress;  // row-major 3x3
+  bool effective_stress_balances_pressure = false;  // sigma_bar_0 = S_r(p0) p0 1: zero total stress
+  std::optional<double> pressure, fracture_pressure;    // initial p and p_f (Pa)
+};
+
+// A named point whose pressures go to series.csv (the nearest body point).
+struct Probe {
+  std::string name;
+  Triple position{0, 0, 0};
 };
 
 struct TimeSpec {
@@ -89,6 +101,7 @@ struct OutputSpec {
   std::vector<double> times;      // snapshot at the first step reaching each time
   std::vector<std::string> fields;
   long series_every = 10;         // series.csv row every N steps
+  std::vector<Probe> probes;
   PlotSpec plot;
 };
 
@@ -107,6 +120,7 @@ struct Case {
   std::vector<BoundarySpec> boundaries;
   std::vector<InitialSpec> initial;
   FractureSpec fracture;
+  FluidSpec fluid;
   TimeSpec time;
   OutputSpec output;
   YAML::Node resolved;  // the case tree with every default written in

@@ -13,7 +13,8 @@ namespace muppm {
 
 const std::vector<std::string> known_output_fields = {
     "displacement", "velocity", "micro_rotation", "angular_velocity", "stress", "couple_stress",
-    "strain", "strain_energy_density", "volume", "boundary_layer", "damage", "fractured", "crack_width", "bond_work_ratio"};
+    "strain", "strain_energy_density", "volume", "boundary_layer", "damage", "fractured", "crack_width", "bond_work_ratio",
+    "pore_pressure", "fracture_pressure", "saturation"};
 
 long Case::layer_rows() const {
   return std::max<long>(1, static_cast<long>(std::ceil(horizon / spacing - 1e-6)));
@@ -53,6 +54,7 @@ class CaseReader {
       read_domain();
       read_horizon();
       read_material();
+      read_fluid();
       read_gravity();
       read_regions();
       read_boundaries();
@@ -60,6 +62,7 @@ class CaseReader {
       read_fracture();
       read_time();
       read_output();
+      check_fluid_keys();
     }
     root_.finish();
     if (!diag_.ok()) throw CaseError(file_, diag_.issues());
@@ -339,7 +342,18 @@ class CaseReader {
       read_component_loads(r, "traction", LoadKind::traction, b, claimed);
       read_component_loads(r, "displacement", LoadKind::displacement, b, claimed);
       read_component_loads(r, "velocity", LoadKind::velocity, b, claimed);
-      if (b.loads.empty()) r.error("face", "a boundary needs a traction, displacement or velocity");
+      r.mark_known("pressure");
+      r.mark_known("flux");
+      if (r.has("pressure")) b.pressure = read_time_function(r, "pressure");
+      if (r.has("flux")) b.flux = read_time_function(r, "flux");
+      if (b.pressure && b.flux) r.error("flux", "a face takes either a pressure or a flux, not both");
+      if ((b.pressure || b.flux) && !c_.fluid.enabled)
+        r.error(b.pressure ? "pressure" : "flux", "pore-water boundary conditions need the 'fluid' section");
+      b.symmetry = r.boolean("symmetry", false);
+      if (b.symmetry && (!b.loads.empty() || b.pressure || b.flux))
+        r.error("symmetry", "a symmetry face takes no other load (its layer mirrors the body)");
+      if (b.loads.empty() && !b.pressure && !b.flux && !b.symmetry)
+        r.error("face", "a boundary needs a traction, displacement, velocity, pressure, flux or symmetry: true");
       r.finish();
       if (face) c_.boundaries.push_back(b);
     }
@@ -355,6 +369,12 @@ class CaseReader {
       s.micro_rotation = read_rotation(r, "micro_rotation");
       s.angular_velocity = read_rotation(r, "angular_velocity");
       read_initial_stress(r, s);
+      s.pressure = r.maybe_number("pressure");
+      s.fracture_pressure = r.maybe_number("fracture_pressure");
+      for (const char* key : {"pressure", "fracture_pressure"})
+        if (r.has(key) && !c_.fluid.enabled) r.error(key, "an initial pore pressure needs the 'fluid' section");
+      if (s.effective_stress_balances_pressure && !c_.fluid.enabled)
+        r.error("effective_stress", "zero_total_stress needs the 'fluid' section (it balances the pore pressure)");
       r.finish();
       c_.initial.push_back(s);
     }
@@ -366,6 +386,10 @@ class CaseReader {
     if (!r.has("effective_stress")) return;
     YAML::Node node = r.raw("effective_stress");
     std::array<double, 9> sigma{};
+    if (node.IsScalar() && node.Scalar() == "zero_total_stress") {
+      s.effective_stress_balances_pressure = true;
+      return;
+    }
     if (node.IsScalar()) {
       auto v = r.maybe_number("effective_stress");
       if (!v) return;
@@ -466,6 +490,7 @@ class CaseReader {
         r.error("fields", fmt::format("unknown field '{}'", f));
     o.series_every = r.integer("series_every", 10);
     r.require_positive("series_every", static_cast<double>(o.series_every));
+    read_probes(r);
     if (r.has("plot")) {
       NodeReader p = r.child("plot");
       o.plot.field = p.string("field", "displacement");
@@ -477,6 +502,97 @@ class CaseReader {
       r.mark_known("plot");
     }
     r.finish();
+  }
+
+  void read_probes(NodeReader& output) {
+    output.mark_known("probes");
+    if (!output.has("probes")) return;
+    if (!output.is_map("probes")) {
+      output.error("probes", "expected a map of name -> position");
+      return;
+    }
+    NodeReader r = output.child("probes");
+    for (const auto& entry : r.node()) {
+      const std::string name = entry.first.Scalar();
+      if (auto x = read_vector(r, name)) c_.output.probes.push_back({name, *x});
+    }
+    r.finish();
+  }
+
+  // The pore water (formulation.md §3, §5, §8): present = the coupled model.
+  void read_fluid() {
+    root_.mark_known("fluid");
+    if (!root_.has("fluid")) return;
+    NodeReader r = root_.child("fluid");
+    FluidSpec& f = c_.fluid;
+    f.enabled = true;
+    NodeReader w = r.child("water");
+    f.water.density = w.number("density", 1000.0);
+    w.require_positive("density", f.water.density);
+    f.water.viscosity = w.number("viscosity", 1.0e-3);
+    w.require_positive("viscosity", f.water.viscosity);
+    f.water.bulk_modulus = w.number("bulk_modulus", 2.2e9);
+    w.require_positive("bulk_modulus", f.water.bulk_modulus);
+    w.finish();
+    auto k = r.maybe_number("permeability");
+    auto kh = r.maybe_number("hydraulic_conductivity");
+    if (k.has_value() == kh.has_value()) {
+      if (!r.has("permeability") && !r.has("hydraulic_conductivity"))
+        r.error("permeability", "give permeability (intrinsic, m^2) or hydraulic_conductivity (m/s)");
+      else if (k && kh)
+        r.error("hydraulic_conductivity", "give either permeability (m^2) or hydraulic_conductivity (m/s), not both");
+    } else if (k) {
+      if (r.require_positive("permeability", *k)) f.permeability = {PermeabilitySpec::Kind::intrinsic, *k};
+    } else if (r.require_positive("hydraulic_conductivity", *kh)) {
+      f.permeability = {PermeabilitySpec::Kind::conductivity, *kh};
+    }
+    read_retention(r, f.retention);
+    f.stabilization = r.number("stabilization", c_.material.stabilization);
+    r.require_non_negative("stabilization", f.stabilization);
+    f.residual_aperture = r.number("residual_aperture", 1e-6);
+    r.require_positive("residual_aperture", f.residual_aperture);
+    const std::string order = r.string("order", "solid_first");
+    if (order != "solid_first" && order != "fluid_first")
+      r.error("order", fmt::format("unknown order '{}' (solid_first or fluid_first)", order));
+    f.fluid_first = order == "fluid_first";
+    f.safety = r.number("safety", 0.5);
+    r.require_range("safety", f.safety, 1e-6, 1.0);
+    r.finish();
+    if (!(c_.material.porosity > 0.0))
+      root_.child("material").error("porosity", "the pore water needs a porosity > 0 (its storage is phi dS/dp + phi S/K_w)");
+  }
+
+  void read_retention(NodeReader& fluid, RetentionSpec& ret) {
+    NodeReader r = fluid.child("retention");
+    ret.model = r.string("model", "van_genuchten");
+    if (ret.model == "saturated") {
+      r.finish();
+      return;
+    }
+    if (ret.model != "van_genuchten") {
+      r.error("model", fmt::format("unknown retention model '{}' (van_genuchten or saturated)", ret.model));
+      r.finish();
+      return;
+    }
+    ret.air_entry_pressure = r.required_number("air_entry_pressure");
+    r.require_positive("air_entry_pressure", ret.air_entry_pressure);
+    ret.n = r.required_number("n");
+    if (r.require_range("n", ret.n, 1.0, 1e9, true) && ret.n > 1.0) ret.m = r.number("m", 1.0 - 1.0 / ret.n);
+    else ret.m = r.number("m", 0.5);
+    r.require_range("m", ret.m, 1e-9, 1.0);
+    if (ret.n <= 1.0) r.error("n", "van Genuchten n must exceed 1");
+    r.finish();
+  }
+
+  // Incompressible water needs S_r < 1 at every initial pressure (formulation.md §5).
+  void check_fluid_keys() {
+    if (!c_.fluid.enabled || !std::isinf(c_.fluid.water.bulk_modulus)) return;
+    bool saturated = c_.fluid.retention.saturated();
+    for (const auto& init : c_.initial)
+      if ((init.pressure && *init.pressure >= 0.0) || (init.fracture_pressure && *init.fracture_pressure >= 0.0)) saturated = true;
+    if (saturated)
+      root_.child("fluid").child("water").error("bulk_modulus",
+          "incompressible water (inf) leaves a saturated point without storage: give a finite bulk modulus");
   }
 
   std::string file_;

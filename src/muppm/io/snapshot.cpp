@@ -1,5 +1,7 @@
 #include "muppm/io/snapshot.hpp"
 
+#include <limits>
+
 namespace muppm {
 
 namespace {
@@ -43,7 +45,7 @@ PointArray tensor9(const std::string& name, Index n, Get&& get, GetZZ&& zz) {
 
 template <int Dim>
 std::string snapshot_vtu(const PointCloud<Dim>& cloud, const SolidState<Dim>& s, const SolidModel<Dim>& model,
-                         const std::vector<std::string>& fields) {
+                         const std::vector<std::string>& fields, const FluidState<Dim>* fluid) {
   const Index n = cloud.size();
   std::vector<double> positions(3 * static_cast<std::size_t>(n), 0.0);
   for (Index i = 0; i < n; ++i)
@@ -78,14 +80,21 @@ std::string snapshot_vtu(const PointCloud<Dim>& cloud, const SolidState<Dim>& s,
     else if (f == "damage") arrays.push_back(PointArray{f, 1, std::vector<double>(s.damage)});
     else if (f == "crack_width") arrays.push_back(PointArray{f, 1, std::vector<double>(s.crack_width)});
     else if (f == "bond_work_ratio") arrays.push_back(PointArray{f, 1, std::vector<double>(s.work_ratio)});
-    else if (f == "fractured") ints.push_back(PointIntArray{f, std::vector<int>(s.fractured.begin(), s.fractured.end())});
+    else if (fluid && f == "pore_pressure") arrays.push_back(PointArray{f, 1, std::vector<double>(fluid->pressure)});
+    else if (fluid && f == "saturation") arrays.push_back(PointArray{f, 1, std::vector<double>(fluid->saturation)});
+    else if (fluid && f == "fracture_pressure") {
+      PointArray a{f, 1, std::vector<double>(n, std::numeric_limits<double>::quiet_NaN())};  // NaN: no fracture space
+      for (Index i = 0; i < n; ++i)
+        if (fluid->has_fracture[i]) a.values[i] = fluid->fracture_pressure[i];
+      arrays.push_back(std::move(a));
+    } else if (f == "fractured") ints.push_back(PointIntArray{f, std::vector<int>(s.fractured.begin(), s.fractured.end())});
   }
   return vtu_document(positions, arrays, ints);
 }
 
 template std::string snapshot_vtu<2>(const PointCloud<2>&, const SolidState<2>&, const SolidModel<2>&,
-                                     const std::vector<std::string>&);
+                                     const std::vector<std::string>&, const FluidState<2>*);
 template std::string snapshot_vtu<3>(const PointCloud<3>&, const SolidState<3>&, const SolidModel<3>&,
-                                     const std::vector<std::string>&);
+                                     const std::vector<std::string>&, const FluidState<3>*);
 
 }  // namespace muppm

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "muppm/discretization/point_cloud.hpp"
+#include "muppm/fields/fluid_state.hpp"
 #include "muppm/fields/solid_state.hpp"
 #include "muppm/io/vtu_writer.hpp"
 #include "muppm/physics/solid_model.hpp"
@@ -13,6 +14,6 @@ namespace muppm {
 
 template <int Dim>
 std::string snapshot_vtu(const PointCloud<Dim>& cloud, const SolidState<Dim>& state, const SolidModel<Dim>& model,
-                         const std::vector<std::string>& fields);
+                         const std::vector<std::string>& fields, const FluidState<Dim>* fluid = nullptr);
 
 }  // namespace muppm

@@ -6,6 +6,7 @@
 
 #include "muppm/discretization/point_cloud.hpp"
 #include "muppm/io/case.hpp"
+#include "muppm/loads/symmetry.hpp"
 
 namespace muppm {
 

@@ -28,8 +28,43 @@ ExplicitDynamics<Dim>::ExplicitDynamics(const Case& c)
   compute_shape_tensors(mesh(), state_);  // intact families: sets the reference lambda_min
   set_up_fracture();
   compute_shape_tensors(mesh(), state_);
+  if (c.fluid.enabled) set_up_fluid();
   refresh(true);
   choose_time_step();
+}
+
+// The pore water: initial pressures, the initial effective stress that balances them (zero total
+// stress, §3), fracture spaces on the pre-cracks, the mixture density (1).
+template <int Dim>
+void ExplicitDynamics<Dim>::set_up_fluid() {
+  fluid_ = std::make_unique<PoreFluid<Dim>>(case_, mesh());
+  update_fluid_constitutive(case_.fluid, FluidContext<Dim>{Vec<Dim>::Zero(), cloud_.spacing, case_.material.porosity},
+                            state_.crack_width, fluid_->state());
+  const auto& f = fluid_->state();
+  for (const auto& init : case_.initial) {
+    if (!init.effective_stress_balances_pressure) continue;
+    const Region* region = init.region == "all" ? nullptr : case_.find_region(init.region);
+    for (Index i = 0; i < cloud_.size(); ++i) {
+      if (region && !region->box.contains(cloud_.position[i].data(), Dim, 1e-12)) continue;
+      const double sp = f.saturation[i] * f.pressure[i];  // sigma = sigma_bar - S p 1 = 0
+      state_.initial_stress[i] = sp * Mat<Dim>::Identity();
+      state_.initial_stress_zz[i] = sp;
+    }
+  }
+  muppm::update_crack_width(mesh(), state_);
+  compute_deformation(mesh(), stab_, state_);
+  fluid_->start(mesh(), state_);
+  fluid_->update_masses(mesh(), state_);
+}
+
+// The fluid sub-step of the fractional step over [t_start, t_start + dt] (§8), then the pore
+// forces and the mixture density it leaves.
+template <int Dim>
+void ExplicitDynamics<Dim>::fluid_update(double t_start) {
+  if (case_.fracture.enabled) muppm::update_crack_width(mesh(), state_);
+  fluid_->advance(t_start, dt_, mesh(), state_);
+  fluid_->update_masses(mesh(), state_);
+  fluid_->pore_forces(mesh(), state_);
 }
 
 template <int Dim>
@@ -56,6 +91,8 @@ void ExplicitDynamics<Dim>::apply_initial_conditions() {
   }
   loads_.prescribe_displacement(0.0, state_.displacement);
   loads_.prescribe_velocity(0.0, state_.velocity);
+  mirror_layers<Dim>(cloud_.mirrors, state_.displacement, state_.micro_rotation);
+  mirror_layers<Dim>(cloud_.mirrors, state_.velocity, state_.angular_velocity);
 }
 
 // Boundary layers and no-fail regions never fail; pre-cracks are cut before the first step.
@@ -91,7 +128,7 @@ void ExplicitDynamics<Dim>::fracture_update() {
 
 template <int Dim>
 void ExplicitDynamics<Dim>::choose_time_step() {
-  stable_ = stable_time_step(mesh(), case_.material, stab_, case_.horizon);
+  stable_ = stable_time_step(mesh(), case_.material, stab_, case_.horizon, fluid_ ? fluid_->undrained_modulus() : 0.0);
   const double limit = stable_.value();
   double chosen = case_.time.safety * limit;
   if (case_.time.step) {
@@ -114,8 +151,10 @@ template <int Dim>
 void ExplicitDynamics<Dim>::refresh(bool with_energy) {
   compute_deformation(mesh(), stab_, state_);
   compute_stresses(*model_, state_);
+  mirror_solid_state(cloud_.mirrors, state_);
   compute_internal_forces(mesh(), stab_, state_, with_energy);
   if (with_energy) store_energy_density();
+  if (fluid_) fluid_->pore_forces(mesh(), state_);
   update_accelerations();
 }
 
@@ -140,8 +179,8 @@ void ExplicitDynamics<Dim>::update_accelerations() {
   loads_.add_tractions(time_, state_.external_force);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    state_.acceleration[i] = (state_.force[i] + state_.external_force[i]) / state_.mass[i];
-    state_.angular_acceleration[i] = (state_.moment[i] + state_.external_moment[i]) / state_.inertia[i];
+    state_.acceleration[i] = (state_.force[i] + state_.pore_force[i] + state_.external_force[i]) / state_.mass[i];
+    state_.angular_acceleration[i] = (state_.moment[i] + state_.pore_moment[i] + state_.external_moment[i]) / state_.inertia[i];
   }
 }
 
@@ -154,6 +193,10 @@ void ExplicitDynamics<Dim>::step(bool with_energy) {
   previous_force_ = s.force;
   previous_angular_velocity_ = s.angular_velocity;
   previous_moment_ = s.moment;
+  if (fluid_ && case_.fluid.fluid_first) {  // fluid sub-step with the skeleton's last volume change
+    fluid_update(time_);
+    update_accelerations();
+  }
 
   // Half-step velocities; prescribed components take the load's motion over the step.
 #pragma omp parallel for schedule(static)
@@ -162,6 +205,7 @@ void ExplicitDynamics<Dim>::step(bool with_energy) {
     s.angular_velocity[i] += 0.5 * dt * s.angular_acceleration[i];
   }
   loads_.prescribe_step_velocity(time_, dt, s.displacement, s.velocity);
+  mirror_layers<Dim>(cloud_.mirrors, s.velocity, s.angular_velocity);
   half_velocity_ = s.velocity;
   half_angular_velocity_ = s.angular_velocity;
 #pragma omp parallel for schedule(static)
@@ -169,11 +213,13 @@ void ExplicitDynamics<Dim>::step(bool with_energy) {
     s.displacement[i] += dt * s.velocity[i];
     s.micro_rotation[i] += dt * s.angular_velocity[i];
   }
+  mirror_layers<Dim>(cloud_.mirrors, s.displacement, s.micro_rotation);
   time_ += dt;
   ++steps_done_;
 
   compute_deformation(mesh(), stab_, s);
   compute_stresses(*model_, s);
+  mirror_solid_state(cloud_.mirrors, s);
   if (case_.fracture.enabled) {
     const BondWorkStep<Dim> work_step{half_velocity_, half_angular_velocity_, dt, bonds_.work};
     compute_internal_forces(mesh(), stab_, s, with_energy, &work_step);
@@ -181,6 +227,7 @@ void ExplicitDynamics<Dim>::step(bool with_energy) {
     compute_internal_forces(mesh(), stab_, s, with_energy);
   }
   if (with_energy) store_energy_density();
+  if (fluid_ && !case_.fluid.fluid_first) fluid_update(time_ - dt);  // with this step's volume change
   update_accelerations();
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
@@ -188,6 +235,7 @@ void ExplicitDynamics<Dim>::step(bool with_energy) {
     s.angular_velocity[i] = half_angular_velocity_[i] + 0.5 * dt * s.angular_acceleration[i];
   }
   loads_.prescribe_velocity(time_, s.velocity);
+  mirror_layers<Dim>(cloud_.mirrors, s.velocity, s.angular_velocity);
 
   // External work of the step: dW = sum [m (v_new - v_old) - dt/2 (f_old + f_new)] . v_half, with f
   // the internal force. For a free component this is exactly the applied force (traction, gravity)

@@ -13,6 +13,7 @@
 #include "muppm/kernels/fracture_kernels.hpp"
 #include "muppm/kernels/solid_kernels.hpp"
 #include "muppm/loads/boundary_loads.hpp"
+#include "muppm/solvers/pore_fluid.hpp"
 #include "muppm/solvers/stable_step.hpp"
 
 namespace muppm {
@@ -46,6 +47,7 @@ class ExplicitDynamics {
   const StableStep& stable_step() const { return stable_; }
   const BondState& bonds() const { return bonds_; }
   bool fracture_enabled() const { return case_.fracture.enabled; }
+  const PoreFluid<Dim>* fluid() const { return fluid_.get(); }
   const FractureParams& fracture_params() const { return fracture_; }
   long broken_bonds() const { return broken_bonds_; }
   // Recomputes the crack width (49) and the bond-work ratio at the current state (for output).
@@ -69,6 +71,8 @@ class ExplicitDynamics {
   void choose_time_step();
   void update_accelerations();
   void store_energy_density();
+  void set_up_fluid();
+  void fluid_update(double t_start);
 
   Case case_;
   PointCloud<Dim> cloud_;
@@ -79,6 +83,7 @@ class ExplicitDynamics {
   Stabilization stab_;
   BoundaryLoads<Dim> loads_;
   StableStep stable_;
+  std::unique_ptr<PoreFluid<Dim>> fluid_;  // null: the dry skeleton
   double dt_ = 0.0;
   double time_ = 0.0;
   long steps_done_ = 0;

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "muppm/analysis/crack_metrics.hpp"
 #include "muppm/io/atomic_file.hpp"
@@ -74,7 +75,11 @@ class SnapshotSchedule {
 template <int Dim>
 class Runner {
  public:
-  Runner(const Case& c, const RunOptions& o) : case_(c), options_(o), sim_(c), dir_(o.out_dir) {}
+  Runner(const Case& c, const RunOptions& o) : case_(c), options_(o), sim_(c), dir_(o.out_dir) {
+    if (!sim_.fluid()) return;
+    substeps_column_ = sim_.fracture_enabled() ? 15 : 9;
+    for (const auto& probe : c.output.probes) probe_points_.push_back(nearest_body_point(probe.position));
+  }
 
   RunSummary run() {
     std::filesystem::create_directories(std::filesystem::path(dir_) / "fields");
@@ -92,7 +97,14 @@ class Runner {
     for (long k = 1; k <= total; ++k) {
       const bool series_step = k % case_.output.series_every == 0 || k == total;
       const bool snap = schedule.due(k, k * sim_.dt());
-      sim_.step(series_step || snap);
+      try {
+        sim_.step(series_step || snap);
+      } catch (const InstabilityError& e) {  // e.g. the pore pressure lost finiteness: keep what we have
+        log_.push_back(fmt::format("UNSTABLE at step {} (t = {:.6g} s): {}", k, sim_.time(), e.what()));
+        write_log();
+        write_series();
+        throw;
+      }
       if (series_step || snap) {
         const Energies e = sim_.energies();
         record(e);
@@ -112,6 +124,9 @@ class Runner {
     log_.push_back(fmt::format("time loop: {} steps in {:.3f} s ({:.1f} steps/s)", total, summary.loop_seconds,
                                total / std::max(summary.loop_seconds, 1e-12)));
     log_.push_back(fmt::format("bond-steps per second: {:.4e} ({} directed bonds)", summary.bond_steps_per_second, summary.bonds));
+    if (const auto* fluid = sim_.fluid())
+      log_.push_back(fmt::format("fluid: at most {} explicit sub-steps per coupling step (last step {}; stable fluid step then {:.6g} s)",
+                                 fluid->max_substeps(), fluid->last_substeps(), fluid->last_stable_step()));
     log_.push_back("finished");
     write_log();
     write_series();
@@ -119,6 +134,18 @@ class Runner {
   }
 
  private:
+  Index nearest_body_point(const Triple& x) const {
+    Index best = 0;
+    double best_d2 = std::numeric_limits<double>::infinity();
+    for (Index i = 0; i < sim_.cloud().size(); ++i) {
+      if (!sim_.cloud().in_body(i)) continue;
+      double d2 = 0.0;
+      for (int a = 0; a < Dim; ++a) d2 += (sim_.cloud().position[i][a] - x[a]) * (sim_.cloud().position[i][a] - x[a]);
+      if (d2 < best_d2) best_d2 = d2, best = i;
+    }
+    return best;
+  }
+
   void write_resolved_case() {
     YAML::Emitter out;
     out << case_.resolved;
@@ -158,6 +185,19 @@ class Runner {
     log_.push_back(fmt::format("time step {:.6g} s ({}; {:.3f} of the stable limit), {} steps to t = {:.6g} s",
                                sim_.dt(), case_.time.step ? "given, evened to land on time.end" : fmt::format("automatic, safety {}", case_.time.safety),
                                sim_.dt() / st.value(), sim_.total_steps(), case_.time.end));
+    if (const auto* fluid = sim_.fluid()) {
+      const auto& fl = case_.fluid;
+      log_.push_back(fmt::format("pore water: rho_w {:.6g} kg/m^3, mu_w {:.6g} Pa s, K_w {:.6g} Pa; {} {:.6g} {} "
+                                 "(saturated mobility {:.6g} m^2/(Pa s)); retention {}{}; order {}",
+                                 fl.water.density, fl.water.viscosity, fl.water.bulk_modulus,
+                                 fl.permeability.kind == PermeabilitySpec::Kind::intrinsic ? "permeability" : "hydraulic conductivity",
+                                 fl.permeability.value, fl.permeability.kind == PermeabilitySpec::Kind::intrinsic ? "m^2" : "m/s",
+                                 fl.permeability.mobility(fl.water), fl.retention.model,
+                                 fl.retention.saturated() ? "" : fmt::format(" (s_a {:.6g} Pa, n {:.4g}, m {:.4g})", fl.retention.air_entry_pressure, fl.retention.n, fl.retention.m),
+                                 fl.fluid_first ? "fluid_first" : "solid_first"));
+      log_.push_back(fmt::format("fluid explicit step at t = 0: {:.6g} s stable (safety {}); sub-steps are chosen every coupling step",
+                                 fluid->stable_step(sim_.mesh()), fl.safety));
+    }
     if (sim_.dt() > st.value())
       log_.push_back("WARNING: time.override_stable_limit lets the step exceed the stable limit; the run may go unstable");
   }
@@ -183,6 +223,14 @@ class Runner {
       row.insert(row.end(), {static_cast<double>(cm.tips.size()), static_cast<double>(cm.branch_count), cm.length,
                              cm.lead_x, cm.lead_y, speed});
     }
+    if (const auto* fluid = sim_.fluid()) {
+      row.push_back(static_cast<double>(fluid->last_substeps()));
+      const auto& f = fluid->state();
+      for (Index i : probe_points_) {
+        row.push_back(f.pressure[i]);
+        row.push_back(f.has_fracture[i] ? f.fracture_pressure[i] : std::numeric_limits<double>::quiet_NaN());
+      }
+    }
     series_.push_back(std::move(row));
     max_scale_ = std::max({max_scale_, std::abs(initial_energy_) + std::abs(e.external_work)});
   }
@@ -190,11 +238,15 @@ class Runner {
   void write_series() {
     std::string csv = "time,step,kinetic,kinetic_rotation,strain,external_work,energy_balance,dissipated,broken_bonds";
     if (sim_.fracture_enabled()) csv += ",crack_tips,branch_count,crack_length,tip_x,tip_y,tip_speed";
+    if (sim_.fluid()) {
+      csv += ",fluid_substeps";
+      for (const auto& probe : case_.output.probes) csv += fmt::format(",p_{0},pf_{0}", probe.name);
+    }
     csv += "\n";
     for (const auto& row : series_) {
       csv += fmt::format("{:.9e},{:.0f}", row[0], row[1]);
       for (std::size_t k = 2; k < row.size(); ++k) {
-        const bool count = k == 8 || k == 9 || k == 10;  // broken_bonds, crack_tips, branch_count
+        const bool count = k == 8 || (sim_.fracture_enabled() && (k == 9 || k == 10)) || k == substeps_column_;
         csv += count ? fmt::format(",{:.0f}", row[k]) : fmt::format(",{:.9e}", row[k]);
       }
       csv += "\n";
@@ -205,7 +257,8 @@ class Runner {
   void snapshot() {
     if (sim_.fracture_enabled()) sim_.update_fracture_output();
     const std::string name = fmt::format("fields/step_{:08d}.vtu", sim_.steps_done());
-    write_file_atomic(dir_ + "/" + name, snapshot_vtu(sim_.cloud(), sim_.state(), sim_.model(), case_.output.fields));
+    write_file_atomic(dir_ + "/" + name, snapshot_vtu(sim_.cloud(), sim_.state(), sim_.model(), case_.output.fields,
+                                                             sim_.fluid() ? &sim_.fluid()->state() : nullptr));
     snapshots_.emplace_back(sim_.time(), name);
     write_file_atomic(dir_ + "/fields.pvd", pvd_document(snapshots_));
     if (sim_.fracture_enabled()) write_crack_profile();
@@ -243,6 +296,8 @@ class Runner {
   double initial_energy_ = 0.0;
   double max_scale_ = 0.0;
   CrackMetrics last_cracks_;
+  std::vector<Index> probe_points_;
+  std::size_t substeps_column_ = static_cast<std::size_t>(-1);
   std::vector<std::pair<double, double>> tip_history_;
   std::string profile_;
 };

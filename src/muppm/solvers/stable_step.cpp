@@ -12,8 +12,8 @@ namespace muppm {
 // against the largest eigenfrequency of the assembled operator that the bound is conservative.
 template <int Dim>
 StableStep stable_time_step(const SolidMesh<Dim>& mesh, const MaterialSpec& m, const Stabilization& stab,
-                            double horizon) {
-  const double modulus = m.p_wave_modulus() + m.cosserat_shear;
+                            double horizon, double undrained_modulus) {
+  const double modulus = m.p_wave_modulus() + m.cosserat_shear + undrained_modulus;
   const double c_trans = bond_micromodulus_for_modulus(Dim, modulus, horizon, mesh.cloud.thickness) +
                          0.5 * stab.G * stab.c_u;
   const double c_rot = (1.0 + 0.5 * stab.G) * stab.c_theta;
@@ -43,7 +43,7 @@ StableStep stable_time_step(const SolidMesh<Dim>& mesh, const MaterialSpec& m, c
   return result;
 }
 
-template StableStep stable_time_step<2>(const SolidMesh<2>&, const MaterialSpec&, const Stabilization&, double);
-template StableStep stable_time_step<3>(const SolidMesh<3>&, const MaterialSpec&, const Stabilization&, double);
+template StableStep stable_time_step<2>(const SolidMesh<2>&, const MaterialSpec&, const Stabilization&, double, double);
+template StableStep stable_time_step<3>(const SolidMesh<3>&, const MaterialSpec&, const Stabilization&, double, double);
 
 }  // namespace muppm

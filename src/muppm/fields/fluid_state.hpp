@@ -1,0 +1,55 @@
+// The pore water's state: per-point arrays (structure of arrays), aligned with the point cloud.
+// Bulk pressure at every point; fracture pressure only where `has_fracture` (formulation.md §1).
+#pragma once
+
+#include "muppm/core/types.hpp"
+
+namespace muppm {
+
+template <int Dim>
+struct FluidState {
+  using V = Vec<Dim>;
+  using M = Mat<Dim>;
+
+  // Degrees of freedom (Pa; compression positive, suction = -p).
+  std::vector<double> pressure, fracture_pressure;
+  std::vector<unsigned char> has_fracture;  // the point is fractured and carries p_f (sticky)
+
+  // Constitutive values at the current pressures (§3, §5).
+  std::vector<double> saturation, storage, mobility;                 // S_r, C, k_r k / mu_w
+  std::vector<double> fracture_saturation, fracture_storage, fracture_mobility;  // S_rf, A (dS/dp + S/K_w), M_f
+  std::vector<double> fracture_fraction;      // A_i: fracture volume per point volume, now
+  std::vector<double> fracture_fraction_old;  // A_i at the last opening update (the opening storage)
+
+  // Kinematics: inverse fluid shape tensor over all bonds (constant), potential gradient (20) and
+  // Darcy flux (24); the fracture band's normaliser (largest eigenvalue of its shape tensor).
+  Array<M> shape_inv;
+  std::vector<double> inverse_length_sum;  // sum_j V_j / |xi| over the family (stable step)
+  Array<V> gradient, flux;
+  std::vector<double> fracture_norm;
+
+  // The solid's volumetric strain at the last fluid step and its rate over the coupling step.
+  std::vector<double> volumetric_strain, volumetric_rate;
+
+  // Rates of the explicit update (Pa/s) and the exchange Q_s (14), positive from bulk to fracture.
+  std::vector<double> rate, fracture_rate, exchange;
+
+  // Boundary layers: prescribed pressure (flag) and the flux source per unit volume (1/s).
+  std::vector<unsigned char> prescribed;
+  std::vector<double> source;
+
+  void resize(Index n) {
+    for (auto* a : {&pressure, &fracture_pressure, &saturation, &storage, &mobility, &fracture_saturation,
+                    &fracture_storage, &fracture_mobility, &fracture_fraction, &fracture_fraction_old,
+                    &inverse_length_sum, &fracture_norm, &volumetric_strain, &volumetric_rate, &rate,
+                    &fracture_rate, &exchange, &source})
+      a->assign(n, 0.0);
+    has_fracture.assign(n, 0);
+    prescribed.assign(n, 0);
+    shape_inv.assign(n, M::Zero());
+    gradient.assign(n, V::Zero());
+    flux.assign(n, V::Zero());
+  }
+};
+
+}  // namespace muppm

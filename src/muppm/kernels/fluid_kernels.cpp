@@ -1,0 +1,272 @@
+#include "muppm/kernels/fluid_kernels.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace muppm {
+
+FlowStabilization flow_stabilization(int dim, double G, double horizon, double thickness) {
+  const double pi = std::numbers::pi;
+  const double d3 = horizon * horizon * horizon;
+  return {G, dim == 3 ? 6.0 / (pi * d3 * horizon) : 6.0 / (pi * d3 * thickness)};
+}
+
+template <int Dim>
+void compute_fluid_shape(const SolidMesh<Dim>& mesh, FluidState<Dim>& f) {
+  const auto& X = mesh.cloud.position;
+  const auto& V = mesh.cloud.volume;
+  const Family& fam = mesh.family;
+  const Index n = mesh.cloud.size();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    Mat<Dim> K = Mat<Dim>::Zero();
+    double inverse_lengths = 0.0;
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Vec<Dim> xi = X[fam.neighbor[b]] - X[i];
+      K += (fam.influence[b] * V[fam.neighbor[b]]) * xi * xi.transpose();  // K^p_i (§2)
+      inverse_lengths += V[fam.neighbor[b]] / xi.norm();
+    }
+    f.shape_inv[i] = K.inverse();
+    f.inverse_length_sum[i] = inverse_lengths;
+  }
+}
+
+template <int Dim>
+void update_fluid_constitutive(const FluidSpec& spec, const FluidContext<Dim>& ctx, const std::vector<double>& crack_width,
+                               FluidState<Dim>& f) {
+  const RetentionSpec& r = spec.retention;
+  const double saturated_mobility = spec.permeability.mobility(spec.water);
+  const double compressibility = std::isinf(spec.water.bulk_modulus) ? 0.0 : 1.0 / spec.water.bulk_modulus;
+  const Index n = static_cast<Index>(f.pressure.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const double s = r.saturation(f.pressure[i]);                                        // (10)
+    f.saturation[i] = s;
+    f.storage[i] = storage_coefficient(ctx.porosity, r, spec.water, f.pressure[i]);     // §5
+    f.mobility[i] = r.relative_permeability(s) * saturated_mobility;                    // (24), (26)
+    if (!f.has_fracture[i]) continue;
+    const double aperture = std::max(crack_width[i], spec.residual_aperture);
+    const double sf = r.saturation(f.fracture_pressure[i]);
+    f.fracture_saturation[i] = sf;
+    f.fracture_fraction[i] = fracture_fraction(aperture, ctx.spacing);
+    f.fracture_storage[i] = f.fracture_fraction[i] * (r.saturation_slope(f.fracture_pressure[i]) + sf * compressibility);
+    f.fracture_mobility[i] = r.relative_permeability(sf) * fracture_mobility(aperture, ctx.spacing, spec.water.viscosity);  // (25), (27), (28)
+  }
+}
+
+template <int Dim>
+void compute_fracture_norm(const SolidMesh<Dim>& mesh, FluidState<Dim>& f) {
+  const auto& X = mesh.cloud.position;
+  const auto& V = mesh.cloud.volume;
+  const Family& fam = mesh.family;
+  const Index n = mesh.cloud.size();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    if (!f.has_fracture[i]) {
+      f.fracture_norm[i] = 0.0;
+      continue;
+    }
+    Mat<Dim> K = Mat<Dim>::Zero();
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Index j = fam.neighbor[b];
+      if (!f.has_fracture[j]) continue;
+      const Vec<Dim> xi = X[j] - X[i];
+      K += (fam.influence[b] * V[j]) * xi * xi.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Mat<Dim>> eig;
+    eig.computeDirect(K, Eigen::EigenvaluesOnly);
+    f.fracture_norm[i] = std::max(0.0, eig.eigenvalues().maxCoeff());
+  }
+}
+
+template <int Dim>
+void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, FluidState<Dim>& f) {
+  const auto& X = mesh.cloud.position;
+  const auto& V = mesh.cloud.volume;
+  const Family& fam = mesh.family;
+  const Index n = mesh.cloud.size();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    Vec<Dim> sum = Vec<Dim>::Zero();
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Index j = fam.neighbor[b];
+      const Vec<Dim> xi = X[j] - X[i];
+      // Phi_j - Phi_i with Phi = p - rho_w g . X (the potential of (24)).
+      const double dphi = (f.pressure[j] - f.pressure[i]) - ctx.water_weight.dot(xi);
+      sum += (fam.influence[b] * V[j] * dphi) * xi;
+    }
+    f.gradient[i] = f.shape_inv[i] * sum;    // (20)
+    f.flux[i] = -f.mobility[i] * f.gradient[i];  // (24)
+  }
+}
+
+template <int Dim>
+void compute_fluid_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
+                         FluidState<Dim>& f) {
+  const auto& X = mesh.cloud.position;
+  const auto& V = mesh.cloud.volume;
+  const Family& fam = mesh.family;
+  const Index n = mesh.cloud.size();
+  const double exchange_factor = 2.0 / (ctx.spacing * ctx.spacing);  // (14): 2 M (p_f - p) / d^2
+  const double half_g = 0.5 * stab.G;
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const double c_i = stab.factor * f.mobility[i];
+    double divergence = 0.0;  // sum_j (Q_ij - Q_ji) V_j, the nonlocal div q (38)
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Index j = fam.neighbor[b];
+      const Vec<Dim> xi = X[j] - X[i];
+      const double w = fam.influence[b];
+      const double dphi = (f.pressure[j] - f.pressure[i]) - ctx.water_weight.dot(xi);
+      const double r_ij = dphi - f.gradient[i].dot(xi);   // (40) at i
+      const double r_ji = -dphi + f.gradient[j].dot(xi);  // (40) at j, bond xi_ji = -xi
+      const double c_j = stab.factor * f.mobility[j];
+      const double q_net = w * (f.flux[i].dot(f.shape_inv[i] * xi) + f.flux[j].dot(f.shape_inv[j] * xi)) -
+                           half_g * w / xi.norm() * (c_i * r_ij - c_j * r_ji);
+      divergence += V[j] * q_net;
+    }
+    double exchange = 0.0;
+    if (f.has_fracture[i]) exchange = -exchange_factor * f.mobility[i] * (f.fracture_pressure[i] - f.pressure[i]);  // (14)
+    f.exchange[i] = exchange;
+    f.rate[i] = f.prescribed[i] ? 0.0
+                                : (-f.saturation[i] * f.volumetric_rate[i] - divergence - exchange + f.source[i]) / f.storage[i];  // (12)
+    if (!f.has_fracture[i]) {
+      f.fracture_rate[i] = 0.0;
+      continue;
+    }
+    // Fracture space (13): sum_j 2 M_ij (Phi_f,j - Phi_f,i) V_j / lambda_ij over the fractured
+    // neighbours, lambda the band normalisers (exact for a quadratic potential along the band).
+    double fracture_flow = 0.0;
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Index j = fam.neighbor[b];
+      if (!f.has_fracture[j]) continue;
+      const Vec<Dim> xi = X[j] - X[i];
+      const double dphi = (f.fracture_pressure[j] - f.fracture_pressure[i]) - ctx.water_weight.dot(xi);
+      const double mobility = 0.5 * (f.fracture_mobility[i] + f.fracture_mobility[j]);
+      const double norm = 0.5 * (f.fracture_norm[i] + f.fracture_norm[j]);
+      fracture_flow += fam.influence[b] * V[j] * 2.0 * mobility * dphi / norm;
+    }
+    f.fracture_rate[i] = (fracture_flow + exchange) / f.fracture_storage[i];
+  }
+}
+
+namespace {
+
+// Water in a unit of space at pressure p, per unit of pore volume: S_r(p) (1 + p / K_w).
+double water_content(const RetentionSpec& r, double compressibility, double p) {
+  return r.saturation(p) * (1.0 + p * compressibility);
+}
+
+// The pressure whose water content is `target` (monotone in p): bisection, bracketed.
+double pressure_for_content(const RetentionSpec& r, double compressibility, double target, double p_start) {
+  double lo = p_start, hi = p_start;
+  double span = std::max(1.0, std::abs(p_start));
+  for (int k = 0; k < 200 && water_content(r, compressibility, lo) > target; ++k) lo -= (span *= 2.0);
+  span = std::max(1.0, std::abs(p_start));
+  for (int k = 0; k < 200 && water_content(r, compressibility, hi) < target; ++k) hi += (span *= 2.0);
+  for (int k = 0; k < 100 && hi - lo > 1e-12 * std::max(1.0, std::abs(hi)); ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (water_content(r, compressibility, mid) < target ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+template <int Dim>
+void open_fractures(const FluidSpec& spec, FluidState<Dim>& f) {
+  const double compressibility = std::isinf(spec.water.bulk_modulus) ? 0.0 : 1.0 / spec.water.bulk_modulus;
+  const Index n = static_cast<Index>(f.pressure.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    if (!f.has_fracture[i]) continue;
+    const double old_fraction = f.fracture_fraction_old[i], new_fraction = f.fracture_fraction[i];
+    if (old_fraction == new_fraction) continue;
+    const double target = water_content(spec.retention, compressibility, f.fracture_pressure[i]) * old_fraction / new_fraction;
+    // Incompressible water that cannot fit (saturated, closing) keeps its pressure.
+    if (compressibility > 0.0 || target < 1.0)
+      f.fracture_pressure[i] = pressure_for_content(spec.retention, compressibility, target, f.fracture_pressure[i]);
+    f.fracture_fraction_old[i] = new_fraction;
+  }
+}
+
+template <int Dim>
+double fluid_stable_step(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
+                         const FluidState<Dim>& f) {
+  const auto& V = mesh.cloud.volume;
+  const Family& fam = mesh.family;
+  const Index n = mesh.cloud.size();
+  const double exchange_factor = 2.0 / (ctx.spacing * ctx.spacing);
+  // The correspondence flow behaves like a bond-based diffusion of micro-conductivity c_p; the
+  // stabilization adds G of it (tested against the operator's largest eigenvalue, V3/V8 tests).
+  const double bulk_factor = (1.0 + stab.G) * stab.factor;
+  double limit = std::numeric_limits<double>::infinity();
+#pragma omp parallel for schedule(static) reduction(min : limit)
+  for (Index i = 0; i < n; ++i) {
+    if (f.prescribed[i]) continue;
+    const double exchange = f.has_fracture[i] ? exchange_factor * f.mobility[i] : 0.0;
+    const double bulk_rows = bulk_factor * f.mobility[i] * f.inverse_length_sum[i];
+    if (bulk_rows + exchange > 0.0) limit = std::min(limit, 2.0 * f.storage[i] / (2.0 * bulk_rows + exchange));
+    if (!f.has_fracture[i]) continue;
+    double fracture_rows = 0.0;
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Index j = fam.neighbor[b];
+      if (!f.has_fracture[j]) continue;
+      const double norm = 0.5 * (f.fracture_norm[i] + f.fracture_norm[j]);
+      fracture_rows += fam.influence[b] * V[j] * (f.fracture_mobility[i] + f.fracture_mobility[j]) / norm;
+    }
+    if (fracture_rows + exchange > 0.0)
+      limit = std::min(limit, 2.0 * f.fracture_storage[i] / (2.0 * fracture_rows + exchange));
+  }
+  return limit;
+}
+
+template <int Dim>
+void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, Array<Vec<Dim>>& force,
+                         Array<Rot<Dim>>& moment) {
+  const auto& X = mesh.cloud.position;
+  const auto& V = mesh.cloud.volume;
+  const Family& fam = mesh.family;
+  const Index n = mesh.cloud.size();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const double bulk_i = f.saturation[i] * f.pressure[i];
+    const double fracture_i = f.has_fracture[i] ? f.fracture_saturation[i] * f.fracture_pressure[i] : 0.0;
+    Vec<Dim> sum = Vec<Dim>::Zero();
+    Rot<Dim> couple = Rot<Dim>::Zero();
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Index j = fam.neighbor[b];
+      const Vec<Dim> xi = X[j] - X[i];
+      const bool both_fractured = f.has_fracture[i] && f.has_fracture[j];  // (9)
+      const double sp_i = both_fractured ? fracture_i : bulk_i;
+      const double sp_j = both_fractured ? f.fracture_saturation[j] * f.fracture_pressure[j] : f.saturation[j] * f.pressure[j];
+      // P_ij - P_ji = w ((S p)_ij K^p_i^-1 + (S p)_ji K^p_j^-1) xi (37).
+      const Vec<Dim> p_net = fam.influence[b] * (sp_i * (f.shape_inv[i] * xi) + sp_j * (f.shape_inv[j] * xi));
+      sum += V[j] * p_net;
+      couple += V[j] * (0.5 * cross(xi, p_net));
+    }
+    force[i] = -V[i] * sum;     // (8)
+    moment[i] = -V[i] * couple;  // (11), with xi as in the skeleton's moment
+  }
+}
+
+template void compute_fluid_shape<2>(const SolidMesh<2>&, FluidState<2>&);
+template void compute_fluid_shape<3>(const SolidMesh<3>&, FluidState<3>&);
+template void update_fluid_constitutive<2>(const FluidSpec&, const FluidContext<2>&, const std::vector<double>&, FluidState<2>&);
+template void update_fluid_constitutive<3>(const FluidSpec&, const FluidContext<3>&, const std::vector<double>&, FluidState<3>&);
+template void compute_fracture_norm<2>(const SolidMesh<2>&, FluidState<2>&);
+template void compute_fracture_norm<3>(const SolidMesh<3>&, FluidState<3>&);
+template void compute_potential_gradient<2>(const SolidMesh<2>&, const FluidContext<2>&, FluidState<2>&);
+template void compute_potential_gradient<3>(const SolidMesh<3>&, const FluidContext<3>&, FluidState<3>&);
+template void compute_fluid_rates<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, FluidState<2>&);
+template void compute_fluid_rates<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, FluidState<3>&);
+template void open_fractures<2>(const FluidSpec&, FluidState<2>&);
+template void open_fractures<3>(const FluidSpec&, FluidState<3>&);
+template double fluid_stable_step<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, const FluidState<2>&);
+template double fluid_stable_step<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, const FluidState<3>&);
+template void compute_pore_forces<2>(const SolidMesh<2>&, const FluidState<2>&, Array<Vec<2>>&, Array<Rot<2>>&);
+template void compute_pore_forces<3>(const SolidMesh<3>&, const FluidState<3>&, Array<Vec<3>>&, Array<Rot<3>>&);
+
+}  // namespace muppm

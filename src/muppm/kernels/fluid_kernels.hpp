@@ -1,0 +1,75 @@
+// Loops over points and bonds for the pore water (formulation.md §2-§5): the fluid shape tensor,
+// the potential gradient (20), Darcy flux (24), the stabilized flow states (38)-(39), the
+// fracture-space flow, the bulk <-> fracture exchange (14) and the pore-pressure force states
+// (37) with the saturation switch (9). Each point gathers from its own family (no atomics).
+#pragma once
+
+#include <vector>
+
+#include "muppm/fields/fluid_state.hpp"
+#include "muppm/kernels/solid_kernels.hpp"
+#include "muppm/physics/pore_water.hpp"
+
+namespace muppm {
+
+// Micro-conductivity of the flow stabilization (formulation.md §4 table, the paper's C3, C4):
+// c_p = factor x mobility, factor 3-D 6/(pi d^4), 2-D 6/(pi d^3 h).
+struct FlowStabilization {
+  double G = 0.5;
+  double factor = 0.0;
+};
+FlowStabilization flow_stabilization(int dim, double G, double horizon, double thickness);
+
+// What the fluid kernels need besides the mesh: the water's weight rho_w g (the potential is
+// Phi = p - rho_w g . X) and the grid spacing d of (14).
+template <int Dim>
+struct FluidContext {
+  Vec<Dim> water_weight = Vec<Dim>::Zero();
+  double spacing = 0.0;
+  double porosity = 0.0;
+};
+
+// K^p_i over all bonds (intact or not: water flows across cracks) and its inverse (§2), and the
+// sum of V_j / |xi| used by the stable step.
+template <int Dim>
+void compute_fluid_shape(const SolidMesh<Dim>& mesh, FluidState<Dim>& f);
+
+// S_r, C, the mobility at every point; at points with a fracture space also S_rf, A, its storage
+// A (dS/dp + S/K_w) and mobility (25), (28), from the crack width (49) (floored at a_min).
+template <int Dim>
+void update_fluid_constitutive(const FluidSpec& spec, const FluidContext<Dim>& ctx, const std::vector<double>& crack_width,
+                               FluidState<Dim>& f);
+
+// The fracture band's normaliser at points with a fracture space: the largest eigenvalue of
+// sum_j w xi (x) xi V_j over the fractured neighbours (the band's direction, formulation.md §5).
+template <int Dim>
+void compute_fracture_norm(const SolidMesh<Dim>& mesh, FluidState<Dim>& f);
+
+// grad Phi (20) over all bonds and the Darcy flux q = -M grad Phi (24).
+template <int Dim>
+void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, FluidState<Dim>& f);
+
+// dp/dt of (12) and dp_f/dt of (13) (without the opening term, see open_fractures) at the current
+// pressures, with the volumetric rate of the solid held over the step; exchange Q_s (14).
+template <int Dim>
+void compute_fluid_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
+                         FluidState<Dim>& f);
+
+// The opening storage of the fracture space, -S_rf dA/dt in (13), as an exact mass update: the
+// water in the fracture, A S_rf(p_f) (1 + p_f/K_w), is kept while A changes to its new value.
+template <int Dim>
+void open_fractures(const FluidSpec& spec, FluidState<Dim>& f);
+
+// Largest stable forward-Euler step of the fluid at the current state (Gershgorin bound of the
+// bond-based equivalent of the flow operator, formulation.md §8).
+template <int Dim>
+double fluid_stable_step(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
+                         const FluidState<Dim>& f);
+
+// The pore-pressure part of (8) and (11): -sum_j (P_ij - P_ji) V_j with P_ij = w (S p)_ij K^p_i^-1 xi
+// (37), (S p)_ij = S_rf p_f at i when i and j both carry a fracture space, else S_r p (9).
+template <int Dim>
+void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, Array<Vec<Dim>>& force,
+                         Array<Rot<Dim>>& moment);
+
+}  // namespace muppm

@@ -1,0 +1,89 @@
+// The pore water's constitutive pieces (formulation.md §3, §5), each a small data + model pair:
+// water (density, viscosity, compressibility), retention (van Genuchten (10)), relative
+// permeability (Mualem (26)-(27)), permeability -> mobility (Darcy (24), cubic law (25), (28)) and
+// storage. The kernels compose them per point; none of them knows about points or bonds.
+#pragma once
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace muppm {
+
+inline constexpr double standard_gravity = 9.80665;  // m/s^2, converts a hydraulic conductivity
+
+struct WaterSpec {
+  double density = 1000.0;      // rho_w (kg/m^3)
+  double viscosity = 1.0e-3;    // mu_w (Pa s)
+  double bulk_modulus = 2.2e9;  // K_w (Pa); inf: incompressible (allowed only while S_r < 1)
+};
+
+// Soil-water retention (10), van Genuchten, suction s = -p: S_r = [1 + (s/s_a)^n]^(-m) for p < 0,
+// 1 for p >= 0. The `saturated` model keeps S_r = 1 at every pressure.
+struct RetentionSpec {
+  std::string model = "van_genuchten";  // or "saturated"
+  double air_entry_pressure = 0.0;      // s_a (Pa)
+  double n = 2.0;
+  double m = 0.5;                       // default 1 - 1/n
+
+  bool saturated() const { return model == "saturated"; }
+
+  double saturation(double p) const {
+    if (saturated() || p >= 0.0) return 1.0;
+    return std::pow(1.0 + std::pow(-p / air_entry_pressure, n), -m);  // (10)
+  }
+  // dS_r/dp (>= 0): suction drains the pores.
+  double saturation_slope(double p) const {
+    if (saturated() || p >= 0.0) return 0.0;
+    const double x = -p / air_entry_pressure;
+    const double xn = std::pow(x, n);
+    return m * n * std::pow(x, n - 1.0) / air_entry_pressure * std::pow(1.0 + xn, -m - 1.0);
+  }
+  // Mualem (26)-(27): k_r = S^1/2 [1 - (1 - S^(1/m))^m]^2.
+  double relative_permeability(double s) const {
+    if (saturated() || s >= 1.0) return 1.0;
+    if (s <= 0.0) return 0.0;
+    const double inner = 1.0 - std::pow(1.0 - std::pow(s, 1.0 / m), m);
+    return std::sqrt(s) * inner * inner;
+  }
+};
+
+// Bulk permeability as the case gives it: an intrinsic permeability k (m^2), with the water's
+// viscosity, or a hydraulic conductivity K_h (m/s). Two distinct keys, never guessed.
+struct PermeabilitySpec {
+  enum class Kind { intrinsic, conductivity } kind = Kind::intrinsic;
+  double value = 0.0;
+
+  // Mobility k/mu_w (m^2/(Pa s)) of the saturated bulk: q = -k_r mobility grad p (24).
+  double mobility(const WaterSpec& w) const {
+    return kind == Kind::intrinsic ? value / w.viscosity : value / (w.density * standard_gravity);
+  }
+};
+
+// Storage per unit volume and pressure, C = phi dS_r/dp + phi S_r / K_w (formulation.md §5).
+inline double storage_coefficient(double porosity, const RetentionSpec& r, const WaterSpec& w, double p) {
+  const double compressibility = std::isinf(w.bulk_modulus) ? 0.0 : 1.0 / w.bulk_modulus;
+  return porosity * (r.saturation_slope(p) + r.saturation(p) * compressibility);
+}
+
+// Fracture space at a fractured point (25), (28): the crack of width a fills the fraction
+// a / (2 d) of each of the two rows of points that border it (docs/formulation.md §5), so that
+// the two rows together hold the crack's volume a d h once and carry its cubic-law flux once.
+inline double fracture_fraction(double aperture, double spacing) { return aperture / (2.0 * spacing); }
+// Transmissivity per unit point volume: fraction x k_f / mu_w with k_f = a^2/12 (28).
+inline double fracture_mobility(double aperture, double spacing, double viscosity) {
+  return fracture_fraction(aperture, spacing) * aperture * aperture / (12.0 * viscosity);
+}
+
+struct FluidSpec {
+  bool enabled = false;
+  WaterSpec water;
+  RetentionSpec retention;
+  PermeabilitySpec permeability;
+  double stabilization = 0.5;        // G of the flow states (38)-(39); default the material's
+  double residual_aperture = 1e-6;   // a_min (m) under the width used for fracture storage and flow
+  bool fluid_first = false;          // order of the fractional step (formulation.md §8)
+  double safety = 0.5;               // factor on the fluid's explicit stable step
+};
+
+}  // namespace muppm

@@ -1,0 +1,182 @@
+#include "muppm/solvers/pore_fluid.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "muppm/core/error.hpp"
+#include "muppm/loads/symmetry.hpp"
+
+namespace muppm {
+
+template <int Dim>
+PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
+    : case_(c), spec_(c.fluid), stab_(flow_stabilization(Dim, c.fluid.stabilization, c.horizon, mesh.cloud.thickness)) {
+  const auto& cloud = mesh.cloud;
+  const Index n = cloud.size();
+  state_.resize(n);
+  for (int a = 0; a < Dim; ++a) ctx_.water_weight[a] = spec_.water.density * c.gravity[a];
+  ctx_.spacing = cloud.spacing;
+  ctx_.porosity = c.material.porosity;
+  layer_thickness_ = static_cast<double>(c.layer_rows()) * c.spacing;
+  initial_fracture_pressure_.assign(n, std::numeric_limits<double>::quiet_NaN());
+  compute_fluid_shape(mesh, state_);
+  for (const auto& m : cloud.mirrors) state_.shape_inv[m.point] = reflect<Dim>(state_.shape_inv[m.image], m.axes);
+  // A pressure far beyond every stiffness of the problem means the explicit update diverged.
+  pressure_limit_ = 1e3 * (c.material.p_wave_modulus() + (std::isinf(spec_.water.bulk_modulus) ? 0.0 : spec_.water.bulk_modulus));
+  for (const auto& init : c.initial) {
+    const Region* region = init.region == "all" ? nullptr : c.find_region(init.region);
+    for (Index i = 0; i < n; ++i) {
+      if (region && !region->box.contains(cloud.position[i].data(), Dim, 1e-12)) continue;
+      if (init.pressure) state_.pressure[i] = *init.pressure;
+      if (init.fracture_pressure) initial_fracture_pressure_[i] = *init.fracture_pressure;
+    }
+  }
+  for (Index i = 0; i < n; ++i) {
+    if (cloud.layer[i] < 0) continue;
+    const BoundarySpec& b = c.boundaries[cloud.layer[i]];
+    if (b.pressure) {
+      pressure_loads_.push_back({i, b.pressure.get()});
+      state_.prescribed[i] = 1;
+    }
+    if (b.flux) flux_loads_.push_back({i, b.flux.get()});
+  }
+  for (const auto& m : cloud.mirrors) state_.prescribed[m.point] = 1;  // takes its image's pressure
+  mirrors_ = cloud.mirrors;
+  apply_boundary(0.0);
+}
+
+template <int Dim>
+void PoreFluid<Dim>::apply_boundary(double t) {
+  for (const auto& load : pressure_loads_) state_.pressure[load.point] = load.function->value(t);
+  for (const auto& m : mirrors_) state_.pressure[m.point] = state_.pressure[m.image];  // no flow across a symmetry plane
+  // A flux q_n (m/s) into the body spread over the layer as a source q_n / thickness (§7).
+  for (const auto& load : flux_loads_) state_.source[load.point] = load.function->value(t) / layer_thickness_;
+}
+
+template <int Dim>
+void PoreFluid<Dim>::register_fractures(const SolidState<Dim>& solid, bool initial) {
+  bool added = false;
+  for (Index i = 0; i < static_cast<Index>(state_.pressure.size()); ++i) {
+    if (!solid.fractured[i] || state_.has_fracture[i]) continue;
+    state_.has_fracture[i] = 1;
+    const double given = initial_fracture_pressure_[i];
+    state_.fracture_pressure[i] = initial && !std::isnan(given) ? given : state_.pressure[i];  // §6: from p
+    // The fracture space starts filled at its current opening; its later opening draws water (13).
+    state_.fracture_fraction_old[i] = fracture_fraction(std::max(solid.crack_width[i], spec_.residual_aperture), ctx_.spacing);
+    added = true;
+  }
+  if (added) fracture_set_changed_ = true;
+}
+
+template <int Dim>
+void PoreFluid<Dim>::start(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid) {
+  register_fractures(solid, true);
+  if (fracture_set_changed_) compute_fracture_norm(mesh, state_);
+  fracture_set_changed_ = false;
+  for (Index i = 0; i < static_cast<Index>(state_.pressure.size()); ++i)
+    state_.volumetric_strain[i] = solid.strain[i].trace();
+  update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
+  state_.fracture_fraction_old = state_.fracture_fraction;
+}
+
+template <int Dim>
+void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid) {
+  register_fractures(solid, false);
+  if (fracture_set_changed_) compute_fracture_norm(mesh, state_);
+  fracture_set_changed_ = false;
+  const Index n = static_cast<Index>(state_.pressure.size());
+  // V-dot = tr(eps-dot) (§2), over the coupling step; a point without correspondence strain
+  // (too few bonds, §2) has no measured volume change.
+  for (Index i = 0; i < n; ++i) {
+    if (!solid.shape_ok[i]) {
+      state_.volumetric_rate[i] = 0.0;
+      continue;
+    }
+    const double strain = solid.strain[i].trace();
+    state_.volumetric_rate[i] = (strain - state_.volumetric_strain[i]) / dt;
+    state_.volumetric_strain[i] = strain;
+  }
+  update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
+  open_fractures(spec_, state_);
+  update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
+  last_stable_step_ = fluid_stable_step(mesh, stab_, ctx_, state_);
+  const double allowed = spec_.safety * last_stable_step_;
+  const long substeps = std::max<long>(1, static_cast<long>(std::ceil(dt / allowed - 1e-9)));
+  if (substeps > 1000000)
+    throw InstabilityError(fmt::format("the fluid's stable step {:.3g} s needs {} sub-steps per coupling step of {:.3g} s",
+                                       last_stable_step_, substeps, dt));
+  last_substeps_ = static_cast<int>(substeps);
+  max_substeps_ = std::max(max_substeps_, last_substeps_);
+  const double h = dt / static_cast<double>(substeps);
+  for (long k = 0; k < substeps; ++k) {
+    if (k > 0) update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
+    substep(t + static_cast<double>(k) * h, h, mesh);
+  }
+  apply_boundary(t + dt);
+  update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
+  for (Index i = 0; i < n; ++i) {
+    const double p = state_.pressure[i], pf = state_.has_fracture[i] ? state_.fracture_pressure[i] : 0.0;
+    if (!std::isfinite(p) || !std::isfinite(pf) || std::abs(p) > pressure_limit_ || std::abs(pf) > pressure_limit_)
+      throw InstabilityError(fmt::format("pore pressure {:.4g} Pa (fracture {:.4g} Pa) at point {} at t = {:.6g} s is "
+                                         "not finite or beyond {:.3g} Pa", p, pf, i, t + dt, pressure_limit_));
+  }
+}
+
+template <int Dim>
+void PoreFluid<Dim>::substep(double t, double h, const SolidMesh<Dim>& mesh) {
+  apply_boundary(t);
+  compute_potential_gradient(mesh, ctx_, state_);
+  for (const auto& m : mirrors_) {  // the body sees the mirrored flow (symmetry layers, §7)
+    state_.gradient[m.point] = reflect<Dim>(state_.gradient[m.image], m.axes);
+    state_.flux[m.point] = reflect<Dim>(state_.flux[m.image], m.axes);
+  }
+  compute_fluid_rates(mesh, stab_, ctx_, state_);
+  const Index n = static_cast<Index>(state_.pressure.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    state_.pressure[i] += h * state_.rate[i];
+    if (state_.has_fracture[i]) state_.fracture_pressure[i] += h * state_.fracture_rate[i];
+  }
+}
+
+template <int Dim>
+void PoreFluid<Dim>::pore_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid) const {
+  compute_pore_forces(mesh, state_, solid.pore_force, solid.pore_moment);
+}
+
+template <int Dim>
+void PoreFluid<Dim>::update_masses(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid) const {
+  const MaterialSpec& m = case_.material;
+  for (Index i = 0; i < mesh.cloud.size(); ++i)
+    solid.mass[i] = (m.dry_density() + state_.saturation[i] * m.porosity * spec_.water.density) * mesh.cloud.volume[i];  // (1)
+}
+
+template <int Dim>
+double PoreFluid<Dim>::undrained_modulus() const {
+  if (!std::isinf(spec_.water.bulk_modulus)) return spec_.water.bulk_modulus / ctx_.porosity;
+  double largest = 0.0;
+  for (std::size_t i = 0; i < state_.saturation.size(); ++i)
+    largest = std::max(largest, state_.saturation[i] * state_.saturation[i] / state_.storage[i]);
+  return largest;
+}
+
+template <int Dim>
+double PoreFluid<Dim>::water_volume(const SolidMesh<Dim>& mesh) const {
+  const double compressibility = std::isinf(spec_.water.bulk_modulus) ? 0.0 : 1.0 / spec_.water.bulk_modulus;
+  double total = 0.0;
+  for (Index i = 0; i < mesh.cloud.size(); ++i) {
+    if (!mesh.cloud.in_body(i)) continue;
+    double content = ctx_.porosity * state_.saturation[i] * (1.0 + state_.pressure[i] * compressibility);
+    if (state_.has_fracture[i])
+      content += state_.fracture_fraction[i] * state_.fracture_saturation[i] * (1.0 + state_.fracture_pressure[i] * compressibility);
+    total += content * mesh.cloud.volume[i];
+  }
+  return total;
+}
+
+template class PoreFluid<2>;
+template class PoreFluid<3>;
+
+}  // namespace muppm
