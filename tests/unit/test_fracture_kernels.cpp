@@ -54,12 +54,18 @@ TEST(Precrack, BreaksExactlyTheBondsCrossingIt) {
       EXPECT_EQ(sim.bonds().intact[b] == 0, across) << i << " " << fam.neighbor[b];
       broken += across ? 1 : 0;
       if (across) {
-        EXPECT_TRUE(sim.state().fractured[i]);
         EXPECT_GT(sim.state().damage[i], 0.0);
       }
     }
   EXPECT_GT(broken, 0);
   EXPECT_EQ(sim.broken_bonds(), broken);
+  // A pre-crack's points are fractured by the damage rule (>= D_cr): the two rows that border it
+  // along its length, not every point whose family it cuts.
+  for (Index i = 0; i < sim.cloud().size(); ++i)
+    EXPECT_EQ(sim.state().fractured[i], sim.state().damage[i] >= 0.35 ? 1 : 0) << i;
+  EXPECT_TRUE(sim.state().fractured[test::nearest_point(sim, Vec<2>(0.0225, 0.0275))]);
+  EXPECT_TRUE(sim.state().fractured[test::nearest_point(sim, Vec<2>(0.0225, 0.0325))]);
+  EXPECT_FALSE(sim.state().fractured[test::nearest_point(sim, Vec<2>(0.0225, 0.0375))]);
   // Far from the crack nothing is damaged.
   EXPECT_EQ(sim.state().damage[test::nearest_point(sim, Vec<2>(0.09, 0.055))], 0.0);
 }

@@ -128,10 +128,11 @@ void compute_fluid_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& st
       divergence += V[j] * q_net;
     }
     double exchange = 0.0;
-    if (f.has_fracture[i]) exchange = -exchange_factor * f.mobility[i] * (f.fracture_pressure[i] - f.pressure[i]);  // (14)
+    if (f.has_fracture[i] && !f.prescribed[i]) exchange = -exchange_factor * f.mobility[i] * (f.fracture_pressure[i] - f.pressure[i]);  // (14)
     f.exchange[i] = exchange;
     f.rate[i] = f.prescribed[i] ? 0.0
                                 : (-f.saturation[i] * f.volumetric_rate[i] - divergence - exchange + f.source[i]) / f.storage[i];  // (12)
+    f.boundary_inflow[i] = f.prescribed[i] ? -divergence : 0.0;
     if (!f.has_fracture[i]) {
       f.fracture_rate[i] = 0.0;
       continue;
@@ -148,7 +149,12 @@ void compute_fluid_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& st
       const double norm = 0.5 * (f.fracture_norm[i] + f.fracture_norm[j]);
       fracture_flow += fam.influence[b] * V[j] * 2.0 * mobility * dphi / norm;
     }
-    f.fracture_rate[i] = (fracture_flow + exchange) / f.fracture_storage[i];
+    if (f.prescribed[i]) {
+      f.fracture_rate[i] = 0.0;
+      f.boundary_inflow[i] += fracture_flow;
+    } else {
+      f.fracture_rate[i] = (fracture_flow + exchange) / f.fracture_storage[i];
+    }
   }
 }
 

@@ -71,7 +71,7 @@ bool crosses<3>(const Vec<3>& a, const Vec<3>& b, const Precrack& c) {
 
 template <int Dim>
 std::vector<Index> apply_precracks(const PointCloud<Dim>& cloud, const Family& fam, BondState& bonds,
-                                   SolidState<Dim>& s, const std::vector<Precrack>& cracks) {
+                                   SolidState<Dim>&, const std::vector<Precrack>& cracks) {
   std::vector<Index> touched;
   if (cracks.empty()) return touched;
   for (Index i = 0; i < cloud.size(); ++i) {
@@ -82,10 +82,7 @@ std::vector<Index> apply_precracks(const PointCloud<Dim>& cloud, const Family& f
           bonds.intact[b] = 0;
           cut = true;
         }
-    if (cut) {
-      s.fractured[i] = 1;
-      touched.push_back(i);
-    }
+    if (cut) touched.push_back(i);  // fractured by the damage rule (update_damage), like any point
   }
   return touched;
 }

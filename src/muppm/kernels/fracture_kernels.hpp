@@ -29,7 +29,8 @@ template <int Dim>
 void break_bonds(const PointCloud<Dim>& cloud, const Family& family, BondState& bonds, const SolidState<Dim>& s,
                  const FractureParams& params, Breakage& result);
 
-// Breaks the bonds whose segment X_i X_j crosses a pre-crack; their endpoints become fractured.
+// Breaks the bonds whose segment X_i X_j crosses a pre-crack; returns the points that lost bonds.
+// Which of them are fractured follows from their damage (update_damage, D_cr), as anywhere else.
 template <int Dim>
 std::vector<Index> apply_precracks(const PointCloud<Dim>& cloud, const Family& family, BondState& bonds,
                                    SolidState<Dim>& s, const std::vector<Precrack>& cracks);

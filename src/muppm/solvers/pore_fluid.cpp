@@ -49,7 +49,10 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
 
 template <int Dim>
 void PoreFluid<Dim>::apply_boundary(double t) {
-  for (const auto& load : pressure_loads_) state_.pressure[load.point] = load.function->value(t);
+  for (const auto& load : pressure_loads_) {  // a pressure face drains both spaces of its points
+    state_.pressure[load.point] = load.function->value(t);
+    if (state_.has_fracture[load.point]) state_.fracture_pressure[load.point] = state_.pressure[load.point];
+  }
   for (const auto& m : mirrors_) state_.pressure[m.point] = state_.pressure[m.image];  // no flow across a symmetry plane
   // A flux q_n (m/s) into the body spread over the layer as a source q_n / thickness (§7).
   for (const auto& load : flux_loads_) state_.source[load.point] = load.function->value(t) / layer_thickness_;
@@ -151,6 +154,14 @@ void PoreFluid<Dim>::update_masses(const SolidMesh<Dim>& mesh, SolidState<Dim>& 
   const MaterialSpec& m = case_.material;
   for (Index i = 0; i < mesh.cloud.size(); ++i)
     solid.mass[i] = (m.dry_density() + state_.saturation[i] * m.porosity * spec_.water.density) * mesh.cloud.volume[i];  // (1)
+}
+
+template <int Dim>
+double PoreFluid<Dim>::boundary_outflow(const SolidMesh<Dim>& mesh) const {
+  double total = 0.0;
+  for (Index i = 0; i < mesh.cloud.size(); ++i)
+    if (state_.prescribed[i]) total += mesh.cloud.volume[i] * state_.boundary_inflow[i];
+  return total;
 }
 
 template <int Dim>

@@ -42,6 +42,9 @@ class PoreFluid {
   double undrained_modulus() const;
   // The fluid's explicit stable step at the current state (before the safety factor).
   double stable_step(const SolidMesh<Dim>& mesh) const { return fluid_stable_step(mesh, stab_, ctx_, state_); }
+  // Water leaving the body through pressure-prescribed layers (m^3/s; per thickness h in 2-D),
+  // at the pressures of the last sub-step.
+  double boundary_outflow(const SolidMesh<Dim>& mesh) const;
   // Water volume in the body (bulk + fracture spaces), for mass-balance checks.
   double water_volume(const SolidMesh<Dim>& mesh) const;
 
