@@ -73,3 +73,19 @@ TEST(Family, InteriorFamilySizesOfAThreeSpacingHorizon) {
   const Index center3 = (3 * 7 + 3) * 7 + 3;
   EXPECT_EQ(fam3.end(center3) - fam3.begin(center3), 122);
 }
+
+TEST(Family, BondsExactlyAHorizonLongOnSpacingsThatAreNotBinaryFractions) {
+  // Spacings such as 1/60 or 1/150 (Example 2's grid 1) put pairs exactly a horizon apart
+  // across cell boundaries with rounding; the cell list must still find every one of them.
+  for (double dx : {1.0 / 60, 1.0 / 150, 0.1 / 3}) {
+    test::Block b;
+    b.nx = 14;
+    b.ny = 9;
+    b.dx = dx;
+    b.factor = 3.0;
+    b.extra = "boundaries:\n  - {face: left, traction: {x: 1}}\n  - {face: bottom, traction: {y: 1}}\n";
+    Case c = test::block_case(b);
+    auto cloud = generate_points<2>(c);
+    expect_matches_brute_force<2>(cloud, c.horizon, build_family<2>(cloud, c.horizon));
+  }
+}

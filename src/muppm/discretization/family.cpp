@@ -31,7 +31,9 @@ struct CellList {
       hi = hi.cwiseMax(x);
     }
     origin = lo;
-    edge = horizon;
+    // A little over the horizon, so that two grid points exactly a horizon apart never fall two
+    // cells apart by rounding (they belong to each other's family, see reach2 below).
+    edge = horizon * (1.0 + 1e-6);
     for (int a = 0; a < Dim; ++a) cells[a] = std::max<long>(1, static_cast<long>((hi[a] - lo[a]) / edge) + 1);
     const long total = cells[0] * cells[1] * cells[2];
     std::vector<Index> count(total + 1, 0);
