@@ -32,3 +32,5 @@ add_test(NAME regression.ex2a_smoke
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/crack_smoke.sh ${MUPPM_BIN} ${PY} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ex2a-smoke ex2a-smoke tip_x)
 add_test(NAME regression.ex2b_smoke
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/crack_smoke.sh ${MUPPM_BIN} ${PY} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ex2b-smoke ex2b-smoke tip_speed)
+add_test(NAME verification.V8_terzaghi
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/terzaghi.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/v8)

@@ -206,8 +206,10 @@ double fluid_stable_step(const SolidMesh<Dim>& mesh, const FlowStabilization& st
   const Index n = mesh.cloud.size();
   const double exchange_factor = 2.0 / (ctx.spacing * ctx.spacing);
   // The correspondence flow behaves like a bond-based diffusion of micro-conductivity c_p; the
-  // stabilization adds G of it (tested against the operator's largest eigenvalue, V3/V8 tests).
-  const double bulk_factor = (1.0 + stab.G) * stab.factor;
+  // stabilization adds G of it. The row sum of that diffusion over-estimates the largest
+  // eigenvalue about fourfold on the grid (test_pore_water.cpp, StableStepBoundsTheFlowOperator:
+  // the bound with this factor is 0.4 of the true limit), hence the 1/2.
+  const double bulk_factor = 0.5 * (1.0 + stab.G) * stab.factor;
   double limit = std::numeric_limits<double>::infinity();
 #pragma omp parallel for schedule(static) reduction(min : limit)
   for (Index i = 0; i < n; ++i) {

@@ -1,0 +1,234 @@
+// The pore water (formulation.md §2-§5): V1 for the pressure (a linear pressure has an exact
+// gradient and no net flow), V3 for the pressure (a checkerboard is invisible to the nonlocal
+// gradient and decays only through the flow stabilization), the fluid's stable step against the
+// flow operator's spectrum, V9 (undrained storage, unsaturated and saturated), the pore forces
+// with the initial effective stress, and V10 (cubic-law flux of a uniform-aperture fracture band).
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "muppm/kernels/fluid_kernels.hpp"
+#include "support/fields.hpp"
+#include "support/test_cases.hpp"
+
+using namespace muppm;
+
+namespace {
+
+const char* saturated_fluid =
+    "fluid:\n  water: {density: 1000, viscosity: 1.0e-3, bulk_modulus: 2.2e9}\n"
+    "  permeability: 1.0e-12\n  retention: {model: saturated}\n";
+
+const char* unsaturated_fluid =
+    "fluid:\n  water: {density: 1000, viscosity: 1.0e-3, bulk_modulus: 2.2e9}\n"
+    "  hydraulic_conductivity: 1.0e-20\n  retention: {air_entry_pressure: 5.0e5, n: 1.8}\n";
+
+test::Block fluid_block(const std::string& fluid, int n = 12, double G = 0.5) {
+  test::Block b;
+  b.nx = b.ny = n;
+  b.extra = fluid + "  stabilization: " + std::to_string(G) + "\n";
+  return b;
+}
+
+// The fluid pieces of a case, driven by hand.
+struct FluidRig {
+  ExplicitDynamics<2> sim;
+  PoreFluid<2> fluid;
+  FluidContext<2> ctx;
+  FlowStabilization stab;
+
+  explicit FluidRig(const test::Block& b)
+      : sim(test::block_case(b)), fluid(sim.spec(), sim.mesh()),
+        ctx{Vec<2>::Zero(), sim.spec().spacing, sim.spec().material.porosity},
+        stab(flow_stabilization(2, sim.spec().fluid.stabilization, sim.spec().horizon, 1.0)) {
+    fluid.start(sim.mesh(), sim.state());
+  }
+  // The bulk rate dp/dt at the pressures now, the skeleton at rest.
+  const std::vector<double>& rates() {
+    auto& f = fluid.state();
+    update_fluid_constitutive(sim.spec().fluid, ctx, sim.state().crack_width, f);
+    compute_potential_gradient(sim.mesh(), ctx, f);
+    compute_fluid_rates(sim.mesh(), stab, ctx, f);
+    return f.rate;
+  }
+};
+
+}  // namespace
+
+TEST(PorePressure, LinearPressureHasExactGradientAndNoNetFlow) {
+  FluidRig rig(fluid_block(saturated_fluid));
+  auto& f = rig.fluid.state();
+  const auto& X = rig.sim.cloud().position;
+  for (Index i = 0; i < rig.sim.cloud().size(); ++i) f.pressure[i] = 1e5 + 3e6 * X[i][0] - 2e6 * X[i][1];
+  const auto& rate = rig.rates();
+  double scale = 0.0;
+  for (Index i = 0; i < rig.sim.cloud().size(); ++i) {
+    EXPECT_NEAR(f.gradient[i][0], 3e6, 1e-10 * 3e6) << i;  // (20), every point
+    EXPECT_NEAR(f.gradient[i][1], -2e6, 1e-10 * 3e6) << i;
+    scale = std::max(scale, std::abs(rate[i]));
+  }
+  ASSERT_GT(scale, 0.0);  // the faces do see net flow (no layer there)
+  for (Index i = 0; i < rig.sim.cloud().size(); ++i)
+    if (test::interior(rig.sim, i, 2.0)) {
+      EXPECT_LT(std::abs(rate[i]), 1e-10 * scale) << i;
+    }
+}
+
+TEST(PorePressure, CheckerboardDecaysOnlyThroughTheStabilization) {
+  double decay[2] = {0.0, 0.0};
+  for (int k = 0; k < 2; ++k) {
+    FluidRig rig(fluid_block(saturated_fluid, 16, k == 0 ? 0.0 : 0.5));
+    auto& f = rig.fluid.state();
+    const double dx = rig.sim.spec().spacing;
+    for (Index i = 0; i < rig.sim.cloud().size(); ++i) {
+      const auto& x = rig.sim.cloud().position[i];
+      const long parity = std::lround(x[0] / dx - 0.5) + std::lround(x[1] / dx - 0.5);
+      f.pressure[i] = parity % 2 == 0 ? 1e3 : -1e3;
+    }
+    const auto& rate = rig.rates();
+    double worst = -1e300, sum = 0.0;
+    for (Index i = 0; i < rig.sim.cloud().size(); ++i) {
+      if (!test::interior(rig.sim, i, 2.0)) continue;
+      worst = std::max(worst, rate[i] * f.pressure[i]);
+      sum += std::abs(rate[i]);
+    }
+    decay[k] = sum;
+    if (k == 1) {
+      EXPECT_LT(worst, 0.0) << "every interior point must move back toward the mean";
+    }
+  }
+  EXPECT_LT(decay[0], 1e-9 * decay[1]) << "the nonlocal gradient sees no checkerboard";
+  EXPECT_GT(decay[1], 0.0);
+}
+
+TEST(PorePressure, StableStepBoundsTheFlowOperator) {
+  FluidRig rig(fluid_block(saturated_fluid, 8));
+  auto& f = rig.fluid.state();
+  const Index n = rig.sim.cloud().size();
+  Eigen::MatrixXd A(n, n);
+  for (Index k = 0; k < n; ++k) {
+    std::fill(f.pressure.begin(), f.pressure.end(), 0.0);
+    f.pressure[k] = 1.0;
+    const auto& rate = rig.rates();
+    for (Index i = 0; i < n; ++i) A(i, k) = rate[i];
+  }
+  Eigen::EigenSolver<Eigen::MatrixXd> eig(A, false);
+  double largest = 0.0, growth = 0.0;
+  for (Index i = 0; i < n; ++i) {
+    largest = std::max(largest, std::abs(eig.eigenvalues()[i]));
+    growth = std::max(growth, eig.eigenvalues()[i].real());
+  }
+  EXPECT_LT(growth, 1e-9 * largest) << "the flow operator must not amplify";
+  std::fill(f.pressure.begin(), f.pressure.end(), 0.0);
+  rig.rates();
+  const double bound = rig.fluid.stable_step(rig.sim.mesh());
+  const double exact = 2.0 / largest;  // forward Euler on real negative eigenvalues
+  EXPECT_LE(bound, exact) << "bound " << bound << " true limit " << exact;
+  EXPECT_GT(bound, 0.3 * exact) << "bound " << bound << " true limit " << exact;
+  RecordProperty("fluid_step_bound_over_limit", std::to_string(bound / exact));
+}
+
+namespace {
+
+// V9: compress the block affinely (every point the same volume change), so no water moves, in
+// `steps` steps of the fluid; returns the pressure of a point and its initial value.
+std::pair<double, double> undrained(const std::string& fluid, double p0, double volumetric, int steps) {
+  test::Block b = fluid_block(fluid, 10);
+  b.extra += "initial:\n  - {pressure: " + std::to_string(p0) + "}\n";
+  FluidRig rig(b);
+  auto& s = rig.sim.state();
+  const Vec<2> center = test::box_center(rig.sim);
+  for (int k = 1; k <= steps; ++k) {
+    const double eps = 0.5 * volumetric * k / steps;  // 2-D: tr = 2 eps
+    for (Index i = 0; i < rig.sim.cloud().size(); ++i) s.displacement[i] = eps * (rig.sim.cloud().position[i] - center);
+    rig.sim.refresh(false);
+    rig.fluid.advance(0.0, 1e-6, rig.sim.mesh(), s);
+  }
+  const Index probe = test::nearest_point(rig.sim, center);
+  return {rig.fluid.state().pressure[probe], p0};
+}
+
+}  // namespace
+
+TEST(PorePressure, V9UndrainedCompressionOfAnUnsaturatedBlock) {
+  const RetentionSpec r{"van_genuchten", 5e5, 1.8, 1.0 - 1.0 / 1.8};
+  const WaterSpec w;
+  const double phi = 0.2, p0 = -5e4, dv = -2e-4;
+  // The exact undrained path dp/d(eps_v) = -S(p) / C(p), by a fine Runge-Kutta integration.
+  auto slope = [&](double p) { return -r.saturation(p) / storage_coefficient(phi, r, w, p); };
+  double p = p0;
+  const int fine = 20000;
+  for (int k = 0; k < fine; ++k) {
+    const double h = dv / fine;
+    const double k1 = slope(p), k2 = slope(p + 0.5 * h * k1), k3 = slope(p + 0.5 * h * k2), k4 = slope(p + h * k3);
+    p += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  const auto [got, start] = undrained(unsaturated_fluid, p0, dv, 400);
+  EXPECT_NEAR(got - start, p - p0, 0.01 * std::abs(p - p0));
+  RecordProperty("unsaturated_dp_over_exact", std::to_string((got - start) / (p - p0)));
+  // A small compression: dp = -S_r d(eps_v) / C at p0.
+  const double small = -1e-6;
+  const auto [got_small, start_small] = undrained(unsaturated_fluid, p0, small, 20);
+  const double linear = -r.saturation(p0) * small / storage_coefficient(phi, r, w, p0);
+  EXPECT_NEAR(got_small - start_small, linear, 0.01 * std::abs(linear));
+}
+
+TEST(PorePressure, V9UndrainedCompressionSaturated) {
+  const double dv = -1e-5;
+  const auto [got, start] = undrained(unsaturated_fluid, 0.0, dv, 10);
+  const double expected = -dv * 2.2e9 / 0.2;  // S = 1, C = phi / K_w
+  EXPECT_NEAR(got - start, expected, 0.01 * expected);
+}
+
+TEST(PoreForces, ZeroTotalStressBalancesTheInitialSuction) {
+  for (bool balanced : {true, false}) {
+    test::Block b = fluid_block(unsaturated_fluid, 14);
+    b.extra += std::string("initial:\n  - {pressure: -5.0e4") + (balanced ? ", effective_stress: zero_total_stress" : "") + "}\n";
+    ExplicitDynamics<2> sim(test::block_case(b));
+    const auto& s = sim.state();
+    const double face_force = 5e4 * sim.spec().spacing;  // order of a face point's push (per unit thickness)
+    Vec<2> net = Vec<2>::Zero();
+    for (Index i = 0; i < sim.cloud().size(); ++i) {
+      const Vec<2> total = s.force[i] + s.pore_force[i];
+      net += s.pore_force[i];
+      if (balanced) {
+        EXPECT_LT(total.norm(), 1e-9 * face_force) << i;
+      } else if (test::interior(sim, i, 2.0)) {  // neighbours with full families too
+        EXPECT_LT(s.pore_force[i].norm(), 1e-9 * face_force) << i;
+      }
+    }
+    EXPECT_LT(net.norm(), 1e-9 * face_force);
+    if (!balanced) {  // suction pulls the free faces in
+      const Index top = test::nearest_point(sim, Vec<2>(0.035, 0.0699));
+      EXPECT_LT(s.pore_force[top][1], -1e-3 * face_force);
+    }
+  }
+}
+
+TEST(FractureFlow, V10UniformApertureBandCarriesTheCubicLawFlux) {
+  const double a = 1e-4, dp = 1e5, mu = 1e-3, length = 0.18;
+  test::Block b;
+  b.nx = 36;
+  b.ny = 8;
+  b.extra = "fluid:\n  water: {viscosity: 1.0e-3}\n  hydraulic_conductivity: 1.0e-20\n  retention: {model: saturated}\n"
+            "  residual_aperture: 1.0e-4\n"
+            "fracture:\n  energy_release_rate: 1.0e6\n  precracks:\n    - {from: [-0.03, 0.02], to: [0.21, 0.02]}\n"
+            "boundaries:\n  - {face: left, pressure: 1.0e5}\n  - {face: right, pressure: 0}\n";
+  FluidRig rig(b);
+  // The skeleton stays at rest (the crack width is 0, so the aperture is a_min = a everywhere).
+  // Steady after a few L^2 / D (D = a^2 K_w / (12 mu) = 1.8e3 m^2/s): 1.8e-5 s.
+  for (int k = 0; k < 10; ++k) rig.fluid.advance(k * 1e-5, 1e-5, rig.sim.mesh(), rig.sim.state());
+  const auto& f = rig.fluid.state();
+  const auto& cloud = rig.sim.cloud();
+  double out_right = 0.0, in_left = 0.0;
+  for (Index i = 0; i < cloud.size(); ++i) {
+    if (!f.prescribed[i]) continue;
+    const bool right = cloud.position[i][0] > length;
+    (right ? out_right : in_left) += cloud.volume[i] * f.boundary_inflow[i];
+  }
+  const double cubic_law = a * a * a * dp / (12.0 * mu * length);  // per unit thickness
+  EXPECT_NEAR(out_right, cubic_law, 0.05 * cubic_law);
+  EXPECT_NEAR(-in_left, cubic_law, 0.05 * cubic_law);  // steady: what enters leaves
+  RecordProperty("cubic_law_flux_ratio", std::to_string(out_right / cubic_law));
+}
