@@ -26,7 +26,7 @@ regions:
   top_guard: {box: {min: [-1.0, 0.38], max: [2.0, 1.0]}, no_fail: true}
   bottom_guard: {box: {min: [-1.0, -1.0], max: [2.0, 0.02]}, no_fail: true}
 fracture:
-  energy_release_rate: 2000.0      # J/m^2 (provisional: calibration open, docs/examples.md)
+  energy_release_rate: 2600.0      # J/m^2, the calibration study of docs/examples.md
   critical_damage: 0.35
   precracks:
     - {from: [-0.01, 0.2], to: [0.5, 0.2]}

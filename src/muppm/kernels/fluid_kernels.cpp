@@ -34,25 +34,33 @@ void compute_fluid_shape(const SolidMesh<Dim>& mesh, FluidState<Dim>& f) {
 }
 
 template <int Dim>
+void update_fracture_fractions(const FluidSpec& spec, const FluidContext<Dim>& ctx, const std::vector<double>& crack_width,
+                               FluidState<Dim>& f) {
+  const Index n = static_cast<Index>(f.pressure.size());
+  for (Index i = 0; i < n; ++i)
+    if (f.has_fracture[i]) f.fracture_fraction[i] = fracture_fraction(std::max(crack_width[i], spec.residual_aperture), ctx.spacing);
+}
+
+template <int Dim>
 void update_fluid_constitutive(const FluidSpec& spec, const FluidContext<Dim>& ctx, const std::vector<double>& crack_width,
                                FluidState<Dim>& f) {
   const RetentionSpec& r = spec.retention;
   const double saturated_mobility = spec.permeability.mobility(spec.water);
-  const double compressibility = std::isinf(spec.water.bulk_modulus) ? 0.0 : 1.0 / spec.water.bulk_modulus;
+  const double beta = compressibility(spec.water);
   const Index n = static_cast<Index>(f.pressure.size());
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    const double s = r.saturation(f.pressure[i]);                                        // (10)
-    f.saturation[i] = s;
-    f.storage[i] = storage_coefficient(ctx.porosity, r, spec.water, f.pressure[i]);     // §5
-    f.mobility[i] = r.relative_permeability(s) * saturated_mobility;                    // (24), (26)
+    const RetentionSpec::State st = r.state(f.pressure[i]);                              // (10), (26)
+    f.saturation[i] = st.saturation;
+    f.storage[i] = storage_coefficient(ctx.porosity, st, spec.water);                    // §5
+    f.mobility[i] = st.relative_permeability * saturated_mobility;                       // (24)
     if (!f.has_fracture[i]) continue;
     const double aperture = std::max(crack_width[i], spec.residual_aperture);
-    const double sf = r.saturation(f.fracture_pressure[i]);
-    f.fracture_saturation[i] = sf;
+    const RetentionSpec::State sf = r.state(f.fracture_pressure[i]);                     // (27)
+    f.fracture_saturation[i] = sf.saturation;
     f.fracture_fraction[i] = fracture_fraction(aperture, ctx.spacing);
-    f.fracture_storage[i] = f.fracture_fraction[i] * (r.saturation_slope(f.fracture_pressure[i]) + sf * compressibility);
-    f.fracture_mobility[i] = r.relative_permeability(sf) * fracture_mobility(aperture, ctx.spacing, spec.water.viscosity);  // (25), (27), (28)
+    f.fracture_storage[i] = f.fracture_fraction[i] * (sf.slope + sf.saturation * beta);
+    f.fracture_mobility[i] = sf.relative_permeability * fracture_mobility(aperture, ctx.spacing, spec.water.viscosity);  // (25), (28)
   }
 }
 
@@ -262,6 +270,8 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, A
 
 template void compute_fluid_shape<2>(const SolidMesh<2>&, FluidState<2>&);
 template void compute_fluid_shape<3>(const SolidMesh<3>&, FluidState<3>&);
+template void update_fracture_fractions<2>(const FluidSpec&, const FluidContext<2>&, const std::vector<double>&, FluidState<2>&);
+template void update_fracture_fractions<3>(const FluidSpec&, const FluidContext<3>&, const std::vector<double>&, FluidState<3>&);
 template void update_fluid_constitutive<2>(const FluidSpec&, const FluidContext<2>&, const std::vector<double>&, FluidState<2>&);
 template void update_fluid_constitutive<3>(const FluidSpec&, const FluidContext<3>&, const std::vector<double>&, FluidState<3>&);
 template void compute_fracture_norm<2>(const SolidMesh<2>&, FluidState<2>&);

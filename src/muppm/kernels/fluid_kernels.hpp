@@ -40,6 +40,11 @@ template <int Dim>
 void update_fluid_constitutive(const FluidSpec& spec, const FluidContext<Dim>& ctx, const std::vector<double>& crack_width,
                                FluidState<Dim>& f);
 
+// A_i of the points with a fracture space, from the crack width (49) floored at a_min.
+template <int Dim>
+void update_fracture_fractions(const FluidSpec& spec, const FluidContext<Dim>& ctx, const std::vector<double>& crack_width,
+                               FluidState<Dim>& f);
+
 // The fracture band's normaliser at points with a fracture space: the largest eigenvalue of
 // sum_j w xi (x) xi V_j over the fractured neighbours (the band's direction, formulation.md §5).
 template <int Dim>

@@ -33,18 +33,28 @@ struct RetentionSpec {
     return std::pow(1.0 + std::pow(-p / air_entry_pressure, n), -m);  // (10)
   }
   // dS_r/dp (>= 0): suction drains the pores.
-  double saturation_slope(double p) const {
-    if (saturated() || p >= 0.0) return 0.0;
-    const double x = -p / air_entry_pressure;
-    const double xn = std::pow(x, n);
-    return m * n * std::pow(x, n - 1.0) / air_entry_pressure * std::pow(1.0 + xn, -m - 1.0);
-  }
+  double saturation_slope(double p) const { return state(p).slope; }
   // Mualem (26)-(27): k_r = S^1/2 [1 - (1 - S^(1/m))^m]^2.
   double relative_permeability(double s) const {
     if (saturated() || s >= 1.0) return 1.0;
     if (s <= 0.0) return 0.0;
     const double inner = 1.0 - std::pow(1.0 - std::pow(s, 1.0 / m), m);
     return std::sqrt(s) * inner * inner;
+  }
+
+  // S_r, dS_r/dp and k_r at one pressure with three pow calls: with x = s/s_a and
+  // b = 1 + x^n, S = b^-m, S^(1/m) = 1/b, so 1 - S^(1/m) = x^n / b (the kernels' hot path).
+  struct State {
+    double saturation = 1.0, slope = 0.0, relative_permeability = 1.0;
+  };
+  State state(double p) const {
+    if (saturated() || p >= 0.0) return {};
+    const double x = -p / air_entry_pressure;
+    const double xn = std::pow(x, n);
+    const double b = 1.0 + xn;
+    const double s = std::pow(b, -m);  // (10)
+    const double inner = 1.0 - std::pow(xn / b, m);
+    return {s, m * n * xn / (x * air_entry_pressure) * s / b, std::sqrt(s) * inner * inner};
   }
 };
 
@@ -61,9 +71,12 @@ struct PermeabilitySpec {
 };
 
 // Storage per unit volume and pressure, C = phi dS_r/dp + phi S_r / K_w (formulation.md §5).
+inline double compressibility(const WaterSpec& w) { return std::isinf(w.bulk_modulus) ? 0.0 : 1.0 / w.bulk_modulus; }
+inline double storage_coefficient(double porosity, const RetentionSpec::State& st, const WaterSpec& w) {
+  return porosity * (st.slope + st.saturation * compressibility(w));
+}
 inline double storage_coefficient(double porosity, const RetentionSpec& r, const WaterSpec& w, double p) {
-  const double compressibility = std::isinf(w.bulk_modulus) ? 0.0 : 1.0 / w.bulk_modulus;
-  return porosity * (r.saturation_slope(p) + r.saturation(p) * compressibility);
+  return storage_coefficient(porosity, r.state(p), w);
 }
 
 // Fracture space at a fractured point (25), (28): the crack of width a fills the fraction

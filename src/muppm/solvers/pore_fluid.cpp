@@ -101,7 +101,7 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
     state_.volumetric_rate[i] = (strain - state_.volumetric_strain[i]) / dt;
     state_.volumetric_strain[i] = strain;
   }
-  update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
+  update_fracture_fractions(spec_, ctx_, solid.crack_width, state_);
   open_fractures(spec_, state_);
   update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
   last_stable_step_ = fluid_stable_step(mesh, stab_, ctx_, state_);
