@@ -6,7 +6,8 @@ usage: plot_fields.py RUN_DIR [--field F] [--component C] [--magnification M] [-
 Defaults come from the run's case.yaml (output.plot), else velocity magnitude at magnification 1.
 Positions are X + M u (the reference points displaced by M times the displacement). Components:
 x, y, z, magnitude for vectors; xx, xy, yx, yy, zz, ... for tensors; micro_rotation is drawn in
-degrees (about z in 2-D; its magnitude in 3-D unless a component is named). 3-D runs show the
+degrees (about z in 2-D; its magnitude in 3-D unless a component is named); pore and fracture
+pressures in kPa. 3-D runs show the
 points of the mid-plane z slice. The colour limits are the same for every snapshot: [0, 1] for
 damage, else the 0.5 and 99.5 percentiles over all snapshots (a few detached, spinning points
 would otherwise flatten the map), or --limits. Reads the files with VTK's XML reader.
@@ -39,8 +40,11 @@ UNITS = {
     "damage": "-",
     "fractured": "-",
     "crack_width": "mm",
+    "pore_pressure": "kPa",
+    "fracture_pressure": "kPa",
+    "saturation": "-",
 }
-SCALE = {"micro_rotation": 180.0 / np.pi, "stress": 1e-6, "crack_width": 1e3}
+SCALE = {"micro_rotation": 180.0 / np.pi, "stress": 1e-6, "crack_width": 1e3, "pore_pressure": 1e-3, "fracture_pressure": 1e-3}
 VECTOR_COMPONENTS = {"x": 0, "y": 1, "z": 2}
 TENSOR_COMPONENTS = {a + b: 3 * i + j for i, a in enumerate("xyz") for j, b in enumerate("xyz")}
 
@@ -128,7 +132,7 @@ def main():
     elif field == "damage":
         lo, hi = 0.0, 1.0
     else:
-        lo, hi = (float(q) for q in np.percentile(every, [0.5, 99.5]))
+        lo, hi = (float(q) for q in np.nanpercentile(every, [0.5, 99.5]))  # NaN: no fracture space
     if hi <= lo:
         hi = lo + 1e-30
     written = []

@@ -49,7 +49,7 @@ struct FluidRig {
     auto& f = fluid.state();
     update_fluid_constitutive(sim.spec().fluid, ctx, sim.state().crack_width, f);
     compute_potential_gradient(sim.mesh(), ctx, f);
-    compute_fluid_rates(sim.mesh(), stab, ctx, f);
+    compute_bulk_rates(sim.mesh(), stab, ctx, f);
     return f.rate;
   }
 };
@@ -122,7 +122,7 @@ TEST(PorePressure, StableStepBoundsTheFlowOperator) {
   EXPECT_LT(growth, 1e-9 * largest) << "the flow operator must not amplify";
   std::fill(f.pressure.begin(), f.pressure.end(), 0.0);
   rig.rates();
-  const double bound = rig.fluid.stable_step(rig.sim.mesh());
+  const double bound = rig.fluid.stable_steps(rig.sim.mesh()).bulk;
   const double exact = 2.0 / largest;  // forward Euler on real negative eigenvalues
   EXPECT_LE(bound, exact) << "bound " << bound << " true limit " << exact;
   EXPECT_GT(bound, 0.3 * exact) << "bound " << bound << " true limit " << exact;
@@ -225,10 +225,41 @@ TEST(FractureFlow, V10UniformApertureBandCarriesTheCubicLawFlux) {
   for (Index i = 0; i < cloud.size(); ++i) {
     if (!f.prescribed[i]) continue;
     const bool right = cloud.position[i][0] > length;
-    (right ? out_right : in_left) += cloud.volume[i] * f.boundary_inflow[i];
+    (right ? out_right : in_left) += cloud.volume[i] * (f.boundary_inflow[i] + f.fracture_boundary_inflow[i]);
   }
   const double cubic_law = a * a * a * dp / (12.0 * mu * length);  // per unit thickness
   EXPECT_NEAR(out_right, cubic_law, 0.05 * cubic_law);
   EXPECT_NEAR(-in_left, cubic_law, 0.05 * cubic_law);  // steady: what enters leaves
   RecordProperty("cubic_law_flux_ratio", std::to_string(out_right / cubic_law));
+}
+
+TEST(FractureFlow, BulkAndFractureExchangeConservesWater) {
+  // A closed block (no pressure faces): a pre-crack whose fracture space starts at a deeper
+  // suction than the bulk draws water from it (14); the sub-cycled exchange gives back to the
+  // bulk what the fracture took (exactly in the linearised storage C dp the explicit update uses;
+  // the water content S_r(p) is curved, so the measured balance carries the step's O(dp^2)).
+  test::Block b;
+  b.nx = 20;
+  b.ny = 10;
+  b.extra = std::string(unsaturated_fluid) + "  residual_aperture: 1.0e-4\n" +
+            "fracture:\n  energy_release_rate: 1.0e6\n  precracks:\n    - {from: [0.02, 0.025], to: [0.08, 0.025]}\n"
+            "initial:\n  - {pressure: -5.0e4, fracture_pressure: -3.0e5}\n";
+  b.extra.replace(b.extra.find("1.0e-20"), 7, "1.0e-7");  // a permeable bulk, so the exchange is fast
+  FluidRig rig(b);
+  const double before = rig.fluid.water_volume(rig.sim.mesh());
+  double fracture_before = 0.0, fracture_after = 0.0;
+  auto fracture_water = [&] {
+    const auto& f = rig.fluid.state();
+    double w = 0.0;
+    for (Index i = 0; i < rig.sim.cloud().size(); ++i)
+      if (f.has_fracture[i]) w += f.fracture_fraction[i] * f.fracture_saturation[i] * rig.sim.cloud().volume[i];
+    return w;
+  };
+  fracture_before = fracture_water();
+  for (int k = 0; k < 20; ++k) rig.fluid.advance(k * 1e-4, 1e-4, rig.sim.mesh(), rig.sim.state());
+  fracture_after = fracture_water();
+  const double after = rig.fluid.water_volume(rig.sim.mesh());
+  ASSERT_GT(fracture_after - fracture_before, 0.0) << "the fracture space must take water from the bulk";
+  EXPECT_LT(std::abs(after - before), 1e-2 * (fracture_after - fracture_before));
+  RecordProperty("water_balance_over_exchanged", std::to_string((after - before) / (fracture_after - fracture_before)));
 }

@@ -39,13 +39,14 @@ struct FluidState {
   std::vector<double> source;
   // At prescribed points, the water flowing in from the body per unit volume (1/s): summed
   // over the layers it is the outflow through the boundary.
-  std::vector<double> boundary_inflow;
+  std::vector<double> boundary_inflow, fracture_boundary_inflow;  // bulk, fracture space
+  std::vector<double> exchange_integral;  // the exchange over the fracture sub-steps (per volume)
 
   void resize(Index n) {
     for (auto* a : {&pressure, &fracture_pressure, &saturation, &storage, &mobility, &fracture_saturation,
                     &fracture_storage, &fracture_mobility, &fracture_fraction, &fracture_fraction_old,
                     &inverse_length_sum, &fracture_norm, &volumetric_strain, &volumetric_rate, &rate,
-                    &fracture_rate, &exchange, &source, &boundary_inflow})
+                    &fracture_rate, &exchange, &source, &boundary_inflow, &fracture_boundary_inflow, &exchange_integral})
       a->assign(n, 0.0);
     has_fracture.assign(n, 0);
     prescribed.assign(n, 0);

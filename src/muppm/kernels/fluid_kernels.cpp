@@ -65,6 +65,23 @@ void update_fluid_constitutive(const FluidSpec& spec, const FluidContext<Dim>& c
 }
 
 template <int Dim>
+void update_fracture_constitutive(const FluidSpec& spec, const FluidContext<Dim>& ctx, const std::vector<double>& crack_width,
+                                  const std::vector<Index>& points, FluidState<Dim>& f) {
+  const RetentionSpec& r = spec.retention;
+  const double beta = compressibility(spec.water);
+  const Index count = static_cast<Index>(points.size());
+#pragma omp parallel for schedule(static)
+  for (Index k = 0; k < count; ++k) {
+    const Index i = points[k];
+    const double aperture = std::max(crack_width[i], spec.residual_aperture);
+    const RetentionSpec::State sf = r.state(f.fracture_pressure[i]);  // (27)
+    f.fracture_saturation[i] = sf.saturation;
+    f.fracture_storage[i] = f.fracture_fraction[i] * (sf.slope + sf.saturation * beta);
+    f.fracture_mobility[i] = sf.relative_permeability * fracture_mobility(aperture, ctx.spacing, spec.water.viscosity);  // (25), (28)
+  }
+}
+
+template <int Dim>
 void compute_fracture_norm(const SolidMesh<Dim>& mesh, FluidState<Dim>& f) {
   const auto& X = mesh.cloud.position;
   const auto& V = mesh.cloud.volume;
@@ -111,13 +128,12 @@ void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<D
 }
 
 template <int Dim>
-void compute_fluid_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
-                         FluidState<Dim>& f) {
+void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
+                        FluidState<Dim>& f) {
   const auto& X = mesh.cloud.position;
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
   const Index n = mesh.cloud.size();
-  const double exchange_factor = 2.0 / (ctx.spacing * ctx.spacing);  // (14): 2 M (p_f - p) / d^2
   const double half_g = 0.5 * stab.G;
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
@@ -135,16 +151,22 @@ void compute_fluid_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& st
                            half_g * w / xi.norm() * (c_i * r_ij - c_j * r_ji);
       divergence += V[j] * q_net;
     }
-    double exchange = 0.0;
-    if (f.has_fracture[i] && !f.prescribed[i]) exchange = -exchange_factor * f.mobility[i] * (f.fracture_pressure[i] - f.pressure[i]);  // (14)
-    f.exchange[i] = exchange;
-    f.rate[i] = f.prescribed[i] ? 0.0
-                                : (-f.saturation[i] * f.volumetric_rate[i] - divergence - exchange + f.source[i]) / f.storage[i];  // (12)
+    f.rate[i] = f.prescribed[i] ? 0.0 : (-f.saturation[i] * f.volumetric_rate[i] - divergence + f.source[i]) / f.storage[i];  // (12)
     f.boundary_inflow[i] = f.prescribed[i] ? -divergence : 0.0;
-    if (!f.has_fracture[i]) {
-      f.fracture_rate[i] = 0.0;
-      continue;
-    }
+  }
+}
+
+template <int Dim>
+void compute_fracture_rates(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
+                            FluidState<Dim>& f) {
+  const auto& X = mesh.cloud.position;
+  const auto& V = mesh.cloud.volume;
+  const Family& fam = mesh.family;
+  const Index count = static_cast<Index>(points.size());
+  const double exchange_factor = 2.0 / (ctx.spacing * ctx.spacing);  // (14): 2 M (p_f - p) / d^2
+#pragma omp parallel for schedule(static)
+  for (Index k = 0; k < count; ++k) {
+    const Index i = points[k];
     // Fracture space (13): sum_j 2 M_ij (Phi_f,j - Phi_f,i) V_j / lambda_ij over the fractured
     // neighbours, lambda the band normalisers (exact for a quadratic potential along the band).
     double fracture_flow = 0.0;
@@ -158,10 +180,12 @@ void compute_fluid_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& st
       fracture_flow += fam.influence[b] * V[j] * 2.0 * mobility * dphi / norm;
     }
     if (f.prescribed[i]) {
+      f.exchange[i] = 0.0;
       f.fracture_rate[i] = 0.0;
-      f.boundary_inflow[i] += fracture_flow;
+      f.fracture_boundary_inflow[i] = fracture_flow;
     } else {
-      f.fracture_rate[i] = (fracture_flow + exchange) / f.fracture_storage[i];
+      f.exchange[i] = -exchange_factor * f.mobility[i] * (f.fracture_pressure[i] - f.pressure[i]);  // (14)
+      f.fracture_rate[i] = (fracture_flow + f.exchange[i]) / f.fracture_storage[i];
     }
   }
 }
@@ -207,8 +231,8 @@ void open_fractures(const FluidSpec& spec, FluidState<Dim>& f) {
 }
 
 template <int Dim>
-double fluid_stable_step(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
-                         const FluidState<Dim>& f) {
+FluidStableSteps fluid_stable_steps(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
+                                    const FluidState<Dim>& f) {
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
   const Index n = mesh.cloud.size();
@@ -218,13 +242,13 @@ double fluid_stable_step(const SolidMesh<Dim>& mesh, const FlowStabilization& st
   // eigenvalue about fourfold on the grid (test_pore_water.cpp, StableStepBoundsTheFlowOperator:
   // the bound with this factor is 0.4 of the true limit), hence the 1/2.
   const double bulk_factor = 0.5 * (1.0 + stab.G) * stab.factor;
-  double limit = std::numeric_limits<double>::infinity();
-#pragma omp parallel for schedule(static) reduction(min : limit)
+  double bulk = std::numeric_limits<double>::infinity(), fracture = std::numeric_limits<double>::infinity();
+#pragma omp parallel for schedule(static) reduction(min : bulk, fracture)
   for (Index i = 0; i < n; ++i) {
     if (f.prescribed[i]) continue;
     const double exchange = f.has_fracture[i] ? exchange_factor * f.mobility[i] : 0.0;
     const double bulk_rows = bulk_factor * f.mobility[i] * f.inverse_length_sum[i];
-    if (bulk_rows + exchange > 0.0) limit = std::min(limit, 2.0 * f.storage[i] / (2.0 * bulk_rows + exchange));
+    if (bulk_rows + exchange > 0.0) bulk = std::min(bulk, 2.0 * f.storage[i] / (2.0 * bulk_rows + exchange));
     if (!f.has_fracture[i]) continue;
     double fracture_rows = 0.0;
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
@@ -234,9 +258,9 @@ double fluid_stable_step(const SolidMesh<Dim>& mesh, const FlowStabilization& st
       fracture_rows += fam.influence[b] * V[j] * (f.fracture_mobility[i] + f.fracture_mobility[j]) / norm;
     }
     if (fracture_rows + exchange > 0.0)
-      limit = std::min(limit, 2.0 * f.fracture_storage[i] / (2.0 * fracture_rows + exchange));
+      fracture = std::min(fracture, 2.0 * f.fracture_storage[i] / (2.0 * fracture_rows + exchange));
   }
-  return limit;
+  return {bulk, fracture};
 }
 
 template <int Dim>
@@ -278,12 +302,18 @@ template void compute_fracture_norm<2>(const SolidMesh<2>&, FluidState<2>&);
 template void compute_fracture_norm<3>(const SolidMesh<3>&, FluidState<3>&);
 template void compute_potential_gradient<2>(const SolidMesh<2>&, const FluidContext<2>&, FluidState<2>&);
 template void compute_potential_gradient<3>(const SolidMesh<3>&, const FluidContext<3>&, FluidState<3>&);
-template void compute_fluid_rates<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, FluidState<2>&);
-template void compute_fluid_rates<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, FluidState<3>&);
+template void compute_bulk_rates<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, FluidState<2>&);
+template void compute_bulk_rates<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, FluidState<3>&);
+template void compute_fracture_rates<2>(const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&, FluidState<2>&);
+template void compute_fracture_rates<3>(const SolidMesh<3>&, const FluidContext<3>&, const std::vector<Index>&, FluidState<3>&);
+template void update_fracture_constitutive<2>(const FluidSpec&, const FluidContext<2>&, const std::vector<double>&,
+                                              const std::vector<Index>&, FluidState<2>&);
+template void update_fracture_constitutive<3>(const FluidSpec&, const FluidContext<3>&, const std::vector<double>&,
+                                              const std::vector<Index>&, FluidState<3>&);
 template void open_fractures<2>(const FluidSpec&, FluidState<2>&);
 template void open_fractures<3>(const FluidSpec&, FluidState<3>&);
-template double fluid_stable_step<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, const FluidState<2>&);
-template double fluid_stable_step<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, const FluidState<3>&);
+template FluidStableSteps fluid_stable_steps<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, const FluidState<2>&);
+template FluidStableSteps fluid_stable_steps<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, const FluidState<3>&);
 template void compute_pore_forces<2>(const SolidMesh<2>&, const FluidState<2>&, Array<Vec<2>>&, Array<Rot<2>>&);
 template void compute_pore_forces<3>(const SolidMesh<3>&, const FluidState<3>&, Array<Vec<3>>&, Array<Rot<3>>&);
 

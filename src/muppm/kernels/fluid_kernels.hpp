@@ -54,22 +54,36 @@ void compute_fracture_norm(const SolidMesh<Dim>& mesh, FluidState<Dim>& f);
 template <int Dim>
 void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, FluidState<Dim>& f);
 
-// dp/dt of (12) and dp_f/dt of (13) (without the opening term, see open_fractures) at the current
-// pressures, with the volumetric rate of the solid held over the step; exchange Q_s (14).
+// dp/dt of (12) at the current pressures without the exchange (the fracture step adds it), the
+// volumetric rate of the solid held over the step; at prescribed points the inflow from the body.
 template <int Dim>
-void compute_fluid_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
-                         FluidState<Dim>& f);
+void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
+                        FluidState<Dim>& f);
+
+// dp_f/dt of (13) (without the opening term, see open_fractures) and the exchange Q_s (14) at the
+// listed points with a fracture space, the bulk pressure held.
+template <int Dim>
+void compute_fracture_rates(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
+                            FluidState<Dim>& f);
+
+// S_rf, storage and mobility of the listed points' fracture spaces (the fracture sub-steps).
+template <int Dim>
+void update_fracture_constitutive(const FluidSpec& spec, const FluidContext<Dim>& ctx, const std::vector<double>& crack_width,
+                                  const std::vector<Index>& points, FluidState<Dim>& f);
 
 // The opening storage of the fracture space, -S_rf dA/dt in (13), as an exact mass update: the
 // water in the fracture, A S_rf(p_f) (1 + p_f/K_w), is kept while A changes to its new value.
 template <int Dim>
 void open_fractures(const FluidSpec& spec, FluidState<Dim>& f);
 
-// Largest stable forward-Euler step of the fluid at the current state (Gershgorin bound of the
-// bond-based equivalent of the flow operator, formulation.md §8).
+// Largest stable forward-Euler steps of the bulk and of the fracture spaces at the current state
+// (Gershgorin-type bounds of the bond-based equivalent of each flow operator, formulation.md §8).
+struct FluidStableSteps {
+  double bulk = 0.0, fracture = 0.0;
+};
 template <int Dim>
-double fluid_stable_step(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
-                         const FluidState<Dim>& f);
+FluidStableSteps fluid_stable_steps(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
+                                    const FluidState<Dim>& f);
 
 // The pore-pressure part of (8) and (11): -sum_j (P_ij - P_ji) V_j with P_ij = w (S p)_ij K^p_i^-1 xi
 // (37), (S p)_ij = S_rf p_f at i when i and j both carry a fracture space, else S_r p (9).

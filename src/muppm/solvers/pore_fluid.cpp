@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -68,9 +69,14 @@ void PoreFluid<Dim>::register_fractures(const SolidState<Dim>& solid, bool initi
     state_.fracture_pressure[i] = initial && !std::isnan(given) ? given : state_.pressure[i];  // §6: from p
     // The fracture space starts filled at its current opening; its later opening draws water (13).
     state_.fracture_fraction_old[i] = fracture_fraction(std::max(solid.crack_width[i], spec_.residual_aperture), ctx_.spacing);
+    state_.fracture_fraction[i] = state_.fracture_fraction_old[i];
+    fracture_points_.push_back(i);
     added = true;
   }
-  if (added) fracture_set_changed_ = true;
+  if (added) {
+    std::sort(fracture_points_.begin(), fracture_points_.end());
+    fracture_set_changed_ = true;
+  }
 }
 
 template <int Dim>
@@ -104,18 +110,22 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
   update_fracture_fractions(spec_, ctx_, solid.crack_width, state_);
   open_fractures(spec_, state_);
   update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
-  last_stable_step_ = fluid_stable_step(mesh, stab_, ctx_, state_);
-  const double allowed = spec_.safety * last_stable_step_;
-  const long substeps = std::max<long>(1, static_cast<long>(std::ceil(dt / allowed - 1e-9)));
-  if (substeps > 1000000)
-    throw InstabilityError(fmt::format("the fluid's stable step {:.3g} s needs {} sub-steps per coupling step of {:.3g} s",
-                                       last_stable_step_, substeps, dt));
-  last_substeps_ = static_cast<int>(substeps);
+  // Multirate explicit steps: the bulk at its own stable step, the fracture spaces (whose cubic-law
+  // diffusivity can be far larger) sub-cycled inside each bulk step with the bulk pressure held;
+  // the exchange the fracture sub-steps took is given back to the bulk, so water is conserved.
+  const FluidStableSteps limits = fluid_stable_steps(mesh, stab_, ctx_, state_);
+  last_stable_step_ = std::min(limits.bulk, limits.fracture);
+  const long bulk_steps = substeps_for(dt, limits.bulk);
+  const double h = dt / static_cast<double>(bulk_steps);
+  const long fracture_steps = fracture_points_.empty() ? 0 : substeps_for(h, limits.fracture);
+  if (bulk_steps * std::max<long>(1, fracture_steps) > 10000000)
+    throw InstabilityError(fmt::format("the fluid's stable step {:.3g} s needs more than 1e7 sub-steps per coupling step of {:.3g} s",
+                                       last_stable_step_, dt));
+  last_substeps_ = static_cast<int>(bulk_steps * std::max<long>(1, fracture_steps));
   max_substeps_ = std::max(max_substeps_, last_substeps_);
-  const double h = dt / static_cast<double>(substeps);
-  for (long k = 0; k < substeps; ++k) {
+  for (long k = 0; k < bulk_steps; ++k) {
     if (k > 0) update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
-    substep(t + static_cast<double>(k) * h, h, mesh);
+    substep(t + static_cast<double>(k) * h, h, fracture_steps, mesh, solid);
   }
   apply_boundary(t + dt);
   update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
@@ -128,19 +138,39 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
 }
 
 template <int Dim>
-void PoreFluid<Dim>::substep(double t, double h, const SolidMesh<Dim>& mesh) {
+long PoreFluid<Dim>::substeps_for(double span, double limit) const {
+  return std::max<long>(1, static_cast<long>(std::ceil(span / (spec_.safety * limit) - 1e-9)));
+}
+
+// One bulk step of length h: the bulk rate (12) at the start, `fracture_steps` forward-Euler steps
+// of the fracture spaces (13) with the exchange (14), then the bulk update with the exchanged water.
+template <int Dim>
+void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid) {
   apply_boundary(t);
   compute_potential_gradient(mesh, ctx_, state_);
   for (const auto& m : mirrors_) {  // the body sees the mirrored flow (symmetry layers, §7)
     state_.gradient[m.point] = reflect<Dim>(state_.gradient[m.image], m.axes);
     state_.flux[m.point] = reflect<Dim>(state_.flux[m.image], m.axes);
   }
-  compute_fluid_rates(mesh, stab_, ctx_, state_);
+  compute_bulk_rates(mesh, stab_, ctx_, state_);
+  const auto& points = fracture_points_;
+  const Index count = static_cast<Index>(points.size());
+  for (Index k = 0; k < count; ++k) state_.exchange_integral[points[k]] = 0.0;
+  const double hf = fracture_steps > 0 ? h / static_cast<double>(fracture_steps) : 0.0;
+  for (long k = 0; k < fracture_steps; ++k) {
+    if (k > 0) update_fracture_constitutive(spec_, ctx_, solid.crack_width, points, state_);
+    compute_fracture_rates(mesh, ctx_, points, state_);
+    for (Index m = 0; m < count; ++m) {
+      const Index i = points[m];
+      state_.fracture_pressure[i] += hf * state_.fracture_rate[i];
+      state_.exchange_integral[i] += hf * state_.exchange[i];
+    }
+  }
   const Index n = static_cast<Index>(state_.pressure.size());
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    state_.pressure[i] += h * state_.rate[i];
-    if (state_.has_fracture[i]) state_.fracture_pressure[i] += h * state_.fracture_rate[i];
+    if (state_.prescribed[i]) continue;
+    state_.pressure[i] += h * state_.rate[i] - state_.exchange_integral[i] / state_.storage[i];  // (12) with -Q_s
   }
 }
 
@@ -160,7 +190,7 @@ template <int Dim>
 double PoreFluid<Dim>::boundary_outflow(const SolidMesh<Dim>& mesh) const {
   double total = 0.0;
   for (Index i = 0; i < mesh.cloud.size(); ++i)
-    if (state_.prescribed[i]) total += mesh.cloud.volume[i] * state_.boundary_inflow[i];
+    if (state_.prescribed[i]) total += mesh.cloud.volume[i] * (state_.boundary_inflow[i] + state_.fracture_boundary_inflow[i]);
   return total;
 }
 

@@ -41,7 +41,7 @@ class PoreFluid {
   // over the current points.
   double undrained_modulus() const;
   // The fluid's explicit stable step at the current state (before the safety factor).
-  double stable_step(const SolidMesh<Dim>& mesh) const { return fluid_stable_step(mesh, stab_, ctx_, state_); }
+  FluidStableSteps stable_steps(const SolidMesh<Dim>& mesh) const { return fluid_stable_steps(mesh, stab_, ctx_, state_); }
   // Water leaving the body through pressure-prescribed layers (m^3/s; per thickness h in 2-D),
   // at the pressures of the last sub-step.
   double boundary_outflow(const SolidMesh<Dim>& mesh) const;
@@ -51,7 +51,8 @@ class PoreFluid {
  private:
   void apply_boundary(double t);
   void register_fractures(const SolidState<Dim>& solid, bool initial);
-  void substep(double t, double dt, const SolidMesh<Dim>& mesh);
+  long substeps_for(double span, double limit) const;
+  void substep(double t, double h, long fracture_steps, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
 
   const Case& case_;
   FluidSpec spec_;
@@ -64,6 +65,7 @@ class PoreFluid {
   };
   std::vector<PressureLoad> pressure_loads_, flux_loads_;
   std::vector<MirrorPair> mirrors_;
+  std::vector<Index> fracture_points_;  // the points with a fracture space, ascending
   double layer_thickness_ = 0.0;
   double pressure_limit_ = 0.0;
   std::vector<double> initial_fracture_pressure_;  // NaN: from p

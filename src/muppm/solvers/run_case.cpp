@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "muppm/analysis/crack_metrics.hpp"
+#include "muppm/analysis/crack_pressures.hpp"
 #include "muppm/io/atomic_file.hpp"
 #include "muppm/io/snapshot.hpp"
 #include "muppm/io/vtu_writer.hpp"
@@ -125,7 +126,7 @@ class Runner {
                                total / std::max(summary.loop_seconds, 1e-12)));
     log_.push_back(fmt::format("bond-steps per second: {:.4e} ({} directed bonds)", summary.bond_steps_per_second, summary.bonds));
     if (const auto* fluid = sim_.fluid())
-      log_.push_back(fmt::format("fluid: at most {} explicit sub-steps per coupling step (last step {}; stable fluid step then {:.6g} s)",
+      log_.push_back(fmt::format("fluid: at most {} explicit fracture sub-steps per coupling step (last step {}; stable fluid step then {:.6g} s)",
                                  fluid->max_substeps(), fluid->last_substeps(), fluid->last_stable_step()));
     log_.push_back("finished");
     write_log();
@@ -195,8 +196,9 @@ class Runner {
                                  fl.permeability.mobility(fl.water), fl.retention.model,
                                  fl.retention.saturated() ? "" : fmt::format(" (s_a {:.6g} Pa, n {:.4g}, m {:.4g})", fl.retention.air_entry_pressure, fl.retention.n, fl.retention.m),
                                  fl.fluid_first ? "fluid_first" : "solid_first"));
-      log_.push_back(fmt::format("fluid explicit step at t = 0: {:.6g} s stable (safety {}); sub-steps are chosen every coupling step",
-                                 fluid->stable_step(sim_.mesh()), fl.safety));
+      const auto limits = fluid->stable_steps(sim_.mesh());
+      log_.push_back(fmt::format("fluid explicit steps at t = 0: bulk {:.6g} s, fracture spaces {:.6g} s (safety {}); "
+                                 "sub-steps are chosen every coupling step", limits.bulk, limits.fracture, fl.safety));
     }
     if (sim_.dt() > st.value())
       log_.push_back("WARNING: time.override_stable_limit lets the step exceed the stable limit; the run may go unstable");
@@ -225,6 +227,11 @@ class Runner {
     }
     if (const auto* fluid = sim_.fluid()) {
       row.push_back(static_cast<double>(fluid->last_substeps()));
+      if (sim_.fracture_enabled()) {
+        const CrackPressures cp = measure_crack_pressures(sim_.cloud(), sim_.state().fractured, fluid->state().pressure,
+                                                          last_cracks_.tips, case_.horizon);
+        row.insert(row.end(), {cp.tips, cp.path, cp.far});
+      }
       const auto& f = fluid->state();
       for (Index i : probe_points_) {
         row.push_back(f.pressure[i]);
@@ -240,6 +247,7 @@ class Runner {
     if (sim_.fracture_enabled()) csv += ",crack_tips,branch_count,crack_length,tip_x,tip_y,tip_speed";
     if (sim_.fluid()) {
       csv += ",fluid_substeps";
+      if (sim_.fracture_enabled()) csv += ",p_tips,p_crack_path,p_far_field";
       for (const auto& probe : case_.output.probes) csv += fmt::format(",p_{0},pf_{0}", probe.name);
     }
     csv += "\n";
