@@ -206,13 +206,15 @@ TEST(PoreForces, ZeroTotalStressBalancesTheInitialSuction) {
   }
 }
 
-TEST(FractureFlow, V10UniformApertureBandCarriesTheCubicLawFlux) {
+namespace {
+
+double band_flux_ratio(const std::string& mode) {
   const double a = 1e-4, dp = 1e5, mu = 1e-3, length = 0.18;
   test::Block b;
   b.nx = 36;
   b.ny = 8;
   b.extra = "fluid:\n  water: {viscosity: 1.0e-3}\n  hydraulic_conductivity: 1.0e-20\n  retention: {model: saturated}\n"
-            "  residual_aperture: 1.0e-4\n"
+            "  residual_aperture: 1.0e-4\n  fracture_flow: " + mode + "\n" +
             "fracture:\n  energy_release_rate: 1.0e6\n  precracks:\n    - {from: [-0.03, 0.02], to: [0.21, 0.02]}\n"
             "boundaries:\n  - {face: left, pressure: 1.0e5}\n  - {face: right, pressure: 0}\n";
   FluidRig rig(b);
@@ -228,10 +230,20 @@ TEST(FractureFlow, V10UniformApertureBandCarriesTheCubicLawFlux) {
     (right ? out_right : in_left) += cloud.volume[i] * (f.boundary_inflow[i] + f.fracture_boundary_inflow[i]);
   }
   const double cubic_law = a * a * a * dp / (12.0 * mu * length);  // per unit thickness
-  EXPECT_NEAR(out_right, cubic_law, 0.05 * cubic_law);
-  EXPECT_NEAR(-in_left, cubic_law, 0.05 * cubic_law);  // steady: what enters leaves
-  RecordProperty("cubic_law_flux_ratio", std::to_string(out_right / cubic_law));
+  EXPECT_NEAR(-in_left, out_right, 0.01 * cubic_law) << mode << ": steady, what enters leaves";
+  return out_right / cubic_law;
 }
+
+}  // namespace
+
+TEST(FractureFlow, V10UniformApertureBandCarriesTheCubicLawFlux) {
+  for (const char* mode : {"explicit", "implicit"}) {
+    const double ratio = band_flux_ratio(mode);
+    EXPECT_NEAR(ratio, 1.0, 0.05) << mode;
+    RecordProperty(std::string("cubic_law_flux_ratio_") + mode, std::to_string(ratio));
+  }
+}
+
 
 TEST(FractureFlow, BulkAndFractureExchangeConservesWater) {
   // A closed block (no pressure faces): a pre-crack whose fracture space starts at a deeper

@@ -555,6 +555,10 @@ class CaseReader {
     if (order != "solid_first" && order != "fluid_first")
       r.error("order", fmt::format("unknown order '{}' (solid_first or fluid_first)", order));
     f.fluid_first = order == "fluid_first";
+    const std::string fracture_flow = r.string("fracture_flow", "implicit");
+    if (fracture_flow != "implicit" && fracture_flow != "explicit")
+      r.error("fracture_flow", fmt::format("unknown fracture_flow '{}' (implicit or explicit)", fracture_flow));
+    f.fracture_implicit = fracture_flow == "implicit";
     f.safety = r.number("safety", 0.5);
     r.require_range("safety", f.safety, 1e-6, 1.0);
     r.finish();

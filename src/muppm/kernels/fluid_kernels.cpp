@@ -5,6 +5,9 @@
 #include <limits>
 #include <numbers>
 
+
+#include "muppm/core/error.hpp"
+
 namespace muppm {
 
 FlowStabilization flow_stabilization(int dim, double G, double horizon, double thickness) {
@@ -190,6 +193,70 @@ void compute_fracture_rates(const SolidMesh<Dim>& mesh, const FluidContext<Dim>&
   }
 }
 
+template <int Dim>
+void implicit_fracture_step(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
+                            double h, FractureSystem& sys, FluidState<Dim>& f) {
+  const auto& X = mesh.cloud.position;
+  const auto& V = mesh.cloud.volume;
+  const Family& fam = mesh.family;
+  const double exchange_factor = 2.0 / (ctx.spacing * ctx.spacing);
+  sys.unknown.assign(f.pressure.size(), -1);
+  Index count = 0;
+  for (Index i : points)
+    if (!f.prescribed[i]) sys.unknown[i] = count++;
+  sys.entries.clear();
+  sys.rhs.setZero(count);
+  // Row i (times V_i, so the matrix is symmetric): (V st/h + V e + sum_j k_ij) p_i - sum_j k_ij p_j
+  // = V st p_i / h + V e p_bulk + sum_j k_ij (-rho_w g . xi) [+ k_ij p_j of prescribed j], with
+  // k_ij = V_i V_j 2 M_ij / lambda_ij, the pair conductance of the explicit form.
+  auto conductance = [&](Index i, Index j, Index b) {
+    return fam.influence[b] * V[i] * V[j] * (f.fracture_mobility[i] + f.fracture_mobility[j]) /
+           (0.5 * (f.fracture_norm[i] + f.fracture_norm[j]));
+  };
+  for (Index i : points) {
+    const Index row = sys.unknown[i];
+    if (row < 0) continue;
+    const double exchange = exchange_factor * f.mobility[i] * V[i];
+    double diagonal = V[i] * f.fracture_storage[i] / h + exchange;
+    double rhs = V[i] * f.fracture_storage[i] / h * f.fracture_pressure[i] + exchange * f.pressure[i];
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Index j = fam.neighbor[b];
+      if (!f.has_fracture[j]) continue;
+      const double k = conductance(i, j, b);
+      diagonal += k;
+      rhs -= k * ctx.water_weight.dot(X[j] - X[i]);
+      if (sys.unknown[j] >= 0) sys.entries.emplace_back(row, sys.unknown[j], -k);
+      else rhs += k * f.fracture_pressure[j];  // a prescribed neighbour
+    }
+    sys.entries.emplace_back(row, row, diagonal);
+    sys.rhs[row] = rhs;
+  }
+  if (count > 0) {
+    sys.matrix.resize(count, count);
+    sys.matrix.setFromTriplets(sys.entries.begin(), sys.entries.end());
+    sys.solver.compute(sys.matrix);
+    if (sys.solver.info() != Eigen::Success) throw InstabilityError("the implicit fracture-flow system could not be factorised");
+    const Eigen::VectorXd solution = sys.solver.solve(sys.rhs);
+    for (Index i : points) {
+      const Index row = sys.unknown[i];
+      if (row < 0) continue;
+      f.exchange[i] = -exchange_factor * f.mobility[i] * (solution[row] - f.pressure[i]);  // (14) at the new p_f
+      f.fracture_pressure[i] = solution[row];
+    }
+  }
+  for (Index i : points) {  // the water the prescribed points take from the body
+    if (!f.prescribed[i]) continue;
+    f.exchange[i] = 0.0;
+    double inflow = 0.0;
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Index j = fam.neighbor[b];
+      if (!f.has_fracture[j]) continue;
+      inflow += conductance(i, j, b) / V[i] * ((f.fracture_pressure[j] - f.fracture_pressure[i]) - ctx.water_weight.dot(X[j] - X[i]));
+    }
+    f.fracture_boundary_inflow[i] = inflow;
+  }
+}
+
 namespace {
 
 // Water in a unit of space at pressure p, per unit of pore volume: S_r(p) (1 + p / K_w).
@@ -306,6 +373,10 @@ template void compute_bulk_rates<2>(const SolidMesh<2>&, const FlowStabilization
 template void compute_bulk_rates<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, FluidState<3>&);
 template void compute_fracture_rates<2>(const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&, FluidState<2>&);
 template void compute_fracture_rates<3>(const SolidMesh<3>&, const FluidContext<3>&, const std::vector<Index>&, FluidState<3>&);
+template void implicit_fracture_step<2>(const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&, double,
+                                        FractureSystem&, FluidState<2>&);
+template void implicit_fracture_step<3>(const SolidMesh<3>&, const FluidContext<3>&, const std::vector<Index>&, double,
+                                        FractureSystem&, FluidState<3>&);
 template void update_fracture_constitutive<2>(const FluidSpec&, const FluidContext<2>&, const std::vector<double>&,
                                               const std::vector<Index>&, FluidState<2>&);
 template void update_fracture_constitutive<3>(const FluidSpec&, const FluidContext<3>&, const std::vector<double>&,

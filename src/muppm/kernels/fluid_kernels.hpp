@@ -4,6 +4,8 @@
 // (37) with the saturation switch (9). Each point gathers from its own family (no atomics).
 #pragma once
 
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
 #include <vector>
 
 #include "muppm/fields/fluid_state.hpp"
@@ -65,6 +67,21 @@ void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
 template <int Dim>
 void compute_fracture_rates(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
                             FluidState<Dim>& f);
+
+// One backward-Euler step of length h of the fracture spaces (13) at the listed points, linearised
+// at the current state (storage, mobility, band normalisers), with the bulk pressure held and the
+// exchange (14) implicit; prescribed points keep their pressure. Sets p_f, the exchange rate over
+// the step (`exchange`) and the inflow at prescribed points. Reuses `solver` between calls.
+struct FractureSystem {
+  std::vector<Eigen::Triplet<double>> entries;
+  std::vector<Index> unknown;  // point -> unknown, -1 when the point is not one
+  Eigen::SparseMatrix<double> matrix;
+  Eigen::VectorXd rhs;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+};
+template <int Dim>
+void implicit_fracture_step(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
+                            double h, FractureSystem& system, FluidState<Dim>& f);
 
 // S_rf, storage and mobility of the listed points' fracture spaces (the fracture sub-steps).
 template <int Dim>

@@ -96,6 +96,7 @@ struct FluidSpec {
   double stabilization = 0.5;        // G of the flow states (38)-(39); default the material's
   double residual_aperture = 1e-6;   // a_min (m) under the width used for fracture storage and flow
   bool fluid_first = false;          // order of the fractional step (formulation.md §8)
+  bool fracture_implicit = true;     // backward Euler for the fracture spaces (else explicit, sub-cycled)
   double safety = 0.5;               // factor on the fluid's explicit stable step
 };
 

@@ -117,7 +117,7 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
   last_stable_step_ = std::min(limits.bulk, limits.fracture);
   const long bulk_steps = substeps_for(dt, limits.bulk);
   const double h = dt / static_cast<double>(bulk_steps);
-  const long fracture_steps = fracture_points_.empty() ? 0 : substeps_for(h, limits.fracture);
+  const long fracture_steps = fracture_points_.empty() ? 0 : spec_.fracture_implicit ? 1 : substeps_for(h, limits.fracture);
   if (bulk_steps * std::max<long>(1, fracture_steps) > 10000000)
     throw InstabilityError(fmt::format("the fluid's stable step {:.3g} s needs more than 1e7 sub-steps per coupling step of {:.3g} s",
                                        last_stable_step_, dt));
@@ -146,6 +146,7 @@ long PoreFluid<Dim>::substeps_for(double span, double limit) const {
 // of the fracture spaces (13) with the exchange (14), then the bulk update with the exchanged water.
 template <int Dim>
 void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid) {
+  // fracture_steps: explicit sub-steps of the fracture spaces (the implicit step takes one)
   apply_boundary(t);
   compute_potential_gradient(mesh, ctx_, state_);
   for (const auto& m : mirrors_) {  // the body sees the mirrored flow (symmetry layers, §7)
@@ -157,6 +158,11 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
   const Index count = static_cast<Index>(points.size());
   for (Index k = 0; k < count; ++k) state_.exchange_integral[points[k]] = 0.0;
   const double hf = fracture_steps > 0 ? h / static_cast<double>(fracture_steps) : 0.0;
+  if (spec_.fracture_implicit && count > 0) {
+    implicit_fracture_step(mesh, ctx_, points, h, system_, state_);
+    for (Index m = 0; m < count; ++m) state_.exchange_integral[points[m]] = h * state_.exchange[points[m]];
+    fracture_steps = 0;
+  }
   for (long k = 0; k < fracture_steps; ++k) {
     if (k > 0) update_fracture_constitutive(spec_, ctx_, solid.crack_width, points, state_);
     compute_fracture_rates(mesh, ctx_, points, state_);

@@ -66,6 +66,7 @@ class PoreFluid {
   std::vector<PressureLoad> pressure_loads_, flux_loads_;
   std::vector<MirrorPair> mirrors_;
   std::vector<Index> fracture_points_;  // the points with a fracture space, ascending
+  FractureSystem system_;              // the implicit fracture step's sparse system
   double layer_thickness_ = 0.0;
   double pressure_limit_ = 0.0;
   std::vector<double> initial_fracture_pressure_;  // NaN: from p
