@@ -30,6 +30,7 @@ struct FluidState {
 
   // The solid's volumetric strain at the last fluid step and its rate over the coupling step.
   std::vector<double> volumetric_strain, volumetric_rate;
+  std::vector<unsigned char> family_changed;  // lost bonds since the last fluid step
 
   // Rates of the explicit update (Pa/s) and the exchange Q_s (14), positive from bulk to fracture.
   std::vector<double> rate, fracture_rate, exchange;
@@ -49,6 +50,7 @@ struct FluidState {
                     &fracture_rate, &exchange, &source, &boundary_inflow, &fracture_boundary_inflow, &exchange_integral})
       a->assign(n, 0.0);
     has_fracture.assign(n, 0);
+    family_changed.assign(n, 0);
     prescribed.assign(n, 0);
     shape_inv.assign(n, M::Zero());
     gradient.assign(n, V::Zero());

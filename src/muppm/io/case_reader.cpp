@@ -533,6 +533,8 @@ class CaseReader {
     w.require_positive("viscosity", f.water.viscosity);
     f.water.bulk_modulus = w.number("bulk_modulus", 2.2e9);
     w.require_positive("bulk_modulus", f.water.bulk_modulus);
+    f.water.surface_tension = w.number("surface_tension", 0.0728);
+    w.require_positive("surface_tension", f.water.surface_tension);
     w.finish();
     auto k = r.maybe_number("permeability");
     auto kh = r.maybe_number("hydraulic_conductivity");

@@ -59,7 +59,7 @@ void update_fluid_constitutive(const FluidSpec& spec, const FluidContext<Dim>& c
     f.mobility[i] = st.relative_permeability * saturated_mobility;                       // (24)
     if (!f.has_fracture[i]) continue;
     const double aperture = std::max(crack_width[i], spec.residual_aperture);
-    const RetentionSpec::State sf = r.state(f.fracture_pressure[i]);                     // (27)
+    const RetentionSpec::State sf = r.for_aperture(aperture, spec.water.surface_tension).state(f.fracture_pressure[i]);  // (27)
     f.fracture_saturation[i] = sf.saturation;
     f.fracture_fraction[i] = fracture_fraction(aperture, ctx.spacing);
     f.fracture_storage[i] = f.fracture_fraction[i] * (sf.slope + sf.saturation * beta);
@@ -77,7 +77,7 @@ void update_fracture_constitutive(const FluidSpec& spec, const FluidContext<Dim>
   for (Index k = 0; k < count; ++k) {
     const Index i = points[k];
     const double aperture = std::max(crack_width[i], spec.residual_aperture);
-    const RetentionSpec::State sf = r.state(f.fracture_pressure[i]);  // (27)
+    const RetentionSpec::State sf = r.for_aperture(aperture, spec.water.surface_tension).state(f.fracture_pressure[i]);  // (27)
     f.fracture_saturation[i] = sf.saturation;
     f.fracture_storage[i] = f.fracture_fraction[i] * (sf.slope + sf.saturation * beta);
     f.fracture_mobility[i] = sf.relative_permeability * fracture_mobility(aperture, ctx.spacing, spec.water.viscosity);  // (25), (28)
@@ -193,9 +193,24 @@ void compute_fracture_rates(const SolidMesh<Dim>& mesh, const FluidContext<Dim>&
   }
 }
 
+namespace {
+
+// Water per unit point volume in a fracture space of fraction A at pressure p (its own retention).
+double fracture_water(const FluidSpec& spec, double spacing, double fraction, double p) {
+  const RetentionSpec r = spec.retention.for_aperture(2.0 * spacing * fraction, spec.water.surface_tension);
+  return fraction * r.saturation(p) * (1.0 + p * compressibility(spec.water));
+}
+
+double fracture_capacity(const FluidSpec& spec, double spacing, double fraction, double p) {
+  const RetentionSpec::State st = spec.retention.for_aperture(2.0 * spacing * fraction, spec.water.surface_tension).state(p);
+  return fraction * (st.slope + st.saturation * compressibility(spec.water));
+}
+
+}  // namespace
+
 template <int Dim>
-void implicit_fracture_step(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
-                            double h, FractureSystem& sys, FluidState<Dim>& f) {
+void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx,
+                            const std::vector<Index>& points, double h, FractureSystem& sys, FluidState<Dim>& f) {
   const auto& X = mesh.cloud.position;
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
@@ -204,45 +219,58 @@ void implicit_fracture_step(const SolidMesh<Dim>& mesh, const FluidContext<Dim>&
   Index count = 0;
   for (Index i : points)
     if (!f.prescribed[i]) sys.unknown[i] = count++;
-  sys.entries.clear();
-  sys.rhs.setZero(count);
-  // Row i (times V_i, so the matrix is symmetric): (V st/h + V e + sum_j k_ij) p_i - sum_j k_ij p_j
-  // = V st p_i / h + V e p_bulk + sum_j k_ij (-rho_w g . xi) [+ k_ij p_j of prescribed j], with
-  // k_ij = V_i V_j 2 M_ij / lambda_ij, the pair conductance of the explicit form.
+  // k_ij = w V_i V_j 2 M_ij / lambda_ij: the pair conductance of the explicit form (mobilities of
+  // the start of the step).
   auto conductance = [&](Index i, Index j, Index b) {
     return fam.influence[b] * V[i] * V[j] * (f.fracture_mobility[i] + f.fracture_mobility[j]) /
            (0.5 * (f.fracture_norm[i] + f.fracture_norm[j]));
   };
-  for (Index i : points) {
-    const Index row = sys.unknown[i];
-    if (row < 0) continue;
-    const double exchange = exchange_factor * f.mobility[i] * V[i];
-    double diagonal = V[i] * f.fracture_storage[i] / h + exchange;
-    double rhs = V[i] * f.fracture_storage[i] / h * f.fracture_pressure[i] + exchange * f.pressure[i];
-    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
-      const Index j = fam.neighbor[b];
-      if (!f.has_fracture[j]) continue;
-      const double k = conductance(i, j, b);
-      diagonal += k;
-      rhs -= k * ctx.water_weight.dot(X[j] - X[i]);
-      if (sys.unknown[j] >= 0) sys.entries.emplace_back(row, sys.unknown[j], -k);
-      else rhs += k * f.fracture_pressure[j];  // a prescribed neighbour
-    }
-    sys.entries.emplace_back(row, row, diagonal);
-    sys.rhs[row] = rhs;
-  }
-  if (count > 0) {
-    sys.matrix.resize(count, count);
-    sys.matrix.setFromTriplets(sys.entries.begin(), sys.entries.end());
-    sys.solver.compute(sys.matrix);
-    if (sys.solver.info() != Eigen::Success) throw InstabilityError("the implicit fracture-flow system could not be factorised");
-    const Eigen::VectorXd solution = sys.solver.solve(sys.rhs);
-    for (Index i : points) {
+  // Modified Picard (mass-conservative): row i, times V_i so the matrix is symmetric,
+  //   V C_k p^{k+1} / h + V e p^{k+1} + sum_j k_ij (p^{k+1}_i - p^{k+1}_j)
+  //     = V C_k p^k / h - V (theta(p^k) - theta(p^n)) / h + V e p_bulk - sum_j k_ij rho_w g . xi,
+  // theta the water content, C_k its slope at p^k; prescribed neighbours move to the right side.
+  std::vector<double> start(points.size()), current(points.size());
+  for (std::size_t m = 0; m < points.size(); ++m) start[m] = current[m] = f.fracture_pressure[points[m]];
+  constexpr int picard_iterations = 3;
+  for (int iteration = 0; iteration < picard_iterations && count > 0; ++iteration) {
+    sys.entries.clear();
+    sys.rhs.setZero(count);
+    for (std::size_t m = 0; m < points.size(); ++m) {
+      const Index i = points[m];
       const Index row = sys.unknown[i];
       if (row < 0) continue;
-      f.exchange[i] = -exchange_factor * f.mobility[i] * (solution[row] - f.pressure[i]);  // (14) at the new p_f
-      f.fracture_pressure[i] = solution[row];
+      const double fraction = f.fracture_fraction[i];
+      const double capacity = V[i] * fracture_capacity(spec, ctx.spacing, fraction, current[m]) / h;
+      const double exchange = exchange_factor * f.mobility[i] * V[i];
+      double diagonal = capacity + exchange;
+      double rhs = capacity * current[m] + exchange * f.pressure[i] -
+                   V[i] * (fracture_water(spec, ctx.spacing, fraction, current[m]) - fracture_water(spec, ctx.spacing, fraction, start[m])) / h;
+      for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+        const Index j = fam.neighbor[b];
+        if (!f.has_fracture[j]) continue;
+        const double k = conductance(i, j, b);
+        diagonal += k;
+        rhs -= k * ctx.water_weight.dot(X[j] - X[i]);
+        if (sys.unknown[j] >= 0) sys.entries.emplace_back(row, sys.unknown[j], -k);
+        else rhs += k * f.fracture_pressure[j];  // a prescribed neighbour
+      }
+      sys.entries.emplace_back(row, row, diagonal);
+      sys.rhs[row] = rhs;
     }
+    sys.matrix.resize(count, count);
+    sys.matrix.setFromTriplets(sys.entries.begin(), sys.entries.end());
+    if (iteration == 0) sys.solver.analyzePattern(sys.matrix);  // the pattern is the same in every iteration
+    sys.solver.factorize(sys.matrix);
+    if (sys.solver.info() != Eigen::Success) throw InstabilityError("the implicit fracture-flow system could not be factorised");
+    const Eigen::VectorXd solution = sys.solver.solve(sys.rhs);
+    for (std::size_t m = 0; m < points.size(); ++m)
+      if (sys.unknown[points[m]] >= 0) current[m] = solution[sys.unknown[points[m]]];
+    for (std::size_t m = 0; m < points.size(); ++m)  // neighbours see the newest iterate
+      if (sys.unknown[points[m]] >= 0) f.fracture_pressure[points[m]] = current[m];
+  }
+  for (Index i : points) {
+    if (f.prescribed[i]) continue;
+    f.exchange[i] = -exchange_factor * f.mobility[i] * (f.fracture_pressure[i] - f.pressure[i]);  // (14) at the new p_f
   }
   for (Index i : points) {  // the water the prescribed points take from the body
     if (!f.prescribed[i]) continue;
@@ -281,18 +309,22 @@ double pressure_for_content(const RetentionSpec& r, double compressibility, doub
 }  // namespace
 
 template <int Dim>
-void open_fractures(const FluidSpec& spec, FluidState<Dim>& f) {
+void open_fractures(const FluidSpec& spec, double spacing, FluidState<Dim>& f) {
   const double compressibility = std::isinf(spec.water.bulk_modulus) ? 0.0 : 1.0 / spec.water.bulk_modulus;
+  const double sigma = spec.water.surface_tension;
+  auto aperture = [&](double fraction) { return 2.0 * spacing * fraction; };  // A = a / (2 d)
   const Index n = static_cast<Index>(f.pressure.size());
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     if (!f.has_fracture[i]) continue;
     const double old_fraction = f.fracture_fraction_old[i], new_fraction = f.fracture_fraction[i];
     if (old_fraction == new_fraction) continue;
-    const double target = water_content(spec.retention, compressibility, f.fracture_pressure[i]) * old_fraction / new_fraction;
+    const RetentionSpec before = spec.retention.for_aperture(aperture(old_fraction), sigma);
+    const RetentionSpec after = spec.retention.for_aperture(aperture(new_fraction), sigma);
+    const double target = water_content(before, compressibility, f.fracture_pressure[i]) * old_fraction / new_fraction;
     // Incompressible water that cannot fit (saturated, closing) keeps its pressure.
     if (compressibility > 0.0 || target < 1.0)
-      f.fracture_pressure[i] = pressure_for_content(spec.retention, compressibility, target, f.fracture_pressure[i]);
+      f.fracture_pressure[i] = pressure_for_content(after, compressibility, target, f.fracture_pressure[i]);
     f.fracture_fraction_old[i] = new_fraction;
   }
 }
@@ -373,16 +405,16 @@ template void compute_bulk_rates<2>(const SolidMesh<2>&, const FlowStabilization
 template void compute_bulk_rates<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, FluidState<3>&);
 template void compute_fracture_rates<2>(const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&, FluidState<2>&);
 template void compute_fracture_rates<3>(const SolidMesh<3>&, const FluidContext<3>&, const std::vector<Index>&, FluidState<3>&);
-template void implicit_fracture_step<2>(const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&, double,
-                                        FractureSystem&, FluidState<2>&);
-template void implicit_fracture_step<3>(const SolidMesh<3>&, const FluidContext<3>&, const std::vector<Index>&, double,
-                                        FractureSystem&, FluidState<3>&);
+template void implicit_fracture_step<2>(const FluidSpec&, const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&,
+                                        double, FractureSystem&, FluidState<2>&);
+template void implicit_fracture_step<3>(const FluidSpec&, const SolidMesh<3>&, const FluidContext<3>&, const std::vector<Index>&,
+                                        double, FractureSystem&, FluidState<3>&);
 template void update_fracture_constitutive<2>(const FluidSpec&, const FluidContext<2>&, const std::vector<double>&,
                                               const std::vector<Index>&, FluidState<2>&);
 template void update_fracture_constitutive<3>(const FluidSpec&, const FluidContext<3>&, const std::vector<double>&,
                                               const std::vector<Index>&, FluidState<3>&);
-template void open_fractures<2>(const FluidSpec&, FluidState<2>&);
-template void open_fractures<3>(const FluidSpec&, FluidState<3>&);
+template void open_fractures<2>(const FluidSpec&, double, FluidState<2>&);
+template void open_fractures<3>(const FluidSpec&, double, FluidState<3>&);
 template FluidStableSteps fluid_stable_steps<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, const FluidState<2>&);
 template FluidStableSteps fluid_stable_steps<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, const FluidState<3>&);
 template void compute_pore_forces<2>(const SolidMesh<2>&, const FluidState<2>&, Array<Vec<2>>&, Array<Rot<2>>&);

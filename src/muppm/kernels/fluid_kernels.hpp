@@ -68,8 +68,9 @@ template <int Dim>
 void compute_fracture_rates(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
                             FluidState<Dim>& f);
 
-// One backward-Euler step of length h of the fracture spaces (13) at the listed points, linearised
-// at the current state (storage, mobility, band normalisers), with the bulk pressure held and the
+// One backward-Euler step of length h of the fracture spaces (13) at the listed points (modified
+// Picard iterations on the water content, so the step conserves water; mobilities and band
+// normalisers of the start of the step), with the bulk pressure held and the
 // exchange (14) implicit; prescribed points keep their pressure. Sets p_f, the exchange rate over
 // the step (`exchange`) and the inflow at prescribed points. Reuses `solver` between calls.
 struct FractureSystem {
@@ -80,8 +81,8 @@ struct FractureSystem {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
 };
 template <int Dim>
-void implicit_fracture_step(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
-                            double h, FractureSystem& system, FluidState<Dim>& f);
+void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx,
+                            const std::vector<Index>& points, double h, FractureSystem& system, FluidState<Dim>& f);
 
 // S_rf, storage and mobility of the listed points' fracture spaces (the fracture sub-steps).
 template <int Dim>
@@ -89,9 +90,10 @@ void update_fracture_constitutive(const FluidSpec& spec, const FluidContext<Dim>
                                   const std::vector<Index>& points, FluidState<Dim>& f);
 
 // The opening storage of the fracture space, -S_rf dA/dt in (13), as an exact mass update: the
-// water in the fracture, A S_rf(p_f) (1 + p_f/K_w), is kept while A changes to its new value.
+// water in the fracture, A S_rf(p_f) (1 + p_f/K_w), is kept while A changes to its new value
+// (S_rf from the retention of the aperture before and after, RetentionSpec::for_aperture).
 template <int Dim>
-void open_fractures(const FluidSpec& spec, FluidState<Dim>& f);
+void open_fractures(const FluidSpec& spec, double spacing, FluidState<Dim>& f);
 
 // Largest stable forward-Euler steps of the bulk and of the fracture spaces at the current state
 // (Gershgorin-type bounds of the bond-based equivalent of each flow operator, formulation.md §8).

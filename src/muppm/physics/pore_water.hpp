@@ -16,6 +16,7 @@ struct WaterSpec {
   double density = 1000.0;      // rho_w (kg/m^3)
   double viscosity = 1.0e-3;    // mu_w (Pa s)
   double bulk_modulus = 2.2e9;  // K_w (Pa); inf: incompressible (allowed only while S_r < 1)
+  double surface_tension = 0.0728;  // N/m: the capillary entry suction 2 sigma / a of a crack
 };
 
 // Soil-water retention (10), van Genuchten, suction s = -p: S_r = [1 + (s/s_a)^n]^(-m) for p < 0,
@@ -27,6 +28,15 @@ struct RetentionSpec {
   double m = 0.5;                       // default 1 - 1/n
 
   bool saturated() const { return model == "saturated"; }
+
+  // The retention of a crack of aperture a (formulation.md §5): the same curve shape, with the
+  // air-entry suction of a slot, 2 sigma_w / a. An open crack drains at a few hundred pascals of
+  // suction; the bulk's s_a would make an opening crack hold its water at gigapascals.
+  RetentionSpec for_aperture(double aperture, double surface_tension) const {
+    RetentionSpec r = *this;
+    if (!saturated()) r.air_entry_pressure = 2.0 * surface_tension / aperture;
+    return r;
+  }
 
   double saturation(double p) const {
     if (saturated() || p >= 0.0) return 1.0;

@@ -124,6 +124,7 @@ void ExplicitDynamics<Dim>::fracture_update() {
   dissipated_ += breakage_.released;
   compute_shape_tensors(mesh(), state_, &breakage_.points);
   update_damage(mesh(), state_, fracture_, &breakage_.points);  // both ends of a broken bond are listed
+  if (fluid_) fluid_->family_changed(breakage_.points);
 }
 
 template <int Dim>

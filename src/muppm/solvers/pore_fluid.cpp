@@ -98,17 +98,20 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
   const Index n = static_cast<Index>(state_.pressure.size());
   // V-dot = tr(eps-dot) (§2), over the coupling step; a point without correspondence strain
   // (too few bonds, §2) has no measured volume change.
+  // A point that lost bonds since the last step re-measures its strain over the new family: that
+  // jump is not a volume change, so the step starts its volume from the new measure.
   for (Index i = 0; i < n; ++i) {
     if (!solid.shape_ok[i]) {
       state_.volumetric_rate[i] = 0.0;
       continue;
     }
     const double strain = solid.strain[i].trace();
-    state_.volumetric_rate[i] = (strain - state_.volumetric_strain[i]) / dt;
+    state_.volumetric_rate[i] = state_.family_changed[i] ? 0.0 : (strain - state_.volumetric_strain[i]) / dt;
     state_.volumetric_strain[i] = strain;
+    state_.family_changed[i] = 0;
   }
   update_fracture_fractions(spec_, ctx_, solid.crack_width, state_);
-  open_fractures(spec_, state_);
+  open_fractures(spec_, ctx_.spacing, state_);
   update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
   // Multirate explicit steps: the bulk at its own stable step, the fracture spaces (whose cubic-law
   // diffusivity can be far larger) sub-cycled inside each bulk step with the bulk pressure held;
@@ -159,7 +162,7 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
   for (Index k = 0; k < count; ++k) state_.exchange_integral[points[k]] = 0.0;
   const double hf = fracture_steps > 0 ? h / static_cast<double>(fracture_steps) : 0.0;
   if (spec_.fracture_implicit && count > 0) {
-    implicit_fracture_step(mesh, ctx_, points, h, system_, state_);
+    implicit_fracture_step(spec_, mesh, ctx_, points, h, system_, state_);
     for (Index m = 0; m < count; ++m) state_.exchange_integral[points[m]] = h * state_.exchange[points[m]];
     fracture_steps = 0;
   }

@@ -26,6 +26,11 @@ class PoreFluid {
   // At t = 0, after the pre-cracks: fracture spaces on the pre-cracks' fractured points (p_f from
   // the case, else p), the skeleton's volumetric strain as the start of the first coupling step.
   void start(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
+  // The listed points lost bonds: their strain (17) is now measured over another family, a jump
+  // that is no deformation; the next step takes no volume change from it (formulation.md §5).
+  void family_changed(const std::vector<Index>& points) {
+    for (Index i : points) state_.family_changed[i] = 1;
+  }
   // Pore-pressure force and moment on every point (not per volume), into the solid's arrays.
   void pore_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid) const;
   // Mixture density (1) times volume: ((1 - phi) rho_s + S_r phi rho_w) V.
