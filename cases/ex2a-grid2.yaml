@@ -40,7 +40,7 @@ time:
   step: auto
   safety: 0.8
 output:
-  times: [1.0e-3, 2.0e-3, 2.5e-3, 3.0e-3, 3.5e-3, 4.0e-3]
+  times: [6.0e-4, 7.0e-4, 8.0e-4, 9.0e-4, 1.0e-3, 2.0e-3, 2.5e-3, 3.0e-3, 3.5e-3, 4.0e-3]
   series_every: 10
   fields: [displacement, velocity, micro_rotation, stress, damage, fractured, crack_width]
   plot: {field: damage, component: magnitude, magnification: 25}
