@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Whole-run benchmarks of the dry explicit step: a 2-D 200 x 100 block and a 3-D 40^3 block,
+# Whole-run benchmarks of the explicit step: a 2-D 200 x 100 block, dry and with pore water (the
+# fluid's cost on the same grid), and a dry 3-D 40^3 block,
 # horizon 3 spacings, 1 and 2 threads. Reports bond-steps per second (directed bonds x steps /
 # wall time of the time loop) and the loop's wall time, as muppm's run.log measures them.
 set -euo pipefail
@@ -8,7 +9,7 @@ work=${BENCH_DIR:-out/bench}
 mkdir -p "$work"
 here=$(cd "$(dirname "$0")" && pwd)
 printf "%-22s %8s %10s %8s %12s %16s\n" case threads bonds steps "loop (s)" "bond-steps/s"
-for c in dry-2d-200x100 dry-3d-40cube; do
+for c in dry-2d-200x100 fluid-2d-200x100 dry-3d-40cube; do
   for t in 1 2; do
     out="$work/$c-t$t"
     "$muppm" run "$here/cases/$c.yaml" --out "$out" --threads "$t" --quiet >/dev/null
