@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "muppm/analysis/crack_metrics.hpp"
+#include "muppm/analysis/crack_pressures.hpp"
 #include "support/fields.hpp"
 #include "support/test_cases.hpp"
 
@@ -78,6 +79,32 @@ TEST(CrackMetrics, IsolatedSpotsAreNotCracks) {
   EXPECT_FALSE(m.any);
   EXPECT_EQ(m.branch_count, 0);
   EXPECT_TRUE(m.tips.empty());
+}
+
+// A pressure field with a suction trough along the crack, a rise at the tip and a few saturated
+// flank points: the medians read the trough and the rise, as a contour map does.
+TEST(CrackPressures, MediansAtTheTipAlongThePathAndFarAway) {
+  Plate p(plate());
+  p.crack(0.0, 0.605, [](double) { return 0.205; });
+  const auto m = p.measure();
+  const auto& cloud = p.sim.cloud();
+  const auto& fractured = p.sim.state().fractured;
+  std::vector<double> pressure(cloud.size());
+  const double horizon = p.sim.spec().horizon;
+  long flank = 0;
+  for (Index i = 0; i < cloud.size(); ++i) {
+    const auto& x = cloud.position[i];
+    const bool at_tip = std::hypot(x[0] - 0.605, x[1] - 0.205) <= horizon;
+    pressure[i] = at_tip ? -20e3 : fractured[i] ? -90e3 : -50e3;
+    if (fractured[i] && !at_tip && x[0] < 0.3 && flank++ % 5 == 0) pressure[i] = 20e6;  // saturated by compression
+  }
+  const auto cp = measure_crack_pressures(cloud, fractured, pressure, m.tips, horizon);
+  EXPECT_GT(cp.tip_points, 0);
+  EXPECT_GT(cp.path_points, 20);
+  EXPECT_GT(cp.far_points, 100);
+  EXPECT_DOUBLE_EQ(cp.tips, -20e3);
+  EXPECT_DOUBLE_EQ(cp.path, -90e3);
+  EXPECT_DOUBLE_EQ(cp.far, -50e3);
 }
 
 TEST(RayleighSpeed, MatchesTheKnownRatios) {

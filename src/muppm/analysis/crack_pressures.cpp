@@ -1,5 +1,6 @@
 #include "muppm/analysis/crack_pressures.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -49,6 +50,17 @@ class FracturedBuckets {
   std::unordered_map<long long, std::vector<Index>> cells_;
 };
 
+// The median (the mean of the two middle values for an even count; NaN for none): what a
+// contour map shows along a set, not moved by the few compressed points that saturate.
+double median(std::vector<double>& values) {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const std::size_t half = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + static_cast<long>(half), values.end());
+  const double upper = values[half];
+  if (values.size() % 2 == 1) return upper;
+  return 0.5 * (upper + *std::max_element(values.begin(), values.begin() + static_cast<long>(half)));
+}
+
 }  // namespace
 
 template <int Dim>
@@ -56,6 +68,7 @@ CrackPressures measure_crack_pressures(const PointCloud<Dim>& cloud, const std::
                                        const std::vector<double>& pressure, const std::vector<CrackTip>& tips,
                                        double horizon) {
   CrackPressures out;
+  std::vector<double> at_tips, on_path, far_away;
   const FracturedBuckets<Dim> buckets(cloud, fractured, 5.0 * horizon);
   auto distance_to_tips = [&](const Vec<Dim>& x) {
     double d = std::numeric_limits<double>::infinity();
@@ -65,23 +78,16 @@ CrackPressures measure_crack_pressures(const PointCloud<Dim>& cloud, const std::
   for (Index i = 0; i < cloud.size(); ++i) {
     if (!cloud.in_body(i)) continue;
     const double to_tip = distance_to_tips(cloud.position[i]);
-    if (to_tip <= horizon) {
-      out.tips += pressure[i];
-      ++out.tip_points;
-    }
-    if (fractured[i] && to_tip > 2.0 * horizon) {
-      out.path += pressure[i];
-      ++out.path_points;
-    }
-    if (!fractured[i] && !buckets.near(cloud.position[i])) {
-      out.far += pressure[i];
-      ++out.far_points;
-    }
+    if (to_tip <= horizon) at_tips.push_back(pressure[i]);
+    if (fractured[i] && to_tip > 2.0 * horizon) on_path.push_back(pressure[i]);
+    if (!fractured[i] && !buckets.near(cloud.position[i])) far_away.push_back(pressure[i]);
   }
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  out.tips = out.tip_points ? out.tips / out.tip_points : nan;
-  out.path = out.path_points ? out.path / out.path_points : nan;
-  out.far = out.far_points ? out.far / out.far_points : nan;
+  out.tip_points = static_cast<long>(at_tips.size());
+  out.path_points = static_cast<long>(on_path.size());
+  out.far_points = static_cast<long>(far_away.size());
+  out.tips = median(at_tips);
+  out.path = median(on_path);
+  out.far = median(far_away);
   return out;
 }
 

@@ -1,4 +1,4 @@
-// Pore pressure around the cracks (docs/crack-analysis.md): the mean bulk pressure at the crack
+// Pore pressure around the cracks (docs/crack-analysis.md): the median bulk pressure at the crack
 // tips, along the crack paths and in the far field, so that "the pressure rises at the tips and
 // falls along the path" is a number.
 #pragma once
@@ -11,9 +11,9 @@
 namespace muppm {
 
 struct CrackPressures {
-  double tips = 0.0;  // mean p of body points within one horizon of a crack tip
-  double path = 0.0;  // mean p of fractured body points farther than two horizons from every tip
-  double far = 0.0;   // mean p of body points farther than five horizons from every fractured point
+  double tips = 0.0;  // median p of body points within one horizon of a crack tip
+  double path = 0.0;  // median p of fractured body points farther than two horizons from every tip
+  double far = 0.0;   // median p of body points farther than five horizons from every fractured point
   long tip_points = 0, path_points = 0, far_points = 0;
 };
 

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include <fmt/format.h>
 
 #include "muppm/core/error.hpp"
 
@@ -206,6 +207,33 @@ double fracture_capacity(const FluidSpec& spec, double spacing, double fraction,
   return fraction * (st.slope + st.saturation * compressibility(spec.water));
 }
 
+// After the implicit step: the exchange (14) at the new p_f, and the water the prescribed
+// points take from the body.
+template <int Dim>
+void finish_fracture_step(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
+                          const FractureSystem&, FluidState<Dim>& f) {
+  const auto& X = mesh.cloud.position;
+  const auto& V = mesh.cloud.volume;
+  const Family& fam = mesh.family;
+  const double exchange_factor = 2.0 / (ctx.spacing * ctx.spacing);
+  for (Index i : points) {
+    f.exchange[i] = 0.0;
+    if (!f.prescribed[i]) {
+      f.exchange[i] = -exchange_factor * f.mobility[i] * (f.fracture_pressure[i] - f.pressure[i]);  // (14) at the new p_f
+      continue;
+    }
+    double inflow = 0.0;
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Index j = fam.neighbor[b];
+      if (!f.has_fracture[j]) continue;
+      const double k = fam.influence[b] * V[i] * V[j] * (f.fracture_mobility[i] + f.fracture_mobility[j]) /
+                       (0.5 * (f.fracture_norm[i] + f.fracture_norm[j]));
+      inflow += k / V[i] * ((f.fracture_pressure[j] - f.fracture_pressure[i]) - ctx.water_weight.dot(X[j] - X[i]));
+    }
+    f.fracture_boundary_inflow[i] = inflow;
+  }
+}
+
 }  // namespace
 
 template <int Dim>
@@ -219,70 +247,102 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
   Index count = 0;
   for (Index i : points)
     if (!f.prescribed[i]) sys.unknown[i] = count++;
+  sys.last_iterations = 0;
+  if (count == 0) return finish_fracture_step(mesh, ctx, points, sys, f);
   // k_ij = w V_i V_j 2 M_ij / lambda_ij: the pair conductance of the explicit form (mobilities of
   // the start of the step).
   auto conductance = [&](Index i, Index j, Index b) {
     return fam.influence[b] * V[i] * V[j] * (f.fracture_mobility[i] + f.fracture_mobility[j]) /
            (0.5 * (f.fracture_norm[i] + f.fracture_norm[j]));
   };
-  // Modified Picard (mass-conservative): row i, times V_i so the matrix is symmetric,
-  //   V C_k p^{k+1} / h + V e p^{k+1} + sum_j k_ij (p^{k+1}_i - p^{k+1}_j)
-  //     = V C_k p^k / h - V (theta(p^k) - theta(p^n)) / h + V e p_bulk - sum_j k_ij rho_w g . xi,
-  // theta the water content, C_k its slope at p^k; prescribed neighbours move to the right side.
-  std::vector<double> start(points.size()), current(points.size());
-  for (std::size_t m = 0; m < points.size(); ++m) start[m] = current[m] = f.fracture_pressure[points[m]];
-  constexpr int picard_iterations = 3;
-  for (int iteration = 0; iteration < picard_iterations && count > 0; ++iteration) {
-    sys.entries.clear();
-    sys.rhs.setZero(count);
+  // Backward Euler, row i times V_i (so the system is symmetric), theta the water content:
+  //   R_i(p) = V (theta(p_i) - theta(p^n_i)) / h + V e (p_i - p_bulk) + sum_j k_ij (p_i - p_j + rho_w g . xi) = 0.
+  // R is the gradient of a strictly convex function (theta rises with p, k_ij >= 0), so Newton
+  // steps with an exact line search on that function converge from any start, also across the
+  // saturated / unsaturated switch where a fixed number of (modified Picard) iterations can
+  // overshoot by orders of magnitude; prescribed neighbours enter with their pressure.
+  std::vector<double> start(points.size()), water_start(points.size());
+  Eigen::VectorXd p(count);
+  for (std::size_t m = 0; m < points.size(); ++m) {
+    const Index i = points[m];
+    start[m] = f.fracture_pressure[i];
+    water_start[m] = fracture_water(spec, ctx.spacing, f.fracture_fraction[i], start[m]);
+    if (sys.unknown[i] >= 0) p[sys.unknown[i]] = start[m];
+  }
+  auto pressure_of = [&](const Eigen::VectorXd& q, Index j) { return sys.unknown[j] >= 0 ? q[sys.unknown[j]] : f.fracture_pressure[j]; };
+  auto residual = [&](const Eigen::VectorXd& q, Eigen::VectorXd& r, double& water_scale) {
+    water_scale = 0.0;
     for (std::size_t m = 0; m < points.size(); ++m) {
-      const Index i = points[m];
-      const Index row = sys.unknown[i];
+      const Index i = points[m], row = sys.unknown[i];
       if (row < 0) continue;
       const double fraction = f.fracture_fraction[i];
-      const double capacity = V[i] * fracture_capacity(spec, ctx.spacing, fraction, current[m]) / h;
-      const double exchange = exchange_factor * f.mobility[i] * V[i];
-      double diagonal = capacity + exchange;
-      double rhs = capacity * current[m] + exchange * f.pressure[i] -
-                   V[i] * (fracture_water(spec, ctx.spacing, fraction, current[m]) - fracture_water(spec, ctx.spacing, fraction, start[m])) / h;
+      double value = V[i] * (fracture_water(spec, ctx.spacing, fraction, q[row]) - water_start[m]) / h +
+                     exchange_factor * f.mobility[i] * V[i] * (q[row] - f.pressure[i]);
+      for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+        const Index j = fam.neighbor[b];
+        if (f.has_fracture[j]) value += conductance(i, j, b) * (q[row] - pressure_of(q, j) + ctx.water_weight.dot(X[j] - X[i]));
+      }
+      r[row] = value;
+      water_scale = std::max(water_scale, V[i] * std::max(fraction, 1e-12) / h);
+    }
+  };
+  Eigen::VectorXd r(count), trial(count), r_trial(count);
+  double water_scale = 0.0;
+  residual(p, r, water_scale);
+  // Converged when no point's water content is off by more than 1e-9 of its fracture space.
+  const double tolerance = 1e-9 * water_scale;
+  constexpr int max_iterations = 60;
+  int iteration = 0;
+  for (; iteration < max_iterations && r.lpNorm<Eigen::Infinity>() > tolerance; ++iteration) {
+    sys.entries.clear();
+    for (std::size_t m = 0; m < points.size(); ++m) {
+      const Index i = points[m], row = sys.unknown[i];
+      if (row < 0) continue;
+      double diagonal = V[i] * fracture_capacity(spec, ctx.spacing, f.fracture_fraction[i], p[row]) / h +
+                        exchange_factor * f.mobility[i] * V[i];
       for (Index b = fam.begin(i); b < fam.end(i); ++b) {
         const Index j = fam.neighbor[b];
         if (!f.has_fracture[j]) continue;
         const double k = conductance(i, j, b);
         diagonal += k;
-        rhs -= k * ctx.water_weight.dot(X[j] - X[i]);
         if (sys.unknown[j] >= 0) sys.entries.emplace_back(row, sys.unknown[j], -k);
-        else rhs += k * f.fracture_pressure[j];  // a prescribed neighbour
       }
       sys.entries.emplace_back(row, row, diagonal);
-      sys.rhs[row] = rhs;
     }
     sys.matrix.resize(count, count);
     sys.matrix.setFromTriplets(sys.entries.begin(), sys.entries.end());
     if (iteration == 0) sys.solver.analyzePattern(sys.matrix);  // the pattern is the same in every iteration
     sys.solver.factorize(sys.matrix);
     if (sys.solver.info() != Eigen::Success) throw InstabilityError("the implicit fracture-flow system could not be factorised");
-    const Eigen::VectorXd solution = sys.solver.solve(sys.rhs);
-    for (std::size_t m = 0; m < points.size(); ++m)
-      if (sys.unknown[points[m]] >= 0) current[m] = solution[sys.unknown[points[m]]];
-    for (std::size_t m = 0; m < points.size(); ++m)  // neighbours see the newest iterate
-      if (sys.unknown[points[m]] >= 0) f.fracture_pressure[points[m]] = current[m];
-  }
-  for (Index i : points) {
-    if (f.prescribed[i]) continue;
-    f.exchange[i] = -exchange_factor * f.mobility[i] * (f.fracture_pressure[i] - f.pressure[i]);  // (14) at the new p_f
-  }
-  for (Index i : points) {  // the water the prescribed points take from the body
-    if (!f.prescribed[i]) continue;
-    f.exchange[i] = 0.0;
-    double inflow = 0.0;
-    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
-      const Index j = fam.neighbor[b];
-      if (!f.has_fracture[j]) continue;
-      inflow += conductance(i, j, b) / V[i] * ((f.fracture_pressure[j] - f.fracture_pressure[i]) - ctx.water_weight.dot(X[j] - X[i]));
+    const Eigen::VectorXd direction = -sys.solver.solve(sys.rhs = r);
+    // Exact line search: the slope R(p + a d) . d rises with a; take a = 1 where it is still <= 0,
+    // else bisect for its zero.
+    auto slope = [&](double a) {
+      trial = p + a * direction;
+      residual(trial, r_trial, water_scale);
+      return r_trial.dot(direction);
+    };
+    double step = 1.0;
+    if (slope(1.0) > 0.0) {
+      double lo = 0.0, hi = 1.0;
+      for (int k = 0; k < 16; ++k) {
+        step = 0.5 * (lo + hi);
+        (slope(step) > 0.0 ? hi : lo) = step;
+      }
+      step = lo > 0.0 ? lo : hi;
+      slope(step);
     }
-    f.fracture_boundary_inflow[i] = inflow;
+    p = trial;
+    r = r_trial;
   }
+  if (r.lpNorm<Eigen::Infinity>() > 1e-6 * water_scale)
+    throw InstabilityError(fmt::format("the implicit fracture-flow step did not converge in {} iterations (water content "
+                                       "residual {:.3g} of the fracture space)", max_iterations,
+                                       r.lpNorm<Eigen::Infinity>() / std::max(water_scale, 1e-300)));
+  sys.last_iterations = iteration;
+  for (Index i : points)
+    if (sys.unknown[i] >= 0) f.fracture_pressure[i] = p[sys.unknown[i]];
+  finish_fracture_step(mesh, ctx, points, sys, f);
 }
 
 namespace {

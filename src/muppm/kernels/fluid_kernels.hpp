@@ -68,9 +68,10 @@ template <int Dim>
 void compute_fracture_rates(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
                             FluidState<Dim>& f);
 
-// One backward-Euler step of length h of the fracture spaces (13) at the listed points (modified
-// Picard iterations on the water content, so the step conserves water; mobilities and band
-// normalisers of the start of the step), with the bulk pressure held and the
+// One backward-Euler step of length h of the fracture spaces (13) at the listed points (Newton
+// iterations on the water content with an exact line search, to convergence, so the step
+// conserves water; mobilities and band normalisers of the start of the step), with the bulk
+// pressure held and the
 // exchange (14) implicit; prescribed points keep their pressure. Sets p_f, the exchange rate over
 // the step (`exchange`) and the inflow at prescribed points. Reuses `solver` between calls.
 struct FractureSystem {
@@ -79,6 +80,7 @@ struct FractureSystem {
   Eigen::SparseMatrix<double> matrix;
   Eigen::VectorXd rhs;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  int last_iterations = 0;  // Newton iterations of the last step
 };
 template <int Dim>
 void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx,

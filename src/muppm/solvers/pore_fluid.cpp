@@ -24,8 +24,10 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
   initial_fracture_pressure_.assign(n, std::numeric_limits<double>::quiet_NaN());
   compute_fluid_shape(mesh, state_);
   for (const auto& m : cloud.mirrors) state_.shape_inv[m.point] = reflect<Dim>(state_.shape_inv[m.image], m.axes);
-  // A pressure far beyond every stiffness of the problem means the explicit update diverged.
-  pressure_limit_ = 1e3 * (c.material.p_wave_modulus() + (std::isinf(spec_.water.bulk_modulus) ? 0.0 : spec_.water.bulk_modulus));
+  // A pressure ten times every stiffness of the problem (a volumetric strain of order ten at the
+  // undrained modulus K_w / phi) means the update diverged.
+  pressure_limit_ = 10.0 * (c.material.p_wave_modulus() +
+                            (std::isinf(spec_.water.bulk_modulus) ? 0.0 : spec_.water.bulk_modulus / c.material.porosity));
   for (const auto& init : c.initial) {
     const Region* region = init.region == "all" ? nullptr : c.find_region(init.region);
     for (Index i = 0; i < n; ++i) {
@@ -163,6 +165,8 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
   const double hf = fracture_steps > 0 ? h / static_cast<double>(fracture_steps) : 0.0;
   if (spec_.fracture_implicit && count > 0) {
     implicit_fracture_step(spec_, mesh, ctx_, points, h, system_, state_);
+    max_fracture_iterations_ = std::max(max_fracture_iterations_, system_.last_iterations);
+    fracture_iterations_ += system_.last_iterations;
     for (Index m = 0; m < count; ++m) state_.exchange_integral[points[m]] = h * state_.exchange[points[m]];
     fracture_steps = 0;
   }

@@ -40,6 +40,9 @@ class PoreFluid {
   FluidState<Dim>& state() { return state_; }
   int last_substeps() const { return last_substeps_; }
   int max_substeps() const { return max_substeps_; }
+  // Newton iterations of the implicit fracture steps: the most in one step, and the total.
+  int max_fracture_iterations() const { return max_fracture_iterations_; }
+  long fracture_iterations() const { return fracture_iterations_; }
   double last_stable_step() const { return last_stable_step_; }
   // The largest stiffness S_r^2 / C the water can add to the skeleton (undrained): K_w / phi for
   // compressible water (S_r <= 1, C >= phi S_r / K_w); for incompressible water the largest value
@@ -77,6 +80,8 @@ class PoreFluid {
   std::vector<double> initial_fracture_pressure_;  // NaN: from p
   bool fracture_set_changed_ = false;
   int last_substeps_ = 0, max_substeps_ = 0;
+  int max_fracture_iterations_ = 0;
+  long fracture_iterations_ = 0;
   double last_stable_step_ = 0.0;
 };
 

@@ -102,8 +102,7 @@ class Runner {
         sim_.step(series_step || snap);
       } catch (const InstabilityError& e) {  // e.g. the pore pressure lost finiteness: keep what we have
         log_.push_back(fmt::format("UNSTABLE at step {} (t = {:.6g} s): {}", k, sim_.time(), e.what()));
-        write_log();
-        write_series();
+        keep_unstable_state();
         throw;
       }
       if (series_step || snap) {
@@ -128,6 +127,9 @@ class Runner {
     if (const auto* fluid = sim_.fluid())
       log_.push_back(fmt::format("fluid: at most {} explicit fracture sub-steps per coupling step (last step {}; stable fluid step then {:.6g} s)",
                                  fluid->max_substeps(), fluid->last_substeps(), fluid->last_stable_step()));
+    if (const auto* fluid = sim_.fluid(); fluid && case_.fluid.fracture_implicit && fluid->fracture_iterations() > 0)
+      log_.push_back(fmt::format("implicit fracture flow: {} Newton iterations in all, at most {} in one step",
+                                 fluid->fracture_iterations(), fluid->max_fracture_iterations()));
     log_.push_back("finished");
     write_log();
     write_series();
@@ -273,6 +275,20 @@ class Runner {
     write_series();
   }
 
+  // On an instability: the log and series so far, and the fields of the state it stopped at as a
+  // last snapshot (where the blow-up starts is what a user needs to see); a snapshot that cannot
+  // be written (non-finite fields are written as they are) must not hide the instability.
+  void keep_unstable_state() {
+    write_log();
+    write_series();
+    try {
+      snapshot();
+      log_.push_back(fmt::format("the fields at the unstable step are the last snapshot ({})", snapshots_.back().second));
+      write_log();
+    } catch (const std::exception&) {
+    }
+  }
+
   // The branch-count profile (bands met by each vertical line) at every snapshot; a snapshot step
   // always records a series row first, so last_cracks_ is this step's.
   void write_crack_profile() {
@@ -288,8 +304,7 @@ class Runner {
     const std::string why = finite ? fmt::format("energy {:.4g} J exceeds 100x the energy put in ({:.4g} J)", total, max_scale_)
                                    : std::string("energy is not finite (NaN or inf)");
     log_.push_back(fmt::format("UNSTABLE at step {} (t = {:.6g} s): {}", sim_.steps_done(), sim_.time(), why));
-    write_log();
-    write_series();
+    keep_unstable_state();
     throw InstabilityError(fmt::format("run went unstable at step {} (t = {:.6g} s): {}; results so far are in {}",
                                        sim_.steps_done(), sim_.time(), why, dir_));
   }
