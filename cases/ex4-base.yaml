@@ -49,5 +49,5 @@ output:
   times: [1.0e-3, 2.0e-3, 3.0e-3, 3.5e-3, 4.0e-3, 4.5e-3]
   series_every: 10
   fields: [displacement, micro_rotation, damage, fractured, crack_width, pore_pressure, fracture_pressure, saturation]
-  probes: {far_field: [0.25, 0.4], ahead: [0.75, 0.25]}
+  probes: {remote: [0.25, 0.4], ahead: [0.75, 0.25]}
   plot: {field: damage, component: magnitude, magnification: 25}

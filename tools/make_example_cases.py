@@ -60,7 +60,7 @@ output:
   times: [{times}]
   series_every: 10
   fields: [displacement, micro_rotation, damage, fractured, crack_width, pore_pressure, fracture_pressure, saturation]
-  probes: {{far_field: [0.25, {probe_far}], ahead: [0.75, {mid}]}}
+  probes: {{remote: [0.25, {probe_far}], ahead: [0.75, {mid}]}}
   plot: {{field: damage, component: magnitude, magnification: 25}}
 """
 

@@ -514,6 +514,12 @@ class CaseReader {
     NodeReader r = output.child("probes");
     for (const auto& entry : r.node()) {
       const std::string name = entry.first.Scalar();
+      // series.csv names a probe's columns p_NAME, pf_NAME: they must not be the crack pressures'.
+      if (name == "tips" || name == "crack_path" || name == "far_field") {
+        r.error(name, "probe name '" + name + "' is taken by the series column p_" + name + " (choose another name)");
+        r.mark_known(name);
+        continue;
+      }
       if (auto x = read_vector(r, name)) c_.output.probes.push_back({name, *x});
     }
     r.finish();
