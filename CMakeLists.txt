@@ -26,6 +26,10 @@ endif()
 
 add_subdirectory(src/muppm)
 
+if(MUPPM_BENCH)
+  add_subdirectory(bench/micro)
+endif()
+
 if(MUPPM_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -31,7 +31,7 @@ fracture:
   energy_release_rate: 2600.0
   critical_damage: 0.35
   precracks:
-    - {from: [-0.01, 0.25], to: [0.5, 0.25]}
+    - {from: [-0.01, 0.253333333333], to: [0.5, 0.253333333333]}
 initial:
   - {pressure: -5.0e4, fracture_pressure: -5.0e4, effective_stress: zero_total_stress}
 boundaries:
@@ -49,5 +49,5 @@ output:
   times: [1.0e-3, 1.5e-3]
   series_every: 10
   fields: [displacement, micro_rotation, damage, fractured, crack_width, pore_pressure, fracture_pressure, saturation]
-  probes: {remote: [0.25, 0.4], ahead: [0.75, 0.25]}
+  probes: {remote: [0.25, 0.4], ahead: [0.75, 0.253333333333]}
   plot: {field: damage, component: magnitude, magnification: 25}

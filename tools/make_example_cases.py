@@ -67,6 +67,9 @@ output:
 
 def case(name, title, what, height, nx, ny, stress, ramp, end, times, conductivity="1.0e-8"):
     mid = height / 2
+    spacing = height / ny
+    if ny % 2 == 1:  # mid-height is a row of points: a pre-crack through it would cut a loose strip
+        mid = round(mid + 0.5 * spacing, 12)  # between the middle row and the one above
     text = HEADER.format(title=title, what=what) + TEMPLATE.format(
         name=name, height=height, nx=nx, ny=ny, conductivity=conductivity, guard_top=height - 0.02, mid=mid,
         stress=stress, ramp=ramp, end=end, times=", ".join(times), probe_far=height - 0.1)

@@ -206,6 +206,60 @@ TEST(PoreForces, ZeroTotalStressBalancesTheInitialSuction) {
   }
 }
 
+// The pore forces and moments are the work conjugates of the volume change that drives the
+// pressure: f_i = dPhi/du_i, c_i = dPhi/dtheta_i with Phi = sum_k V_k (S p)_k tr eps_k (the
+// water's part -S p 1 of the total stress does the work -Phi), also
+// next to a crack, where the strain sees only intact bonds. (Pore forces over all bonds with
+// K^p, the first version, broke this at the crack and fed energy into the fragments of
+// Examples 3-4.) Central differences are exact here: eps is linear in u and theta.
+TEST(PoreForces, AreTheWorkConjugatesOfTheVolumeChangeNextToACrack) {
+  test::Block b = fluid_block(unsaturated_fluid, 14);
+  b.extra += "fracture:\n  energy_release_rate: 1.0e6\n  precracks:\n    - {from: [-0.01, 0.035], to: [0.04, 0.035]}\n";
+  ExplicitDynamics<2> sim(test::block_case(b));
+  PoreFluid<2> fluid(sim.spec(), sim.mesh());
+  fluid.start(sim.mesh(), sim.state());
+  auto& f = fluid.state();
+  auto& s = sim.state();
+  const auto mesh = sim.mesh();
+  for (Index i = 0; i < sim.cloud().size(); ++i) {  // a smooth, non-uniform S p; no crack water
+    const auto& x = sim.cloud().position[i];
+    f.pressure[i] = -5e4 * (1.0 + 3.0 * x[0] + 7.0 * x[1] * x[1] / 0.07);
+    f.saturation[i] = 0.9 + 0.5 * x[0];
+    if (f.has_fracture[i]) f.fracture_pressure[i] = 0.0;
+  }
+  long cut = 0;
+  for (Index k = 0; k < mesh.bonds.intact.size(); ++k) cut += !mesh.bonds.intact[k];
+  ASSERT_GT(cut, 0);
+  auto potential = [&] {
+    compute_deformation(mesh, sim.stabilization(), s);
+    double phi = 0.0;
+    for (Index k = 0; k < sim.cloud().size(); ++k)
+      if (s.shape_ok[k]) phi += sim.cloud().volume[k] * f.saturation[k] * f.pressure[k] * s.strain[k].trace();
+    return phi;
+  };
+  potential();
+  fluid.pore_forces(mesh, s);
+  const double h = 1e-7, scale = 5e4 * sim.spec().spacing;
+  int checked = 0;
+  for (Index i = 0; i < sim.cloud().size(); ++i) {
+    const auto& x = sim.cloud().position[i];
+    if (std::abs(x[1] - 0.035) > 2.0 * sim.spec().horizon || x[0] > 0.06) continue;  // beside the crack
+    for (int a = 0; a < 3; ++a) {
+      double& dof = a < 2 ? s.displacement[i][a] : s.micro_rotation[i][0];
+      dof += h;
+      const double plus = potential();
+      dof -= 2.0 * h;
+      const double minus = potential();
+      dof += h;
+      const double derivative = (plus - minus) / (2.0 * h);
+      const double pore = a < 2 ? s.pore_force[i][a] : s.pore_moment[i][0];
+      EXPECT_NEAR(pore, derivative, 1e-6 * scale) << "point " << i << " component " << a;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 60);
+}
+
 namespace {
 
 double band_flux_ratio(const std::string& mode) {

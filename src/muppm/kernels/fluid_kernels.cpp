@@ -248,6 +248,7 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
   for (Index i : points)
     if (!f.prescribed[i]) sys.unknown[i] = count++;
   sys.last_iterations = 0;
+  sys.last_factorizations = 0;
   if (count == 0) return finish_fracture_step(mesh, ctx, points, sys, f);
   // k_ij = w V_i V_j 2 M_ij / lambda_ij: the pair conductance of the explicit form (mobilities of
   // the start of the step).
@@ -289,16 +290,13 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
   Eigen::VectorXd r(count), trial(count), r_trial(count);
   double water_scale = 0.0;
   residual(p, r, water_scale);
-  // Converged when no point's water content is off by more than 1e-9 of its fracture space.
-  const double tolerance = 1e-9 * water_scale;
-  constexpr int max_iterations = 60;
-  int iteration = 0;
-  for (; iteration < max_iterations && r.lpNorm<Eigen::Infinity>() > tolerance; ++iteration) {
+  // The Jacobian at q: storage slope / h + exchange on the diagonal, the pair conductances.
+  auto factorize_jacobian = [&](const Eigen::VectorXd& q) {
     sys.entries.clear();
     for (std::size_t m = 0; m < points.size(); ++m) {
       const Index i = points[m], row = sys.unknown[i];
       if (row < 0) continue;
-      double diagonal = V[i] * fracture_capacity(spec, ctx.spacing, f.fracture_fraction[i], p[row]) / h +
+      double diagonal = V[i] * fracture_capacity(spec, ctx.spacing, f.fracture_fraction[i], q[row]) / h +
                         exchange_factor * f.mobility[i] * V[i];
       for (Index b = fam.begin(i); b < fam.end(i); ++b) {
         const Index j = fam.neighbor[b];
@@ -311,9 +309,27 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
     }
     sys.matrix.resize(count, count);
     sys.matrix.setFromTriplets(sys.entries.begin(), sys.entries.end());
-    if (iteration == 0) sys.solver.analyzePattern(sys.matrix);  // the pattern is the same in every iteration
+    if (sys.analysed_points != points) {  // the pattern follows from the set of fracture points
+      sys.solver.analyzePattern(sys.matrix);
+      sys.analysed_points = points;
+    }
     sys.solver.factorize(sys.matrix);
     if (sys.solver.info() != Eigen::Success) throw InstabilityError("the implicit fracture-flow system could not be factorised");
+    ++sys.last_factorizations;
+  };
+  // Converged when no point's water content is off by more than 1e-9 of its fracture space.
+  const double tolerance = 1e-9 * water_scale;
+  constexpr int max_iterations = 200;
+  // The Jacobian is factorised again only when an iteration reduced the residual by less than
+  // half: any symmetric positive definite matrix gives a descent direction of the convex
+  // function, so the line search keeps the iteration convergent with an older factorisation,
+  // and a fragmented plate's fracture system (10^4 points) costs a factorisation per Newton
+  // step otherwise (83 % of the run time in Example 4).
+  bool refactor = true;
+  double previous_norm = r.lpNorm<Eigen::Infinity>();
+  int iteration = 0;
+  for (; iteration < max_iterations && previous_norm > tolerance; ++iteration) {
+    if (refactor) factorize_jacobian(p);
     const Eigen::VectorXd direction = -sys.solver.solve(sys.rhs = r);
     // Exact line search: the slope R(p + a d) . d rises with a; take a = 1 where it is still <= 0,
     // else bisect for its zero.
@@ -334,6 +350,9 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
     }
     p = trial;
     r = r_trial;
+    const double norm = r.lpNorm<Eigen::Infinity>();
+    refactor = norm > 0.5 * previous_norm;
+    previous_norm = norm;
   }
   if (r.lpNorm<Eigen::Infinity>() > 1e-6 * water_scale)
     throw InstabilityError(fmt::format("the implicit fracture-flow step did not converge in {} iterations (water content "
@@ -423,26 +442,38 @@ FluidStableSteps fluid_stable_steps(const SolidMesh<Dim>& mesh, const FlowStabil
 }
 
 template <int Dim>
-void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, Array<Vec<Dim>>& force,
-                         Array<Rot<Dim>>& moment) {
+void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, const SolidState<Dim>& solid,
+                         Array<Vec<Dim>>& force, Array<Rot<Dim>>& moment) {
   const auto& X = mesh.cloud.position;
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
   const Index n = mesh.cloud.size();
+  // Intact bonds carry the bulk pressure with the skeleton's own K^-1, the exact counterpart of
+  // the volume change tr(eps) that drives the pressure (12): the coupling then stores the water's
+  // energy instead of creating it (a point without correspondence strain has no volume change,
+  // so no bulk term). Broken bonds between fractured points carry the fracture pressure (9)
+  // with K^p, so a pressurised crack pushes its faces apart; other broken bonds carry nothing.
+  auto bulk_term = [&](Index i) { return solid.shape_ok[i] ? f.saturation[i] * f.pressure[i] : 0.0; };
+  auto crack_term = [&](Index i) { return f.has_fracture[i] ? f.fracture_saturation[i] * f.fracture_pressure[i] : 0.0; };
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    const double bulk_i = f.saturation[i] * f.pressure[i];
-    const double fracture_i = f.has_fracture[i] ? f.fracture_saturation[i] * f.fracture_pressure[i] : 0.0;
+    const double bulk_i = bulk_term(i), crack_i = crack_term(i);
     Vec<Dim> sum = Vec<Dim>::Zero();
     Rot<Dim> couple = Rot<Dim>::Zero();
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       const Index j = fam.neighbor[b];
       const Vec<Dim> xi = X[j] - X[i];
-      const bool both_fractured = f.has_fracture[i] && f.has_fracture[j];  // (9)
-      const double sp_i = both_fractured ? fracture_i : bulk_i;
-      const double sp_j = both_fractured ? f.fracture_saturation[j] * f.fracture_pressure[j] : f.saturation[j] * f.pressure[j];
-      // P_ij - P_ji = w ((S p)_ij K^p_i^-1 + (S p)_ji K^p_j^-1) xi (37).
-      const Vec<Dim> p_net = fam.influence[b] * (sp_i * (f.shape_inv[i] * xi) + sp_j * (f.shape_inv[j] * xi));
+      Vec<Dim> p_net;
+      if (mesh.bonds.intact[b]) {  // P_ij - P_ji = w ((S p)_i K_i^-1 + (S p)_j K_j^-1) xi (37)
+        p_net = Vec<Dim>::Zero();  // K^-1 of a point without correspondence strain is not used
+        if (solid.shape_ok[i]) p_net += bulk_i * (solid.shape_inv[i] * xi);
+        if (solid.shape_ok[j]) p_net += bulk_term(j) * (solid.shape_inv[j] * xi);
+        p_net *= fam.influence[b];
+      } else if (f.has_fracture[i] && f.has_fracture[j]) {  // (9): across the crack
+        p_net = fam.influence[b] * (crack_i * (f.shape_inv[i] * xi) + crack_term(j) * (f.shape_inv[j] * xi));
+      } else {
+        continue;
+      }
       sum += V[j] * p_net;
       couple += V[j] * (0.5 * cross(xi, p_net));
     }
@@ -477,7 +508,7 @@ template void open_fractures<2>(const FluidSpec&, double, FluidState<2>&);
 template void open_fractures<3>(const FluidSpec&, double, FluidState<3>&);
 template FluidStableSteps fluid_stable_steps<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, const FluidState<2>&);
 template FluidStableSteps fluid_stable_steps<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, const FluidState<3>&);
-template void compute_pore_forces<2>(const SolidMesh<2>&, const FluidState<2>&, Array<Vec<2>>&, Array<Rot<2>>&);
-template void compute_pore_forces<3>(const SolidMesh<3>&, const FluidState<3>&, Array<Vec<3>>&, Array<Rot<3>>&);
+template void compute_pore_forces<2>(const SolidMesh<2>&, const FluidState<2>&, const SolidState<2>&, Array<Vec<2>>&, Array<Rot<2>>&);
+template void compute_pore_forces<3>(const SolidMesh<3>&, const FluidState<3>&, const SolidState<3>&, Array<Vec<3>>&, Array<Rot<3>>&);
 
 }  // namespace muppm

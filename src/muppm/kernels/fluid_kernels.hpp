@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "muppm/fields/fluid_state.hpp"
+#include "muppm/fields/solid_state.hpp"
 #include "muppm/kernels/solid_kernels.hpp"
 #include "muppm/physics/pore_water.hpp"
 
@@ -80,7 +81,9 @@ struct FractureSystem {
   Eigen::SparseMatrix<double> matrix;
   Eigen::VectorXd rhs;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
-  int last_iterations = 0;  // Newton iterations of the last step
+  int last_iterations = 0;      // Newton iterations of the last step
+  int last_factorizations = 0;  // of which refactorised the Jacobian
+  std::vector<Index> analysed_points;  // the points of the solver's symbolic analysis
 };
 template <int Dim>
 void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx,
@@ -106,10 +109,12 @@ template <int Dim>
 FluidStableSteps fluid_stable_steps(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
                                     const FluidState<Dim>& f);
 
-// The pore-pressure part of (8) and (11): -sum_j (P_ij - P_ji) V_j with P_ij = w (S p)_ij K^p_i^-1 xi
-// (37), (S p)_ij = S_rf p_f at i when i and j both carry a fracture space, else S_r p (9).
+// The pore-pressure part of (8) and (11): -sum_j (P_ij - P_ji) V_j with P_ij = w (S p)_i K_i^-1 xi
+// (37) over the intact bonds (K the skeleton's shape tensor, so the force is the counterpart of
+// the volume change tr eps), and P_ij = w (S_rf p_f)_i K^p_i^-1 xi over the broken bonds between
+// points that both carry a fracture space (9).
 template <int Dim>
-void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, Array<Vec<Dim>>& force,
-                         Array<Rot<Dim>>& moment);
+void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, const SolidState<Dim>& solid,
+                         Array<Vec<Dim>>& force, Array<Rot<Dim>>& moment);
 
 }  // namespace muppm

@@ -167,6 +167,7 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
     implicit_fracture_step(spec_, mesh, ctx_, points, h, system_, state_);
     max_fracture_iterations_ = std::max(max_fracture_iterations_, system_.last_iterations);
     fracture_iterations_ += system_.last_iterations;
+    fracture_factorizations_ += system_.last_factorizations;
     for (Index m = 0; m < count; ++m) state_.exchange_integral[points[m]] = h * state_.exchange[points[m]];
     fracture_steps = 0;
   }
@@ -189,7 +190,7 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
 
 template <int Dim>
 void PoreFluid<Dim>::pore_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid) const {
-  compute_pore_forces(mesh, state_, solid.pore_force, solid.pore_moment);
+  compute_pore_forces(mesh, state_, solid, solid.pore_force, solid.pore_moment);
 }
 
 template <int Dim>

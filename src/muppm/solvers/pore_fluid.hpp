@@ -43,6 +43,7 @@ class PoreFluid {
   // Newton iterations of the implicit fracture steps: the most in one step, and the total.
   int max_fracture_iterations() const { return max_fracture_iterations_; }
   long fracture_iterations() const { return fracture_iterations_; }
+  long fracture_factorizations() const { return fracture_factorizations_; }
   double last_stable_step() const { return last_stable_step_; }
   // The largest stiffness S_r^2 / C the water can add to the skeleton (undrained): K_w / phi for
   // compressible water (S_r <= 1, C >= phi S_r / K_w); for incompressible water the largest value
@@ -81,7 +82,7 @@ class PoreFluid {
   bool fracture_set_changed_ = false;
   int last_substeps_ = 0, max_substeps_ = 0;
   int max_fracture_iterations_ = 0;
-  long fracture_iterations_ = 0;
+  long fracture_iterations_ = 0, fracture_factorizations_ = 0;
   double last_stable_step_ = 0.0;
 };
 

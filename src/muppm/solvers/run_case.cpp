@@ -128,8 +128,8 @@ class Runner {
       log_.push_back(fmt::format("fluid: at most {} explicit fracture sub-steps per coupling step (last step {}; stable fluid step then {:.6g} s)",
                                  fluid->max_substeps(), fluid->last_substeps(), fluid->last_stable_step()));
     if (const auto* fluid = sim_.fluid(); fluid && case_.fluid.fracture_implicit && fluid->fracture_iterations() > 0)
-      log_.push_back(fmt::format("implicit fracture flow: {} Newton iterations in all, at most {} in one step",
-                                 fluid->fracture_iterations(), fluid->max_fracture_iterations()));
+      log_.push_back(fmt::format("implicit fracture flow: {} Newton iterations in all ({} factorisations), at most {} in one step",
+                                 fluid->fracture_iterations(), fluid->fracture_factorizations(), fluid->max_fracture_iterations()));
     log_.push_back("finished");
     write_log();
     write_series();
