@@ -12,6 +12,9 @@ endif()
 option(MUPPM_WERROR "Treat warnings as errors" OFF)
 option(MUPPM_TESTS "Build tests" ON)
 option(MUPPM_BENCH "Build benchmarks" ON)
+# Code for this machine's vector units (AVX2/AVX-512 on the x86 machines we run on): the dry 3-D
+# step ran 17 % faster (bench/compare-lammps.sh, docs/performance.md). Off for a portable binary.
+option(MUPPM_NATIVE "Compile with -march=native" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -20,6 +23,9 @@ find_package(OpenMP REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 
 add_compile_options(-Wall -Wextra)
+if(MUPPM_NATIVE)
+  add_compile_options(-march=native)
+endif()
 if(MUPPM_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -31,7 +31,7 @@ fracture:
   energy_release_rate: 2600.0
   critical_damage: 0.35
   precracks:
-    - {from: [-0.01, 0.25], to: [0.5, 0.25]}
+    - {from: [-0.03, 0.25], to: [0.5, 0.25]}
 initial:
   - {pressure: -5.0e4, fracture_pressure: -5.0e4, effective_stress: zero_total_stress}
 boundaries:

@@ -42,7 +42,7 @@ fracture:
   energy_release_rate: 2600.0
   critical_damage: 0.35
   precracks:
-    - {{from: [-0.01, {mid}], to: [0.5, {mid}]}}
+    - {{from: [-0.03, {mid}], to: [0.5, {mid}]}}
 initial:
   - {{pressure: -5.0e4, fracture_pressure: -5.0e4, effective_stress: zero_total_stress}}
 boundaries:

@@ -95,7 +95,11 @@ void ExplicitDynamics<Dim>::apply_initial_conditions() {
   mirror_layers<Dim>(cloud_.mirrors, state_.velocity, state_.angular_velocity);
 }
 
-// Boundary layers and no-fail regions never fail; pre-cracks are cut before the first step.
+// Boundary layers that carry the skeleton's loads (tractions, motions, symmetry) and no-fail
+// regions never fail; a layer with only a pore-water condition (pressure, flux) is ordinary
+// material that breaks like the body, so that it does not tie a crack's faces together where
+// the crack reaches the face (Examples 3-4: the unbreakable side layers held the split plate
+// and it shattered). Pre-cracks are cut before the first step.
 template <int Dim>
 void ExplicitDynamics<Dim>::set_up_fracture() {
   if (!case_.fracture.enabled) {
@@ -106,7 +110,8 @@ void ExplicitDynamics<Dim>::set_up_fracture() {
       critical_bond_energy(Dim, case_.fracture.energy_release_rate, case_.horizon, cloud_.thickness);  // (45)
   fracture_.critical_damage = case_.fracture.critical_damage;
   for (Index i = 0; i < cloud_.size(); ++i) {
-    bool fails = cloud_.in_body(i);
+    const int layer = cloud_.layer[i];
+    bool fails = layer < 0 || (case_.boundaries[layer].loads.empty() && !case_.boundaries[layer].symmetry);
     for (const auto& r : case_.regions)
       if (r.no_fail && r.box.contains(cloud_.position[i].data(), Dim, 1e-12)) fails = false;
     state_.can_fail[i] = fails ? 1 : 0;
