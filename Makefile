@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 PY := /usr/bin/python3
 
-.PHONY: all deps build demo test bench validate clean
+.PHONY: all deps build demo test bench bench-cases validate clean
 
 all: build
 
@@ -25,6 +25,9 @@ test: build
 
 bench: build
 	bash bench/run.sh $(BUILD)/bin/muppm
+
+bench-cases: build
+	WHOLE=1 bash bench/run.sh $(BUILD)/bin/muppm
 
 validate: build
 	cd $(BUILD) && ctest --output-on-failure -L verification -V | grep -E "^[0-9]-D|^dim|Passed|Failed|tests passed"

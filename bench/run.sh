@@ -19,3 +19,17 @@ for c in dry-2d-200x100 fluid-2d-200x100 dry-3d-40cube; do
     printf "%-22s %8s %10s %8s %12s %16s\n" "$c" "$t" "$4" "$1" "$2" "$3"
   done
 done
+
+# Whole cases at full resolution (WHOLE=1, or `make bench-cases`): Example 2a grid 2 and Example 4
+# base, 2 threads, wall time of the run and its time loop's bond-steps per second.
+if [ "${WHOLE:-0}" = 1 ]; then
+  printf "\n%-22s %8s %12s %16s\n" case threads "wall (s)" "bond-steps/s"
+  for c in ex2a-grid2 ex4-base; do
+    out="$work/$c"
+    start=$(date +%s.%N)
+    "$muppm" run "$here/../cases/$c.yaml" --out "$out" --threads 2 --quiet >/dev/null
+    wall=$(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.1f", e - s }')
+    rate=$(sed -n 's/^bond-steps per second: \([0-9.e+]*\) .*/\1/p' "$out/run.log")
+    printf "%-22s %8s %12s %16s\n" "$c" 2 "$wall" "$rate"
+  done
+fi
