@@ -12,7 +12,7 @@ endif()
 option(MUPPM_WERROR "Treat warnings as errors" OFF)
 option(MUPPM_TESTS "Build tests" ON)
 option(MUPPM_BENCH "Build benchmarks" ON)
-# Code for this machine's vector units (AVX2/AVX-512 on the x86 machines we run on): the dry 3-D
+# Code for this machine's vector units (AVX2 on the x86 machines we run on): the dry 3-D
 # step ran 17 % faster (bench/compare-lammps.sh, docs/performance.md). Off for a portable binary.
 option(MUPPM_NATIVE "Compile with -march=native" ON)
 
@@ -24,7 +24,9 @@ find_package(CLI11 CONFIG QUIET)
 
 add_compile_options(-Wall -Wextra)
 if(MUPPM_NATIVE)
-  add_compile_options(-march=native)
+  # AVX-512 off: GCC 12 warns (maybe-uninitialized) inside its own avx512fintrin.h for Eigen's
+  # packets, which fails the -Werror build; AVX2 + FMA units are used.
+  add_compile_options(-march=native -mno-avx512f)
 endif()
 if(MUPPM_WERROR)
   add_compile_options(-Werror)

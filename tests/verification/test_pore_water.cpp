@@ -228,7 +228,7 @@ TEST(PoreForces, AreTheWorkConjugatesOfTheVolumeChangeNextToACrack) {
     if (f.has_fracture[i]) f.fracture_pressure[i] = 0.0;
   }
   long cut = 0;
-  for (Index k = 0; k < mesh.bonds.intact.size(); ++k) cut += !mesh.bonds.intact[k];
+  for (unsigned char intact : mesh.bonds.intact) cut += intact ? 0 : 1;
   ASSERT_GT(cut, 0);
   auto potential = [&] {
     compute_deformation(mesh, sim.stabilization(), s);
