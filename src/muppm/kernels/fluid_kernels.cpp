@@ -160,6 +160,17 @@ void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
   }
 }
 
+namespace {
+
+// w 2 M_ij / lambda_ij of the fracture pair (i, j) along bond b (13): mean mobility over mean
+// band normaliser; times V_i V_j it is the pair conductance of the implicit step.
+template <int Dim>
+double fracture_pair_conductivity(const Family& fam, const FluidState<Dim>& f, Index i, Index j, Index b) {
+  return fam.influence[b] * (f.fracture_mobility[i] + f.fracture_mobility[j]) / (0.5 * (f.fracture_norm[i] + f.fracture_norm[j]));
+}
+
+}  // namespace
+
 template <int Dim>
 void compute_fracture_rates(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
                             FluidState<Dim>& f) {
@@ -179,9 +190,7 @@ void compute_fracture_rates(const SolidMesh<Dim>& mesh, const FluidContext<Dim>&
       if (!f.has_fracture[j]) continue;
       const Vec<Dim> xi = X[j] - X[i];
       const double dphi = (f.fracture_pressure[j] - f.fracture_pressure[i]) - ctx.water_weight.dot(xi);
-      const double mobility = 0.5 * (f.fracture_mobility[i] + f.fracture_mobility[j]);
-      const double norm = 0.5 * (f.fracture_norm[i] + f.fracture_norm[j]);
-      fracture_flow += fam.influence[b] * V[j] * 2.0 * mobility * dphi / norm;
+      fracture_flow += V[j] * fracture_pair_conductivity(fam, f, i, j, b) * dphi;
     }
     if (f.prescribed[i]) {
       f.exchange[i] = 0.0;
@@ -211,7 +220,7 @@ double fracture_capacity(const FluidSpec& spec, double spacing, double fraction,
 // points take from the body.
 template <int Dim>
 void finish_fracture_step(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
-                          const FractureSystem&, FluidState<Dim>& f) {
+                          FluidState<Dim>& f) {
   const auto& X = mesh.cloud.position;
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
@@ -226,9 +235,8 @@ void finish_fracture_step(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& c
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       const Index j = fam.neighbor[b];
       if (!f.has_fracture[j]) continue;
-      const double k = fam.influence[b] * V[i] * V[j] * (f.fracture_mobility[i] + f.fracture_mobility[j]) /
-                       (0.5 * (f.fracture_norm[i] + f.fracture_norm[j]));
-      inflow += k / V[i] * ((f.fracture_pressure[j] - f.fracture_pressure[i]) - ctx.water_weight.dot(X[j] - X[i]));
+      inflow += V[j] * fracture_pair_conductivity(fam, f, i, j, b) *
+                ((f.fracture_pressure[j] - f.fracture_pressure[i]) - ctx.water_weight.dot(X[j] - X[i]));
     }
     f.fracture_boundary_inflow[i] = inflow;
   }
@@ -249,26 +257,22 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
     if (!f.prescribed[i]) sys.unknown[i] = count++;
   sys.last_iterations = 0;
   sys.last_factorizations = 0;
-  if (count == 0) return finish_fracture_step(mesh, ctx, points, sys, f);
+  if (count == 0) return finish_fracture_step(mesh, ctx, points, f);
   // k_ij = w V_i V_j 2 M_ij / lambda_ij: the pair conductance of the explicit form (mobilities of
   // the start of the step).
-  auto conductance = [&](Index i, Index j, Index b) {
-    return fam.influence[b] * V[i] * V[j] * (f.fracture_mobility[i] + f.fracture_mobility[j]) /
-           (0.5 * (f.fracture_norm[i] + f.fracture_norm[j]));
-  };
+  auto conductance = [&](Index i, Index j, Index b) { return V[i] * V[j] * fracture_pair_conductivity(fam, f, i, j, b); };
   // Backward Euler, row i times V_i (so the system is symmetric), theta the water content:
   //   R_i(p) = V (theta(p_i) - theta(p^n_i)) / h + V e (p_i - p_bulk) + sum_j k_ij (p_i - p_j + rho_w g . xi) = 0.
   // R is the gradient of a strictly convex function (theta rises with p, k_ij >= 0), so Newton
   // steps with an exact line search on that function converge from any start, also across the
   // saturated / unsaturated switch where a fixed number of (modified Picard) iterations can
   // overshoot by orders of magnitude; prescribed neighbours enter with their pressure.
-  std::vector<double> start(points.size()), water_start(points.size());
+  std::vector<double> water_start(points.size());
   Eigen::VectorXd p(count);
   for (std::size_t m = 0; m < points.size(); ++m) {
     const Index i = points[m];
-    start[m] = f.fracture_pressure[i];
-    water_start[m] = fracture_water(spec, ctx.spacing, f.fracture_fraction[i], start[m]);
-    if (sys.unknown[i] >= 0) p[sys.unknown[i]] = start[m];
+    water_start[m] = fracture_water(spec, ctx.spacing, f.fracture_fraction[i], f.fracture_pressure[i]);
+    if (sys.unknown[i] >= 0) p[sys.unknown[i]] = f.fracture_pressure[i];
   }
   auto pressure_of = [&](const Eigen::VectorXd& q, Index j) { return sys.unknown[j] >= 0 ? q[sys.unknown[j]] : f.fracture_pressure[j]; };
   auto residual = [&](const Eigen::VectorXd& q, Eigen::VectorXd& r, double& water_scale) {
@@ -287,7 +291,7 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
       water_scale = std::max(water_scale, V[i] * std::max(fraction, 1e-12) / h);
     }
   };
-  Eigen::VectorXd r(count), trial(count), r_trial(count);
+  Eigen::VectorXd r(count), trial(count), r_trial(count), direction(count);
   double water_scale = 0.0;
   residual(p, r, water_scale);
   // The Jacobian at q: storage slope / h + exchange on the diagonal, the pair conductances.
@@ -330,7 +334,7 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
   int iteration = 0;
   for (; iteration < max_iterations && previous_norm > tolerance; ++iteration) {
     if (refactor) factorize_jacobian(p);
-    const Eigen::VectorXd direction = -sys.solver.solve(sys.rhs = r);
+    direction = -sys.solver.solve(r);
     // Exact line search: the slope R(p + a d) . d rises with a; take a = 1 where it is still <= 0,
     // else bisect for its zero.
     auto slope = [&](double a) {
@@ -361,7 +365,7 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
   sys.last_iterations = iteration;
   for (Index i : points)
     if (sys.unknown[i] >= 0) f.fracture_pressure[i] = p[sys.unknown[i]];
-  finish_fracture_step(mesh, ctx, points, sys, f);
+  finish_fracture_step(mesh, ctx, points, f);
 }
 
 namespace {
@@ -432,8 +436,7 @@ FluidStableSteps fluid_stable_steps(const SolidMesh<Dim>& mesh, const FlowStabil
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       const Index j = fam.neighbor[b];
       if (!f.has_fracture[j]) continue;
-      const double norm = 0.5 * (f.fracture_norm[i] + f.fracture_norm[j]);
-      fracture_rows += fam.influence[b] * V[j] * (f.fracture_mobility[i] + f.fracture_mobility[j]) / norm;
+      fracture_rows += V[j] * fracture_pair_conductivity(fam, f, i, j, b);
     }
     if (fracture_rows + exchange > 0.0)
       fracture = std::min(fracture, 2.0 * f.fracture_storage[i] / (2.0 * fracture_rows + exchange));

@@ -79,7 +79,6 @@ struct FractureSystem {
   std::vector<Eigen::Triplet<double>> entries;
   std::vector<Index> unknown;  // point -> unknown, -1 when the point is not one
   Eigen::SparseMatrix<double> matrix;
-  Eigen::VectorXd rhs;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
   int last_iterations = 0;      // Newton iterations of the last step
   int last_factorizations = 0;  // of which refactorised the Jacobian
