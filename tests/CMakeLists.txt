@@ -34,6 +34,8 @@ add_test(NAME regression.ex2b_smoke
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/crack_smoke.sh ${MUPPM_BIN} ${PY} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ex2b-smoke ex2b-smoke tip_speed)
 add_test(NAME verification.V8_terzaghi
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/terzaghi.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/v8)
+add_test(NAME verification.kgd_toughness
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/kgd_toughness.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/kgd-toughness)
 add_test(NAME verification.injection_budget
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/injection_budget.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/injection-budget)
 add_test(NAME verification.quasi_static

@@ -262,6 +262,40 @@ TEST(PoreForces, AreTheWorkConjugatesOfTheVolumeChangeNextToACrack) {
   EXPECT_GT(checked, 60);
 }
 
+// A uniform fracture pressure pushes each face of a crack with the traction p_f: the pore forces
+// on the points above a crack through the whole block sum to p_f L h (L the crack's length in the
+// body, h the thickness; exactly, as the continuum integral behind (9)) and the body's net force
+// is zero. Every broken bond across the crack carries p_f, also from the rows that are not
+// fractured themselves (their bonds across it broke too); over the bonds between the two
+// fractured rows alone the push was 15 % of p_f L h at delta = 3 dx.
+TEST(PoreForces, CrackPressurePushesTheFacesWithItsTraction) {
+  for (double factor : {3.0, 4.0}) {
+    test::Block b = fluid_block(saturated_fluid, 24);
+    b.factor = factor;
+    b.extra += "fracture:\n  energy_release_rate: 1.0e6\n  precracks:\n    - {from: [-0.01, 0.06], to: [0.13, 0.06]}\n";
+    ExplicitDynamics<2> sim(test::block_case(b));
+    PoreFluid<2> fluid(sim.spec(), sim.mesh());
+    fluid.start(sim.mesh(), sim.state());
+    auto& f = fluid.state();
+    auto& s = sim.state();
+    const double pf = 1e5;
+    for (Index i = 0; i < sim.cloud().size(); ++i) {
+      f.pressure[i] = 0.0;
+      if (f.has_fracture[i]) f.fracture_pressure[i] = pf;
+    }
+    fluid.pore_forces(sim.mesh(), s);
+    Vec<2> up = Vec<2>::Zero(), net = Vec<2>::Zero();
+    for (Index i = 0; i < sim.cloud().size(); ++i) {
+      net += s.pore_force[i];
+      if (sim.cloud().position[i][1] > 0.06) up += s.pore_force[i];
+    }
+    const double traction = pf * 0.12 * sim.cloud().thickness;  // the block is 0.12 m wide
+    EXPECT_NEAR(up[1] / traction, 1.0, 1e-9) << "delta = " << factor << " dx";
+    EXPECT_NEAR(up[0] / traction, 0.0, 1e-9);
+    EXPECT_LT(net.norm(), 1e-9 * traction);
+  }
+}
+
 namespace {
 
 double band_flux_ratio(const std::string& mode) {

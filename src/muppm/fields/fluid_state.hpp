@@ -20,6 +20,10 @@ struct FluidState {
   std::vector<double> fracture_saturation, fracture_storage, fracture_mobility;  // S_rf, A (dS/dp + S/K_w), M_f
   std::vector<double> fracture_fraction;      // A_i: fracture volume per point volume, now
   std::vector<double> fracture_fraction_old;  // A_i at the last opening update (the opening storage)
+  // With the crack-compliance coupling (fluid.crack_compliance): the water held in the fracture
+  // space per point volume, a state of its own (the skeleton's opening lags it), and the
+  // compliance dA/dp_f the implicit step stores water in.
+  std::vector<double> fracture_content, fracture_compliance;
 
   // Kinematics: inverse fluid shape tensor over all bonds (constant), potential gradient (20) and
   // Darcy flux (24); the fracture band's normaliser (largest eigenvalue of its shape tensor).
@@ -46,7 +50,7 @@ struct FluidState {
 
   void resize(Index n) {
     for (auto* a : {&pressure, &fracture_pressure, &saturation, &storage, &mobility, &fracture_saturation,
-                    &fracture_storage, &fracture_mobility, &fracture_fraction, &fracture_fraction_old,
+                    &fracture_storage, &fracture_mobility, &fracture_fraction, &fracture_fraction_old, &fracture_content, &fracture_compliance,
                     &inverse_length_sum, &fracture_norm, &volumetric_strain, &volumetric_rate, &rate,
                     &fracture_rate, &exchange, &source, &fracture_source, &boundary_inflow, &fracture_boundary_inflow, &exchange_integral})
       a->assign(n, 0.0);

@@ -602,10 +602,33 @@ class CaseReader {
     f.bulk_implicit = bulk_flow == "implicit";
     f.safety = r.number("safety", 0.5);
     r.require_range("safety", f.safety, 1e-6, 1.0);
+    read_crack_compliance(r, f);
     read_injection(r);
     r.finish();
     if (!(c_.material.porosity > 0.0))
       root_.child("material").error("porosity", "the pore water needs a porosity > 0 (its storage is phi dS/dp + phi S/K_w)");
+  }
+
+  // fluid.crack_compliance: off (the sequential split), auto (factor 1) or a factor > 0 on the
+  // estimated compliance of the crack (docs/hydraulic-fracture.md); needs the implicit fracture flow.
+  void read_crack_compliance(NodeReader& r, FluidSpec& f) {
+    if (!r.has("crack_compliance")) return;
+    const YAML::Node node = r.node()["crack_compliance"];
+    const std::string word = node.IsScalar() ? node.as<std::string>() : std::string();
+    if (word == "off") {
+      f.crack_compliance = 0.0;
+    } else if (word == "auto") {
+      f.crack_compliance = 1.0;
+    } else {
+      const auto factor = r.maybe_number("crack_compliance");
+      if (!factor || !(*factor > 0.0) || !std::isfinite(*factor))
+        r.error("crack_compliance", "give off, auto or a factor > 0 on the estimated crack compliance");
+      else
+        f.crack_compliance = *factor;
+    }
+    r.mark_known("crack_compliance");
+    if (f.crack_compliance > 0.0 && !f.fracture_implicit)
+      r.error("crack_compliance", "the crack-compliance coupling needs fracture_flow: implicit");
   }
 
   // fluid.injection: {at, rate, radius}; the points it feeds are found at t = 0 (PoreFluid::start).

@@ -235,11 +235,13 @@ void finish_fracture_step(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& c
 
 template <int Dim>
 void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx,
-                            const std::vector<Index>& points, double h, FractureSystem& sys, FluidState<Dim>& f) {
+                            const std::vector<Index>& points, double h, FractureSystem& sys, FluidState<Dim>& f,
+                            bool with_sources) {
   const auto& X = mesh.cloud.position;
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
-  const double exchange_factor = 2.0 / (ctx.spacing * ctx.spacing);
+  const double exchange_factor = with_sources ? 2.0 / (ctx.spacing * ctx.spacing) : 0.0;
+  const double injection = with_sources ? 1.0 : 0.0;
   sys.unknown.assign(f.pressure.size(), -1);
   Index count = 0;
   for (Index i : points)
@@ -247,9 +249,21 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
   sys.last_iterations = 0;
   sys.last_factorizations = 0;
   if (count == 0) return finish_fracture_step(mesh, ctx, points, f);
+  // A symmetry layer's point stands for its image (§7): its pressure is the image's unknown and
+  // its mobility and band normaliser the image's, so that the pair (i, j') and its reflection
+  // (j, i') carry opposite fluxes within the step and no water crosses the symmetry plane.
+  sys.image.assign(f.pressure.size(), -1);
+  for (const auto& m : mesh.cloud.mirrors)
+    if (f.has_fracture[m.point] && f.has_fracture[m.image] && sys.unknown[m.image] >= 0) sys.image[m.point] = m.image;
+  auto stand_in = [&](Index j) { return sys.image[j] >= 0 ? sys.image[j] : j; };
+  auto unknown_of = [&](Index j) { return sys.unknown[stand_in(j)]; };
   // k_ij = w V_i V_j 2 M_ij / lambda_ij: the pair conductance of the explicit form (mobilities of
   // the start of the step).
-  auto conductance = [&](Index i, Index j, Index b) { return V[i] * V[j] * fracture_pair_conductivity(fam, f, i, j, b); };
+  auto conductance = [&](Index i, Index j, Index b) {
+    const Index jj = stand_in(j);
+    return V[i] * V[j] * fam.influence[b] * (f.fracture_mobility[i] + f.fracture_mobility[jj]) /
+           (0.5 * (f.fracture_norm[i] + f.fracture_norm[jj]));
+  };
   // Backward Euler, row i times V_i (so the system is symmetric), theta the water content:
   //   R_i(p) = V (theta(p_i) - theta(p^n_i)) / h + V e (p_i - p_bulk) + sum_j k_ij (p_i - p_j + rho_w g . xi) - V s_i = 0
   // with s_i the injection per unit volume.
@@ -257,22 +271,44 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
   // steps with an exact line search on that function converge from any start, also across the
   // saturated / unsaturated switch where a fixed number of (modified Picard) iterations can
   // overshoot by orders of magnitude; prescribed neighbours enter with their pressure.
-  std::vector<double> water_start(points.size());
+  // With the crack-compliance coupling theta_i(p) = A'_i(p) S_rf(p) (1 + p/K_w), the space the
+  // skeleton will give at p: A'_i = max(A_i + beta_i (p - p^n_i), A_min) (formulation.md §8), and
+  // the water of the step's start is the stored content; else A'_i = A_i.
+  const bool compliant = spec.crack_compliance > 0.0;
+  const double floor_fraction = fracture_fraction(spec.residual_aperture, ctx.spacing);
+  std::vector<double> water_start(points.size()), p_start(points.size());
   Eigen::VectorXd p(count);
   for (std::size_t m = 0; m < points.size(); ++m) {
     const Index i = points[m];
-    water_start[m] = fracture_water(spec, ctx.spacing, f.fracture_fraction[i], f.fracture_pressure[i]);
+    p_start[m] = f.fracture_pressure[i];
+    water_start[m] = compliant ? f.fracture_content[i] : fracture_water(spec, ctx.spacing, f.fracture_fraction[i], f.fracture_pressure[i]);
     if (sys.unknown[i] >= 0) p[sys.unknown[i]] = f.fracture_pressure[i];
   }
-  auto pressure_of = [&](const Eigen::VectorXd& q, Index j) { return sys.unknown[j] >= 0 ? q[sys.unknown[j]] : f.fracture_pressure[j]; };
+  auto water = [&](std::size_t m, double q) {
+    const Index i = points[m];
+    const double fraction = f.fracture_fraction[i];
+    if (!compliant) return fracture_water(spec, ctx.spacing, fraction, q);
+    const double predicted = std::max(fraction + f.fracture_compliance[i] * (q - p_start[m]), floor_fraction);
+    return predicted / fraction * fracture_water(spec, ctx.spacing, fraction, q);
+  };
+  auto capacity = [&](std::size_t m, double q) {
+    const Index i = points[m];
+    const double fraction = f.fracture_fraction[i];
+    if (!compliant) return fracture_capacity(spec, ctx.spacing, fraction, q);
+    const double predicted = fraction + f.fracture_compliance[i] * (q - p_start[m]);
+    double slope = std::max(predicted, floor_fraction) / fraction * fracture_capacity(spec, ctx.spacing, fraction, q);
+    if (predicted > floor_fraction) slope += f.fracture_compliance[i] * fracture_water(spec, ctx.spacing, fraction, q) / fraction;
+    return slope;
+  };
+  auto pressure_of = [&](const Eigen::VectorXd& q, Index j) { return unknown_of(j) >= 0 ? q[unknown_of(j)] : f.fracture_pressure[j]; };
   auto residual = [&](const Eigen::VectorXd& q, Eigen::VectorXd& r, double& water_scale) {
     water_scale = 0.0;
     for (std::size_t m = 0; m < points.size(); ++m) {
       const Index i = points[m], row = sys.unknown[i];
       if (row < 0) continue;
       const double fraction = f.fracture_fraction[i];
-      double value = V[i] * (fracture_water(spec, ctx.spacing, fraction, q[row]) - water_start[m]) / h +
-                     exchange_factor * f.mobility[i] * V[i] * (q[row] - f.pressure[i]) - V[i] * f.fracture_source[i];
+      double value = V[i] * (water(m, q[row]) - water_start[m]) / h +
+                     exchange_factor * f.mobility[i] * V[i] * (q[row] - f.pressure[i]) - injection * V[i] * f.fracture_source[i];
       for (Index b = fam.begin(i); b < fam.end(i); ++b) {
         const Index j = fam.neighbor[b];
         if (f.has_fracture[j]) value += conductance(i, j, b) * (q[row] - pressure_of(q, j) + ctx.water_weight.dot(X[j] - X[i]));
@@ -290,14 +326,14 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
     for (std::size_t m = 0; m < points.size(); ++m) {
       const Index i = points[m], row = sys.unknown[i];
       if (row < 0) continue;
-      double diagonal = V[i] * fracture_capacity(spec, ctx.spacing, f.fracture_fraction[i], q[row]) / h +
+      double diagonal = V[i] * capacity(m, q[row]) / h +
                         exchange_factor * f.mobility[i] * V[i];
       for (Index b = fam.begin(i); b < fam.end(i); ++b) {
         const Index j = fam.neighbor[b];
         if (!f.has_fracture[j]) continue;
         const double k = conductance(i, j, b);
         diagonal += k;
-        if (sys.unknown[j] >= 0) sys.entries.emplace_back(row, sys.unknown[j], -k);
+        if (unknown_of(j) >= 0) sys.entries.emplace_back(row, unknown_of(j), -k);
       }
       sys.entries.emplace_back(row, row, diagonal);
     }
@@ -355,7 +391,20 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
   sys.last_iterations = iteration;
   for (Index i : points)
     if (sys.unknown[i] >= 0) f.fracture_pressure[i] = p[sys.unknown[i]];
+  if (compliant)
+    for (std::size_t m = 0; m < points.size(); ++m) {
+      const Index i = points[m];
+      f.fracture_content[i] = sys.unknown[i] >= 0 ? water(m, f.fracture_pressure[i])
+                                                  : fracture_water(spec, ctx.spacing, f.fracture_fraction[i], f.fracture_pressure[i]);
+    }
   finish_fracture_step(mesh, ctx, points, f);
+  for (const auto& m : mesh.cloud.mirrors)  // a layer point that stands for its image takes no water
+    if (sys.image[m.point] >= 0) {
+      f.fracture_pressure[m.point] = f.fracture_pressure[m.image];
+      f.fracture_boundary_inflow[m.point] = 0.0;
+    }
+  if (!with_sources)
+    for (Index i : points) f.exchange[i] = 0.0;
 }
 
 namespace {
@@ -444,13 +493,35 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
   // Intact bonds carry the bulk pressure with the skeleton's own K^-1, the exact counterpart of
   // the volume change tr(eps) that drives the pressure (12): the coupling then stores the water's
   // energy instead of creating it (a point without correspondence strain has no volume change,
-  // so no bulk term). Broken bonds between fractured points carry the fracture pressure (9)
-  // with K^p, so a pressurised crack pushes its faces apart; other broken bonds carry nothing.
+  // so no bulk term). Broken bonds carry the crack's pressure (9) with K^p, so a pressurised
+  // crack pushes its faces apart.
   auto bulk_term = [&](Index i) { return solid.shape_ok[i] ? f.saturation[i] * f.pressure[i] : 0.0; };
-  auto crack_term = [&](Index i) { return f.has_fracture[i] ? f.fracture_saturation[i] * f.fracture_pressure[i] : 0.0; };
+  // The crack pressure S_rf p_f each point's broken bonds carry: its own where it has a fracture
+  // space; else, where its broken bonds reach fractured points (a row further from the crack
+  // whose bonds across it broke too), their mean, weighted as the bonds; else none (NaN). Every
+  // bond across a crack then carries it, so a uniform p_f pushes each face with p_f per unit area
+  // (test PoreForces.CrackPressurePushesTheFacesWithItsTraction); over the bonds between the two
+  // fractured rows alone the push was 15 % of that at delta = 3 dx.
+  std::vector<double> crack(n, std::numeric_limits<double>::quiet_NaN());
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    const double bulk_i = bulk_term(i), crack_i = crack_term(i);
+    if (f.has_fracture[i]) {
+      crack[i] = f.fracture_saturation[i] * f.fracture_pressure[i];
+      continue;
+    }
+    double weighted = 0.0, weight = 0.0;
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Index j = fam.neighbor[b];
+      if (mesh.bonds.intact[b] || !f.has_fracture[j]) continue;
+      const double w = fam.influence[b] * V[j];
+      weighted += w * f.fracture_saturation[j] * f.fracture_pressure[j];
+      weight += w;
+    }
+    if (weight > 0.0) crack[i] = weighted / weight;
+  }
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const double bulk_i = bulk_term(i);
     Vec<Dim> sum = Vec<Dim>::Zero();
     Rot<Dim> couple = Rot<Dim>::Zero();
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
@@ -462,8 +533,8 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
         if (solid.shape_ok[i]) p_net += bulk_i * (solid.shape_inv[i] * xi);
         if (solid.shape_ok[j]) p_net += bulk_term(j) * (solid.shape_inv[j] * xi);
         p_net *= fam.influence[b];
-      } else if (f.has_fracture[i] && f.has_fracture[j]) {  // (9): across the crack
-        p_net = fam.influence[b] * (crack_i * (f.shape_inv[i] * xi) + crack_term(j) * (f.shape_inv[j] * xi));
+      } else if (!std::isnan(crack[i]) && !std::isnan(crack[j])) {  // (9): across the crack
+        p_net = fam.influence[b] * (crack[i] * (f.shape_inv[i] * xi) + crack[j] * (f.shape_inv[j] * xi));
       } else {
         continue;
       }
@@ -490,9 +561,9 @@ template void compute_bulk_rates<3>(const SolidMesh<3>&, const FlowStabilization
 template void compute_fracture_rates<2>(const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&, FluidState<2>&);
 template void compute_fracture_rates<3>(const SolidMesh<3>&, const FluidContext<3>&, const std::vector<Index>&, FluidState<3>&);
 template void implicit_fracture_step<2>(const FluidSpec&, const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&,
-                                        double, FractureSystem&, FluidState<2>&);
+                                        double, FractureSystem&, FluidState<2>&, bool);
 template void implicit_fracture_step<3>(const FluidSpec&, const SolidMesh<3>&, const FluidContext<3>&, const std::vector<Index>&,
-                                        double, FractureSystem&, FluidState<3>&);
+                                        double, FractureSystem&, FluidState<3>&, bool);
 template void update_fracture_constitutive<2>(const FluidSpec&, const FluidContext<2>&, const std::vector<double>&,
                                               const std::vector<Index>&, FluidState<2>&);
 template void update_fracture_constitutive<3>(const FluidSpec&, const FluidContext<3>&, const std::vector<double>&,

@@ -75,9 +75,14 @@ void compute_fracture_rates(const SolidMesh<Dim>& mesh, const FluidContext<Dim>&
 // pressure held and the
 // exchange (14) implicit; prescribed points keep their pressure. Sets p_f, the exchange rate over
 // the step (`exchange`) and the inflow at prescribed points. Reuses `solver` between calls.
+// With `spec.crack_compliance` the fracture spaces also store water in their compliance
+// (`fracture_compliance`) and keep their content in `fracture_content`. `with_sources` false:
+// no injection and no exchange, the fracture water only redistributes (the relaxation
+// pseudo-steps of the quasi-static solid).
 struct FractureSystem {
   std::vector<Eigen::Triplet<double>> entries;
   std::vector<Index> unknown;  // point -> unknown, -1 when the point is not one
+  std::vector<Index> image;    // symmetry-layer point -> the body point it stands for, else -1
   Eigen::SparseMatrix<double> matrix;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
   int last_iterations = 0;      // Newton iterations of the last step
@@ -86,7 +91,8 @@ struct FractureSystem {
 };
 template <int Dim>
 void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx,
-                            const std::vector<Index>& points, double h, FractureSystem& system, FluidState<Dim>& f);
+                            const std::vector<Index>& points, double h, FractureSystem& system, FluidState<Dim>& f,
+                            bool with_sources = true);
 
 // S_rf, storage and mobility of the listed points' fracture spaces (the fracture sub-steps).
 template <int Dim>

@@ -108,6 +108,10 @@ struct FluidSpec {
   bool fluid_first = false;          // order of the fractional step (formulation.md §8)
   bool fracture_implicit = true;     // backward Euler for the fracture spaces (else explicit, sub-cycled)
   bool bulk_implicit = false;        // backward Euler for the bulk pressure (else explicit, sub-cycled)
+  // Fracture-solid coupling (docs/hydraulic-fracture.md): 0 the sequential split; > 0 the
+  // implicit fracture step also stores water in the crack's estimated compliance (this factor
+  // times that of a straight, uniformly pressurised crack of the fracture spaces' length).
+  double crack_compliance = 0.0;
   double safety = 0.5;               // factor on the fluid's explicit stable step
 };
 

@@ -252,7 +252,8 @@ void ExplicitDynamics<Dim>::relax_after_breakage(bool with_energy) {
 }
 
 // One velocity-Verlet step of the skeleton; `advance` false: a relaxation pseudo-step at the
-// current time (prescribed motions held, no fluid step).
+// current time (prescribed motions held, no fluid step; with the crack-compliance coupling the
+// fracture water redistributes over the new openings).
 template <int Dim>
 void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
   auto& s = state_;
@@ -298,6 +299,11 @@ void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
   }
   if (with_energy) store_energy_density();
   if (advance && fluid_ && !case_.fluid.fluid_first) fluid_update(time_ - dt);  // with this step's volume change
+  if (!advance && fluid_ && fluid_->coupled()) {  // the crack's water follows the pseudo-step's opening
+    muppm::update_crack_width(mesh(), s);
+    fluid_->redistribute(time_, dt, mesh(), s);
+    fluid_->pore_forces(mesh(), s);
+  }
   update_accelerations();
   const double damped = 1.0 / (1.0 + 0.5 * c * dt);
 #pragma omp parallel for schedule(static)

@@ -95,7 +95,7 @@ std::pair<double, double> PoreFluid<Dim>::fracture_water_parts(const SolidMesh<D
   for (Index i : fracture_points_) {
     if (!mesh.cloud.in_body(i)) continue;
     const double p = state_.fracture_pressure[i];
-    const double water = fracture_water(spec_, ctx_.spacing, state_.fracture_fraction[i], p) * mesh.cloud.volume[i] / thickness_;
+    const double water = fracture_content(i) * mesh.cloud.volume[i] / thickness_;
     const double volume = water / (1.0 + p * beta);
     at_zero_pressure += volume;
     packed += water - volume;
@@ -104,11 +104,20 @@ std::pair<double, double> PoreFluid<Dim>::fracture_water_parts(const SolidMesh<D
 }
 
 template <int Dim>
+double PoreFluid<Dim>::crack_space(const SolidMesh<Dim>& mesh) const {
+  double total = 0.0;
+  for (Index i : fracture_points_)
+    if (mesh.cloud.in_body(i)) total += state_.fracture_fraction[i] * mesh.cloud.volume[i] / thickness_;
+  return total;
+}
+
+template <int Dim>
 FractureWaterBudget PoreFluid<Dim>::fracture_budget(const SolidMesh<Dim>& mesh) const {
   FractureWaterBudget b = budget_;
   const auto [volume, packed] = fracture_water_parts(mesh);
   b.fracture_volume = volume - initial_parts_.first;
   b.compression_storage = packed - initial_parts_.second;
+  b.crack_volume = crack_space(mesh) - initial_crack_space_;
   return b;
 }
 
@@ -123,9 +132,11 @@ void PoreFluid<Dim>::register_fractures(const SolidMesh<Dim>& mesh, const SolidS
     // The fracture space starts filled at its current opening; its later opening draws water (13).
     state_.fracture_fraction_old[i] = fracture_fraction(std::max(solid.crack_width[i], spec_.residual_aperture), ctx_.spacing);
     state_.fracture_fraction[i] = state_.fracture_fraction_old[i];
-    if (!initial && mesh.cloud.in_body(i))
-      budget_.new_space_water += fracture_water(spec_, ctx_.spacing, state_.fracture_fraction[i], state_.fracture_pressure[i]) *
-                                 mesh.cloud.volume[i] / thickness_;
+    // With the crack-compliance coupling a new space starts with the water of the residual
+    // aperture only; the rest of its opening is filled from the crack by the flow.
+    const double start_fraction = initial || !coupled() ? state_.fracture_fraction[i] : fracture_fraction(spec_.residual_aperture, ctx_.spacing);
+    state_.fracture_content[i] = fracture_water(spec_, ctx_.spacing, start_fraction, state_.fracture_pressure[i]);
+    if (!initial && mesh.cloud.in_body(i)) budget_.new_space_water += state_.fracture_content[i] * mesh.cloud.volume[i] / thickness_;
     fracture_points_.push_back(i);
     added = true;
   }
@@ -146,7 +157,10 @@ void PoreFluid<Dim>::start(const SolidMesh<Dim>& mesh, const SolidState<Dim>& so
     state_.volumetric_strain[i] = solid.strain[i].trace();
   update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
   state_.fracture_fraction_old = state_.fracture_fraction;
+  for (Index i : fracture_points_)
+    state_.fracture_content[i] = fracture_water(spec_, ctx_.spacing, state_.fracture_fraction[i], state_.fracture_pressure[i]);
   initial_parts_ = fracture_water_parts(mesh);
+  initial_crack_space_ = crack_space(mesh);
 }
 
 template <int Dim>
@@ -170,8 +184,9 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
     state_.family_changed[i] = 0;
   }
   update_fracture_fractions(spec_, ctx_, solid.crack_width, state_);
-  open_fractures(spec_, ctx_.spacing, state_);
+  if (!coupled()) open_fractures(spec_, ctx_.spacing, state_);  // else the implicit step stores the opening's water
   update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
+  if (coupled()) update_crack_compliance(mesh);
   // Multirate explicit steps: the bulk at its own stable step, the fracture spaces (whose cubic-law
   // diffusivity can be far larger) sub-cycled inside each bulk step with the bulk pressure held;
   // the exchange the fracture sub-steps took is given back to the bulk, so water is conserved.
@@ -197,6 +212,45 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
       throw InstabilityError(fmt::format("pore pressure {:.4g} Pa (fracture {:.4g} Pa) at point {} at t = {:.6g} s is "
                                          "not finite or beyond {:.3g} Pa", p, pf, i, t + dt, pressure_limit_));
   }
+}
+
+template <int Dim>
+void PoreFluid<Dim>::redistribute(double t, double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid) {
+  if (!coupled()) return;
+  register_fractures(mesh, solid, false);
+  if (fracture_set_changed_) compute_fracture_norm(mesh, state_);
+  fracture_set_changed_ = false;
+  update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
+  update_crack_compliance(mesh);
+  apply_boundary(t);
+  if (fracture_points_.empty()) return;
+  implicit_fracture_step(spec_, mesh, ctx_, fracture_points_, dt, system_, state_, false);
+  fracture_iterations_ += system_.last_iterations;
+  fracture_factorizations_ += system_.last_factorizations;
+  add_boundary_outflow(mesh, dt);
+}
+
+// beta_i = C / sum V: the compliance dV_f/dp_f of a straight crack of the fracture spaces' length
+// under a uniform pressure, shared by volume (docs/hydraulic-fracture.md). 2-D: C = pi L^2 / (2 E')
+// per unit thickness for a crack of length L = (sum V / h) / (2 d) (two rows of points share it);
+// 3-D: a penny crack of the same area, C = 16 a^3 / (3 E'). Times the case's factor.
+template <int Dim>
+void PoreFluid<Dim>::update_crack_compliance(const SolidMesh<Dim>& mesh) {
+  double volume = 0.0;
+  for (Index i : fracture_points_)
+    if (mesh.cloud.in_body(i)) volume += mesh.cloud.volume[i];
+  const MaterialSpec& m = case_.material;
+  const double modulus = m.youngs() / (1.0 - m.poisson() * m.poisson());  // E'
+  const double band = volume / thickness_, crack = band / (2.0 * ctx_.spacing);  // 2-D: length; 3-D: area
+  double compliance = 0.0;
+  if constexpr (Dim == 2) {
+    compliance = 3.141592653589793 * crack * crack / (2.0 * modulus);
+  } else {
+    const double radius = std::sqrt(crack / 3.141592653589793);
+    compliance = 16.0 * radius * radius * radius / (3.0 * modulus);
+  }
+  const double beta = band > 0.0 ? spec_.crack_compliance * compliance / band : 0.0;
+  for (Index i : fracture_points_) state_.fracture_compliance[i] = beta;
 }
 
 template <int Dim>
@@ -309,7 +363,8 @@ double PoreFluid<Dim>::water_volume(const SolidMesh<Dim>& mesh) const {
     if (!mesh.cloud.in_body(i)) continue;
     double content = ctx_.porosity * state_.saturation[i] * (1.0 + state_.pressure[i] * compressibility);
     if (state_.has_fracture[i])
-      content += state_.fracture_fraction[i] * state_.fracture_saturation[i] * (1.0 + state_.fracture_pressure[i] * compressibility);
+      content += coupled() ? state_.fracture_content[i]
+                           : state_.fracture_fraction[i] * state_.fracture_saturation[i] * (1.0 + state_.fracture_pressure[i] * compressibility);
     total += content * mesh.cloud.volume[i];
   }
   return total;

@@ -25,6 +25,7 @@ struct FractureWaterBudget {
   double leaked_off = 0.0;           // into the bulk pores through the exchange (14)
   double boundary_outflow = 0.0;     // out of the body through pressure-prescribed layers
   double new_space_water = 0.0;      // the water a fracture space starts with when its point fractures (p_f = p)
+  double crack_volume = 0.0;         // growth of sum V A: the space the skeleton opened (not a budget term)
   // (injected + new_space_water - the four sinks) / injected
   double relative_error() const {
     const double sinks = fracture_volume + compression_storage + leaked_off + boundary_outflow;
@@ -41,6 +42,11 @@ class PoreFluid {
   // Advances p and p_f over [t, t + dt] with the skeleton's volumetric rate since the last call
   // (tr eps now - tr eps then) / dt; gives fracture spaces to newly fractured points first (p_f = p).
   void advance(double t, double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
+  // Crack-compliance coupling only (else nothing): after a relaxation pseudo-step of the
+  // quasi-static solid, the fracture water redistributes over the new openings (no time passes:
+  // no injection, no exchange); new fracture spaces join first.
+  void redistribute(double t, double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
+  bool coupled() const { return spec_.crack_compliance > 0.0; }
   // At t = 0, after the pre-cracks: fracture spaces on the pre-cracks' fractured points (p_f from
   // the case, else p), the skeleton's volumetric strain as the start of the first coupling step.
   void start(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
@@ -84,6 +90,13 @@ class PoreFluid {
   void find_injection_points(const SolidMesh<Dim>& mesh);
   // sum V A S_rf and sum V A S_rf p_f / K_w over the body's fracture spaces.
   std::pair<double, double> fracture_water_parts(const SolidMesh<Dim>& mesh) const;
+  double crack_space(const SolidMesh<Dim>& mesh) const;  // sum V A / h over the body's fracture spaces
+  // The water in point i's fracture space per point volume.
+  double fracture_content(Index i) const {
+    return coupled() ? state_.fracture_content[i]
+                     : fracture_water(spec_, ctx_.spacing, state_.fracture_fraction[i], state_.fracture_pressure[i]);
+  }
+  void update_crack_compliance(const SolidMesh<Dim>& mesh);
   void register_fractures(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid, bool initial);
   void add_boundary_outflow(const SolidMesh<Dim>& mesh, double h);  // budget: h x the fracture outflow
   void compute_bulk_flow(const SolidMesh<Dim>& mesh);
@@ -112,6 +125,7 @@ class PoreFluid {
   double injection_volume_ = 0.0;         // sum V of the injection points
   FractureWaterBudget budget_;            // the running terms (injected, leaked, outflow, new spaces)
   std::pair<double, double> initial_parts_{0.0, 0.0};  // fracture_water_parts at t = 0
+  double initial_crack_space_ = 0.0;                   // crack_space at t = 0
   bool fracture_set_changed_ = false;
   int last_substeps_ = 0, max_substeps_ = 0;
   int max_fracture_iterations_ = 0;

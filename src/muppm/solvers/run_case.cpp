@@ -81,6 +81,7 @@ class Runner {
     if (!sim_.fluid()) return;
     substeps_column_ = sim_.fracture_enabled() ? 15 : 9;
     for (const auto& probe : c.output.probes) probe_points_.push_back(nearest_body_point(probe.position));
+    if (c.injection) find_wellbore_faces();
   }
 
   RunSummary run() {
@@ -142,6 +143,33 @@ class Runner {
   }
 
  private:
+  // The wellbore width (docs/hydraulic-fracture.md): the jump of the normal displacement between
+  // the body points nearest the injection point on either side of the first pre-crack (2-D).
+  void find_wellbore_faces() {
+    if (Dim != 2 || case_.fracture.precracks.empty()) return;
+    const Precrack& crack = case_.fracture.precracks.front();
+    const double length = std::hypot(crack.edge_a[0], crack.edge_a[1]);
+    if (!(length > 0.0)) return;
+    wellbore_normal_[0] = -crack.edge_a[1] / length;
+    wellbore_normal_[1] = crack.edge_a[0] / length;
+    const auto& at = case_.injection->at;
+    double best[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+    for (Index i = 0; i < sim_.cloud().size(); ++i) {
+      if (!sim_.cloud().in_body(i)) continue;
+      const double dx = sim_.cloud().position[i][0] - at[0], dy = sim_.cloud().position[i][1] - at[1];
+      const double side = dx * wellbore_normal_[0] + dy * wellbore_normal_[1], d2 = dx * dx + dy * dy;
+      if (side == 0.0) continue;
+      const int k = side > 0.0 ? 0 : 1;
+      if (d2 < best[k]) best[k] = d2, wellbore_faces_[k] = i;
+    }
+  }
+  double wellbore_width() const {
+    if (wellbore_faces_[0] < 0 || wellbore_faces_[1] < 0) return std::numeric_limits<double>::quiet_NaN();
+    const auto& u = sim_.state().displacement;
+    const auto jump = u[wellbore_faces_[0]] - u[wellbore_faces_[1]];
+    return jump[0] * wellbore_normal_[0] + jump[1] * wellbore_normal_[1];
+  }
+
   Index nearest_body_point(const Triple& x) const {
     Index best = 0;
     double best_d2 = std::numeric_limits<double>::infinity();
@@ -294,7 +322,7 @@ class Runner {
       if (fluid->injecting()) {
         const FractureWaterBudget b = fluid->fracture_budget(sim_.mesh());
         row.insert(row.end(), {b.injected, b.fracture_volume, b.compression_storage, b.leaked_off, b.boundary_outflow,
-                               b.new_space_water, b.relative_error()});
+                               b.new_space_water, b.relative_error(), b.crack_volume, wellbore_width()});
         const KgdFracture k = kgd_at(kgd_toughness_vertex, sim_.time()), m = kgd_at(kgd_viscosity_vertex, sim_.time());
         row.insert(row.end(), {k.half_length, k.wellbore_width, k.net_pressure, m.half_length, m.wellbore_width});
       }
@@ -312,6 +340,7 @@ class Runner {
       for (const auto& probe : case_.output.probes) csv += fmt::format(",p_{0},pf_{0}", probe.name);
       if (sim_.fluid()->injecting())
         csv += ",injected_volume,fracture_volume,compression_storage,leaked_off,boundary_outflow,new_space_water,water_balance_error"
+               ",crack_volume,wellbore_width"
                ",kgd_k_length,kgd_k_width,kgd_k_pressure,kgd_m_length,kgd_m_width";
     }
     csv += "\n";
@@ -382,6 +411,8 @@ class Runner {
   double max_scale_ = 0.0;
   CrackMetrics last_cracks_;
   std::vector<Index> probe_points_;
+  Index wellbore_faces_[2] = {-1, -1};  // above and below the pre-crack at the injection point
+  double wellbore_normal_[2] = {0.0, 0.0};
   std::size_t substeps_column_ = static_cast<std::size_t>(-1);
   std::vector<std::pair<double, double>> tip_history_;
   std::string profile_;

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# V11 (validation.md, docs/hydraulic-fracture.md): a toughness-dominated KGD fracture driven by
+# injection with the crack-compliance coupling and the quasi-static solid. Once the crack is
+# longer than 5 horizons its length must be within 15 % and its wellbore width within 25 % of the
+# K vertex, both growing with t as the K vertex does; the crack straight along its line; the
+# water budget of the fracture spaces closed at every row and the issue's three-term balance
+# (injected = fracture volume + leaked-off + compression storage) within 2 %. The wellbore
+# pressure is checked only to fall as the crack grows: it is about twice the K vertex's
+# (docs/hydraulic-fracture.md, "V11").
+set -u
+muppm=$1; py=$2; dir=$3; out=$4
+rm -rf "$out"
+"$muppm" run "$dir/kgd_toughness.yaml" --out "$out" --quiet || { echo "FAIL: run"; exit 1; }
+"$py" - "$out" <<'PY'
+import csv, sys
+out = sys.argv[1]
+rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(f"{out}/series.csv"))]
+horizon, spacing, line = 0.15, 0.05, 2.0
+ok = True
+def check(good, text):
+    global ok
+    ok &= bool(good)
+    print(("ok: " if good else "FAIL: ") + text)
+long = [r for r in rows if r["tip_x"] > 5 * horizon]
+check(len(long) >= 3, f"{len(long)} rows with the crack longer than 5 horizons")
+widths = []
+for r in long:
+    length = r["tip_x"] + 0.5 * spacing  # the last fractured point is half a spacing short of the tip
+    dl, dw = length / r["kgd_k_length"] - 1, r["wellbore_width"] / r["kgd_k_width"] - 1
+    widths.append(dw)
+    check(abs(dl) < 0.15, f"t = {r['time']:.1f} s: length {length:.3f} m ({100 * dl:+.1f} % of the K vertex), wellbore width "
+          f"{1e6 * r['wellbore_width']:.1f} um ({100 * dw:+.1f} %), pressure {1e-6 * r['pf_wellbore']:.3f} MPa "
+          f"(K vertex {1e-6 * r['kgd_k_pressure']:.3f})")
+# The crack advances a spacing at a time: the width swings by a few per cent over each advance,
+# so the width is held to the K vertex over the advances, not at every row.
+mean_dw = sum(widths) / len(widths)
+check(abs(mean_dw) < 0.25, f"wellbore width {100 * mean_dw:+.1f} % of the K vertex over the rows (25 %)")
+third = max(1, len(long) // 3)
+def mean(rs, key): return sum(r[key] for r in rs) / len(rs)
+early, late = long[:third], long[-third:]
+check(mean(late, "tip_x") > mean(early, "tip_x") and mean(late, "wellbore_width") > mean(early, "wellbore_width")
+      and mean(late, "pf_wellbore") < mean(early, "pf_wellbore"), "length and width grow, pressure falls (first and last thirds)")
+first, last = long[0], long[-1]
+check(abs(last["tip_y"] - line) < spacing, f"the tip stays on the crack line (y = {last['tip_y']:.3f} m)")
+worst = max(abs(r["water_balance_error"]) for r in rows)
+check(worst < 1e-6, f"fracture water budget closes to {worst:.2e} at every row")
+three = max(abs(r["injected_volume"] - r["fracture_volume"] - r["leaked_off"] - r["compression_storage"]) / r["injected_volume"]
+            for r in rows if r["injected_volume"] > 0)
+check(three < 0.02, f"injected = fracture volume + leaked-off + compression storage within {100 * three:.2f} % (2 %)")
+lag = max(abs(r["crack_volume"] - r["fracture_volume"]) / r["injected_volume"] for r in rows if r["time"] >= 5.0)
+check(lag < 0.02, f"the skeleton's opening holds the water from 5 s on: crack volume within {100 * lag:.2f} % of the water's")
+sys.exit(0 if ok else 1)
+PY
