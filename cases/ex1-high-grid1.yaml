@@ -6,8 +6,8 @@
 # a 0.1 m pre-crack at mid-height at the wing's rate q (the full fracture's Q0 = 2q; KGD curves:
 # analysis/kgd, docs/kgd.md). Pressure 0 on top, bottom and right; u_x = 0 on the right; u_y = 0 on
 # the right, top and bottom. Water viscosity 1e-3 Pa s (not given; toughness-dominated, K = 5.5).
-# The quasi-static solid and the coupling do not follow the KGD solution yet
-# (docs/hydraulic-fracture.md): the inputs are complete, the results are not validated.
+# Quasi-static solid (mass scaling, adaptive damping) and the crack-compliance coupling of the
+# fracture water (docs/hydraulic-fracture.md, where the results are compared with KGD).
 name: ex1-high-grid1
 dimension: 2
 domain:
@@ -27,6 +27,7 @@ fluid:
   hydraulic_conductivity: 8.0e-9
   retention: {model: saturated}
   order: fluid_first
+  crack_compliance: auto
   injection: {at: [0.0, 5.0], rate: 3.3333333e-5}
 fracture:
   energy_release_rate: 100.0

@@ -252,9 +252,13 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
   // A symmetry layer's point stands for its image (§7): its pressure is the image's unknown and
   // its mobility and band normaliser the image's, so that the pair (i, j') and its reflection
   // (j, i') carry opposite fluxes within the step and no water crosses the symmetry plane.
+  // A layer point with a fracture space whose image has none (a pre-crack drawn across the face
+  // reaches further into the layer than its reflection) is no neighbour of the fracture flow.
+  constexpr Index detached = -2;
   sys.image.assign(f.pressure.size(), -1);
   for (const auto& m : mesh.cloud.mirrors)
-    if (f.has_fracture[m.point] && f.has_fracture[m.image] && sys.unknown[m.image] >= 0) sys.image[m.point] = m.image;
+    sys.image[m.point] = f.has_fracture[m.image] && sys.unknown[m.image] >= 0 ? m.image : detached;
+  auto joins = [&](Index j) { return f.has_fracture[j] && sys.image[j] != detached; };
   auto stand_in = [&](Index j) { return sys.image[j] >= 0 ? sys.image[j] : j; };
   auto unknown_of = [&](Index j) { return sys.unknown[stand_in(j)]; };
   // k_ij = w V_i V_j 2 M_ij / lambda_ij: the pair conductance of the explicit form (mobilities of
@@ -311,7 +315,7 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
                      exchange_factor * f.mobility[i] * V[i] * (q[row] - f.pressure[i]) - injection * V[i] * f.fracture_source[i];
       for (Index b = fam.begin(i); b < fam.end(i); ++b) {
         const Index j = fam.neighbor[b];
-        if (f.has_fracture[j]) value += conductance(i, j, b) * (q[row] - pressure_of(q, j) + ctx.water_weight.dot(X[j] - X[i]));
+        if (joins(j)) value += conductance(i, j, b) * (q[row] - pressure_of(q, j) + ctx.water_weight.dot(X[j] - X[i]));
       }
       r[row] = value;
       water_scale = std::max(water_scale, V[i] * std::max(fraction, 1e-12) / h);
@@ -330,7 +334,7 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
                         exchange_factor * f.mobility[i] * V[i];
       for (Index b = fam.begin(i); b < fam.end(i); ++b) {
         const Index j = fam.neighbor[b];
-        if (!f.has_fracture[j]) continue;
+        if (!joins(j)) continue;
         const double k = conductance(i, j, b);
         diagonal += k;
         if (unknown_of(j) >= 0) sys.entries.emplace_back(row, unknown_of(j), -k);
@@ -398,11 +402,10 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
                                                   : fracture_water(spec, ctx.spacing, f.fracture_fraction[i], f.fracture_pressure[i]);
     }
   finish_fracture_step(mesh, ctx, points, f);
-  for (const auto& m : mesh.cloud.mirrors)  // a layer point that stands for its image takes no water
-    if (sys.image[m.point] >= 0) {
-      f.fracture_pressure[m.point] = f.fracture_pressure[m.image];
-      f.fracture_boundary_inflow[m.point] = 0.0;
-    }
+  for (const auto& m : mesh.cloud.mirrors) {  // a symmetry layer takes no water
+    if (sys.image[m.point] >= 0) f.fracture_pressure[m.point] = f.fracture_pressure[m.image];
+    f.fracture_boundary_inflow[m.point] = 0.0;
+  }
   if (!with_sources)
     for (Index i : points) f.exchange[i] = 0.0;
 }
