@@ -276,7 +276,7 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
   // saturated / unsaturated switch where a fixed number of (modified Picard) iterations can
   // overshoot by orders of magnitude; prescribed neighbours enter with their pressure.
   // With the crack-compliance coupling theta_i(p) = A'_i(p) S_rf(p) (1 + p/K_w), the space the
-  // skeleton will give at p: A'_i = max(A_i + beta_i (p - p^n_i), A_min) (formulation.md §8), and
+  // skeleton will give at p: A'_i = max(A_i + beta_i (p - p^n_i), A_min) ((13c), formulation.md §8), and
   // the water of the step's start is the stored content; else A'_i = A_i.
   const bool compliant = spec.crack_compliance > 0.0;
   const double floor_fraction = fracture_fraction(spec.residual_aperture, ctx.spacing);
