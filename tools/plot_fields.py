@@ -2,12 +2,13 @@
 """Plots a field of a muppm run on the deformed configuration, one PNG per snapshot.
 
 usage: plot_fields.py RUN_DIR [--field F] [--component C] [--magnification M] [--limits LO HI] [--out DIR]
+                      [--pressure-unit kPa|MPa]
 
 Defaults come from the run's case.yaml (output.plot), else velocity magnitude at magnification 1.
 Positions are X + M u (the reference points displaced by M times the displacement). Components:
 x, y, z, magnitude for vectors; xx, xy, yx, yy, zz, ... for tensors; micro_rotation is drawn in
 degrees (about z in 2-D; its magnitude in 3-D unless a component is named); pore and fracture
-pressures in kPa. 3-D runs show the
+pressures in kPa (or MPa). 3-D runs show the
 points of the mid-plane z slice. The colour limits are the same for every snapshot: [0, 1] for
 damage, else the 0.5 and 99.5 percentiles over all snapshots (a few detached, spinning points
 would otherwise flatten the map), or --limits. Reads the files with VTK's XML reader.
@@ -98,7 +99,11 @@ def main():
     ap.add_argument("--magnification", type=float)
     ap.add_argument("--limits", nargs=2, type=float, metavar=("LO", "HI"))
     ap.add_argument("--out")
+    ap.add_argument("--pressure-unit", choices=["kPa", "MPa"], default="kPa", help="unit of pore and fracture pressures")
     args = ap.parse_args()
+    if args.pressure_unit == "MPa":
+        for name in ("pore_pressure", "fracture_pressure"):
+            UNITS[name], SCALE[name] = "MPa", 1e-6
     defaults, dim = plot_defaults(args.run)
     field = args.field or defaults.get("field", "velocity")
     comp = args.component or defaults.get("component", "magnitude")

@@ -72,7 +72,9 @@ def main():
         "length": ("crack length (m)", "kgd_k_length", "kgd_m_length", lambda run, rows: (column(rows, "time"), column(rows, "tip_x"))),
         "wellbore-pressure": ("wellbore net pressure (MPa)", "kgd_k_pressure", None,
                               lambda run, rows: (column(rows, "time"), column(rows, f"pf_{a.probe}"))),
-        "wellbore-width": ("wellbore width (mm)", "kgd_k_width", "kgd_m_width", lambda run, rows: tuple(wellbore_widths(run).T)),
+        "wellbore-width": ("wellbore width (mm)", "kgd_k_width", "kgd_m_width",
+                           lambda run, rows: (column(rows, "time"), column(rows, "wellbore_width")) if "wellbore_width" in rows[0]
+                           else tuple(wellbore_widths(run).T)),
     }
     scale = {"length": 1.0, "wellbore-pressure": 1e-6, "wellbore-width": 1e3}
     for name, (label, k_col, m_col, measured) in plots.items():

@@ -252,13 +252,15 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
   // A symmetry layer's point stands for its image (§7): its pressure is the image's unknown and
   // its mobility and band normaliser the image's, so that the pair (i, j') and its reflection
   // (j, i') carry opposite fluxes within the step and no water crosses the symmetry plane.
-  // A layer point with a fracture space whose image has none (a pre-crack drawn across the face
-  // reaches further into the layer than its reflection) is no neighbour of the fracture flow.
+  // Whether a layer point joins the fracture flow is its image's: a pre-crack drawn across the
+  // face may reach further into the layer than its reflection does into the body, and layers never
+  // break, so the layer's own fracture spaces differ from the reflection of the body's; a pair
+  // (i, j') must join exactly when its reflection (j, i') does, or water is made or lost.
   constexpr Index detached = -2;
   sys.image.assign(f.pressure.size(), -1);
   for (const auto& m : mesh.cloud.mirrors)
     sys.image[m.point] = f.has_fracture[m.image] && sys.unknown[m.image] >= 0 ? m.image : detached;
-  auto joins = [&](Index j) { return f.has_fracture[j] && sys.image[j] != detached; };
+  auto joins = [&](Index j) { return sys.image[j] >= 0 || (sys.image[j] == -1 && f.has_fracture[j]); };
   auto stand_in = [&](Index j) { return sys.image[j] >= 0 ? sys.image[j] : j; };
   auto unknown_of = [&](Index j) { return sys.unknown[stand_in(j)]; };
   // k_ij = w V_i V_j 2 M_ij / lambda_ij: the pair conductance of the explicit form (mobilities of
