@@ -40,7 +40,7 @@ done
 # Example 1 (KGD hydraulic fracture, docs/hydraulic-fracture.md): damage, water pressure (MPa)
 # and micro-rotation on the deformed configuration; crack length, wellbore width and pressure
 # against the KGD vertices (both grids of a flux together); V11's measures at the snapshot times.
-ex1_all="ex1-low-grid1 ex1-low-grid2 ex1-high-grid1 ex1-high-grid2"
+ex1_all="ex1-low-grid1 ex1-low-grid2 ex1-high-grid1 ex1-high-grid2 ex1-low-grid2-k1e-12"
 for c in ${EX1_CASES:-$ex1_all}; do
   "$muppm" run "$root/cases/$c.yaml" --out "$out/$c" --quiet
   $py "$root/tools/plot_fields.py" "$out/$c" --field damage >/dev/null

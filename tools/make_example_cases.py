@@ -130,7 +130,7 @@ material:
   porosity: 0.19
 fluid:
   water: {{density: 1000.0, viscosity: 1.0e-3, bulk_modulus: 2.2e9}}
-  hydraulic_conductivity: 8.0e-9
+  hydraulic_conductivity: {conductivity}
   retention: {{model: saturated}}
   order: fluid_first
   crack_compliance: auto
@@ -157,9 +157,10 @@ output:
 """
 
 
-def ex1_case(name, title, what, nx, ny, rate, end, times, magnification):
+def ex1_case(name, title, what, nx, ny, rate, end, times, magnification, conductivity="8.0e-9"):
     text = EX1_HEADER.format(title=title, what=what) + EX1_TEMPLATE.format(
-        name=name, nx=nx, ny=ny, rate=rate, end=end, times=", ".join(times), magnification=magnification)
+        name=name, nx=nx, ny=ny, rate=rate, end=end, times=", ".join(times), magnification=magnification,
+        conductivity=conductivity)
     return name, text
 
 
@@ -174,6 +175,9 @@ def ex1_cases():
                    "5 x 10 m, 75 x 150 points.", 75, 150, **high)
     yield ex1_case("ex1-high-grid2", "Example 1, high flux q = 2e-3 m^2/min, grid 2.", "5 x 10 m, 100 x 200 points.",
                    100, 200, **high)
+    yield ex1_case("ex1-low-grid2-k1e-12", "Example 1, low flux, grid 2, hydraulic conductivity 1e-12 m/s (not the paper's).",
+                   "5 x 10 m, 100 x 200 points; almost no leak-off: the fracture the K vertex describes.",
+                   100, 200, conductivity="1.0e-12", **low)
 
 
 def main():
