@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "muppm/core/error.hpp"
 #include "muppm/loads/symmetry.hpp"
@@ -244,9 +245,9 @@ void PoreFluid<Dim>::update_crack_compliance(const SolidMesh<Dim>& mesh) {
   const double band = volume / thickness_, crack = band / (2.0 * ctx_.spacing);  // 2-D: length; 3-D: area
   double compliance = 0.0;
   if constexpr (Dim == 2) {
-    compliance = 3.141592653589793 * crack * crack / (2.0 * modulus);
+    compliance = std::numbers::pi * crack * crack / (2.0 * modulus);
   } else {
-    const double radius = std::sqrt(crack / 3.141592653589793);
+    const double radius = std::sqrt(crack / std::numbers::pi);
     compliance = 16.0 * radius * radius * radius / (3.0 * modulus);
   }
   const double beta = band > 0.0 ? spec_.crack_compliance * compliance / band : 0.0;
