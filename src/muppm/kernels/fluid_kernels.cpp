@@ -264,7 +264,9 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
   auto stand_in = [&](Index j) { return sys.image[j] >= 0 ? sys.image[j] : j; };
   auto unknown_of = [&](Index j) { return sys.unknown[stand_in(j)]; };
   // k_ij = w V_i V_j 2 M_ij / lambda_ij: the pair conductance of the explicit form (mobilities of
-  // the start of the step).
+  // the start of the step), fracture_pair_conductivity with a layer point's stand-in; written out
+  // because that helper groups the product differently, and the stick-slip growth of V11 turns a
+  // round-off difference into a different sequence of advances.
   auto conductance = [&](Index i, Index j, Index b) {
     const Index jj = stand_in(j);
     return V[i] * V[j] * fam.influence[b] * (f.fracture_mobility[i] + f.fracture_mobility[jj]) /
@@ -490,7 +492,7 @@ FluidStableSteps fluid_stable_steps(const SolidMesh<Dim>& mesh, const FlowStabil
 
 template <int Dim>
 void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, const SolidState<Dim>& solid,
-                         Array<Vec<Dim>>& force, Array<Rot<Dim>>& moment) {
+                         std::vector<double>& crack, Array<Vec<Dim>>& force, Array<Rot<Dim>>& moment) {
   const auto& X = mesh.cloud.position;
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
@@ -507,9 +509,10 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
   // bond across a crack then carries it, so a uniform p_f pushes each face with p_f per unit area
   // (test PoreForces.CrackPressurePushesTheFacesWithItsTraction); over the bonds between the two
   // fractured rows alone the push was 15 % of that at delta = 3 dx.
-  std::vector<double> crack(n, std::numeric_limits<double>::quiet_NaN());
+  crack.resize(n);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
+    crack[i] = std::numeric_limits<double>::quiet_NaN();
     if (f.has_fracture[i]) {
       crack[i] = f.fracture_saturation[i] * f.fracture_pressure[i];
       continue;
@@ -577,7 +580,9 @@ template void open_fractures<2>(const FluidSpec&, double, FluidState<2>&);
 template void open_fractures<3>(const FluidSpec&, double, FluidState<3>&);
 template FluidStableSteps fluid_stable_steps<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, const FluidState<2>&);
 template FluidStableSteps fluid_stable_steps<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, const FluidState<3>&);
-template void compute_pore_forces<2>(const SolidMesh<2>&, const FluidState<2>&, const SolidState<2>&, Array<Vec<2>>&, Array<Rot<2>>&);
-template void compute_pore_forces<3>(const SolidMesh<3>&, const FluidState<3>&, const SolidState<3>&, Array<Vec<3>>&, Array<Rot<3>>&);
+template void compute_pore_forces<2>(const SolidMesh<2>&, const FluidState<2>&, const SolidState<2>&, std::vector<double>&,
+                                     Array<Vec<2>>&, Array<Rot<2>>&);
+template void compute_pore_forces<3>(const SolidMesh<3>&, const FluidState<3>&, const SolidState<3>&, std::vector<double>&,
+                                     Array<Vec<3>>&, Array<Rot<3>>&);
 
 }  // namespace muppm

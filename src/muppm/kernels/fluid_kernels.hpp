@@ -116,10 +116,11 @@ FluidStableSteps fluid_stable_steps(const SolidMesh<Dim>& mesh, const FlowStabil
 
 // The pore-pressure part of (8) and (11): -sum_j (P_ij - P_ji) V_j with P_ij = w (S p)_i K_i^-1 xi
 // (37) over the intact bonds (K the skeleton's shape tensor, so the force is the counterpart of
-// the volume change tr eps), and P_ij = w (S_rf p_f)_i K^p_i^-1 xi over the broken bonds between
-// points that both carry a fracture space (9).
+// the volume change tr eps), and P_ij = w c_i K^p_i^-1 xi over the broken bonds (9), c_i the crack
+// pressure S_rf p_f a point sees (its own, or the mean of its fractured neighbours across broken
+// bonds; formulation.md §5). `crack` is scratch for c (kept by the caller between steps).
 template <int Dim>
 void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, const SolidState<Dim>& solid,
-                         Array<Vec<Dim>>& force, Array<Rot<Dim>>& moment);
+                         std::vector<double>& crack, Array<Vec<Dim>>& force, Array<Rot<Dim>>& moment);
 
 }  // namespace muppm

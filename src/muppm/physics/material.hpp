@@ -20,6 +20,7 @@ struct MaterialSpec {
   double youngs() const { return shear * (3.0 * lambda + 2.0 * shear) / (lambda + shear); }
   double poisson() const { return lambda / (2.0 * (lambda + shear)); }
   double p_wave_modulus() const { return lambda + 2.0 * shear; }
+  double plane_strain_modulus() const { return youngs() / (1.0 - poisson() * poisson()); }  // E' = E / (1 - nu^2)
   // Dry mixture density (1) with S_r = 0: (1 - phi) rho_s.
   double dry_density() const { return (1.0 - porosity) * solid_density; }
   // Micro-inertia per unit volume (formulation.md §5).

@@ -301,7 +301,7 @@ void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
   if (advance && fluid_ && !case_.fluid.fluid_first) fluid_update(time_ - dt);  // with this step's volume change
   if (!advance && fluid_ && fluid_->coupled()) {  // the crack's water follows the pseudo-step's opening
     muppm::update_crack_width(mesh(), s);
-    fluid_->redistribute(time_, dt, mesh(), s);
+    fluid_->redistribute(dt, mesh(), s);
     fluid_->pore_forces(mesh(), s);
   }
   update_accelerations();

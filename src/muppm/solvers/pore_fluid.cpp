@@ -216,14 +216,15 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
 }
 
 template <int Dim>
-void PoreFluid<Dim>::redistribute(double t, double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid) {
+void PoreFluid<Dim>::redistribute(double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid) {
   if (!coupled()) return;
   register_fractures(mesh, solid, false);
   if (fracture_set_changed_) compute_fracture_norm(mesh, state_);
   fracture_set_changed_ = false;
-  update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
+  // Only the openings changed (no time passes, the bulk pressures are held).
+  update_fracture_fractions(spec_, ctx_, solid.crack_width, state_);
+  update_fracture_constitutive(spec_, ctx_, solid.crack_width, fracture_points_, state_);
   update_crack_compliance(mesh);
-  apply_boundary(t);
   if (fracture_points_.empty()) return;
   implicit_fracture_step(spec_, mesh, ctx_, fracture_points_, dt, system_, state_, false);
   fracture_iterations_ += system_.last_iterations;
@@ -240,8 +241,7 @@ void PoreFluid<Dim>::update_crack_compliance(const SolidMesh<Dim>& mesh) {
   double volume = 0.0;
   for (Index i : fracture_points_)
     if (mesh.cloud.in_body(i)) volume += mesh.cloud.volume[i];
-  const MaterialSpec& m = case_.material;
-  const double modulus = m.youngs() / (1.0 - m.poisson() * m.poisson());  // E'
+  const double modulus = case_.material.plane_strain_modulus();
   const double band = volume / thickness_, crack = band / (2.0 * ctx_.spacing);  // 2-D: length; 3-D: area
   double compliance = 0.0;
   if constexpr (Dim == 2) {
@@ -329,7 +329,7 @@ void PoreFluid<Dim>::add_boundary_outflow(const SolidMesh<Dim>& mesh, double h) 
 
 template <int Dim>
 void PoreFluid<Dim>::pore_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid) const {
-  compute_pore_forces(mesh, state_, solid, solid.pore_force, solid.pore_moment);
+  compute_pore_forces(mesh, state_, solid, crack_pressure_, solid.pore_force, solid.pore_moment);
 }
 
 template <int Dim>
@@ -363,9 +363,7 @@ double PoreFluid<Dim>::water_volume(const SolidMesh<Dim>& mesh) const {
   for (Index i = 0; i < mesh.cloud.size(); ++i) {
     if (!mesh.cloud.in_body(i)) continue;
     double content = ctx_.porosity * state_.saturation[i] * (1.0 + state_.pressure[i] * compressibility);
-    if (state_.has_fracture[i])
-      content += coupled() ? state_.fracture_content[i]
-                           : state_.fracture_fraction[i] * state_.fracture_saturation[i] * (1.0 + state_.fracture_pressure[i] * compressibility);
+    if (state_.has_fracture[i]) content += fracture_content(i);
     total += content * mesh.cloud.volume[i];
   }
   return total;

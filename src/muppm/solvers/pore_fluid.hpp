@@ -45,7 +45,7 @@ class PoreFluid {
   // Crack-compliance coupling only (else nothing): after a relaxation pseudo-step of the
   // quasi-static solid, the fracture water redistributes over the new openings (no time passes:
   // no injection, no exchange); new fracture spaces join first.
-  void redistribute(double t, double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
+  void redistribute(double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
   bool coupled() const { return spec_.crack_compliance > 0.0; }
   // At t = 0, after the pre-cracks: fracture spaces on the pre-cracks' fractured points (p_f from
   // the case, else p), the skeleton's volumetric strain as the start of the first coupling step.
@@ -116,6 +116,7 @@ class PoreFluid {
   std::vector<MirrorPair> mirrors_;
   std::vector<Index> fracture_points_;  // the points with a fracture space, ascending
   FractureSystem system_;              // the implicit fracture step's sparse system
+  mutable std::vector<double> crack_pressure_;  // compute_pore_forces's scratch (the crack pressure each point sees)
   BulkSystem bulk_system_;             // the implicit bulk step's
   double layer_thickness_ = 0.0;
   double thickness_ = 1.0;  // 2-D: the plate's thickness h (volumes are per h); 3-D: 1
