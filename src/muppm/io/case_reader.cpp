@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -620,11 +621,12 @@ class CaseReader {
     } else if (word == "auto") {
       f.crack_compliance = 1.0;
     } else {
-      const auto factor = r.maybe_number("crack_compliance");
-      if (!factor || !(*factor > 0.0) || !std::isfinite(*factor))
-        r.error("crack_compliance", "give off, auto or a factor > 0 on the estimated crack compliance");
+      char* end = nullptr;
+      const double factor = word.empty() ? 0.0 : std::strtod(word.c_str(), &end);
+      if (word.empty() || *end != '\0' || !(factor > 0.0) || !std::isfinite(factor))
+        r.error("crack_compliance", fmt::format("got '{}': give off, auto or a factor > 0 on the estimated crack compliance", word));
       else
-        f.crack_compliance = *factor;
+        f.crack_compliance = factor;
     }
     r.mark_known("crack_compliance");
     if (f.crack_compliance > 0.0 && !f.fracture_implicit)
