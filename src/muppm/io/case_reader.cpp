@@ -218,6 +218,16 @@ class CaseReader {
                                          c_.horizon, c_.spacing));
   }
 
+  // A positive length whose default follows from the horizon: after a domain or horizon error the
+  // default is unknown (0), and that earlier error is the one to report, not a "must be positive" it
+  // causes.
+  double positive_length(NodeReader& r, const std::string& key, double default_value) {
+    bool given = r.has(key);
+    double value = r.number(key, default_value);
+    if (given || c_.horizon > 0.0) r.require_positive(key, value);
+    return value;
+  }
+
   void read_material() {
     if (!root_.has("material")) {
       root_.mark_known("material");
@@ -259,16 +269,14 @@ class CaseReader {
     }
     m.cosserat_shear = r.number("cosserat_shear_modulus", 0.0);
     r.require_non_negative("cosserat_shear_modulus", m.cosserat_shear);
-    m.cosserat_length = r.number("cosserat_length", c_.horizon);
-    r.require_positive("cosserat_length", m.cosserat_length);
+    m.cosserat_length = positive_length(r, "cosserat_length", c_.horizon);
     m.stabilization = r.number("stabilization", 0.5);
     r.require_non_negative("stabilization", m.stabilization);
     m.solid_density = r.required_number("solid_density");
     r.require_positive("solid_density", m.solid_density);
     m.porosity = r.number("porosity", 0.0);
     r.require_range("porosity", m.porosity, 0.0, 1.0, true);
-    m.micro_inertia_length = r.number("micro_inertia_length", m.cosserat_length / std::sqrt(6.0));
-    r.require_positive("micro_inertia_length", m.micro_inertia_length);
+    m.micro_inertia_length = positive_length(r, "micro_inertia_length", m.cosserat_length / std::sqrt(6.0));
     if (model != solid_model_registry().end()) model->second.read_extra(r, m);
     r.finish();
   }
@@ -646,8 +654,7 @@ class CaseReader {
     }
     if (!r.has("rate")) r.error("rate", "required key is missing (m^2/s per unit thickness in 2-D, m^3/s in 3-D)");
     else inj.rate = read_time_function(r, "rate");
-    inj.radius = r.number("radius", c_.horizon);
-    r.require_positive("radius", inj.radius);
+    inj.radius = positive_length(r, "radius", c_.horizon);
     r.finish();
     c_.injection = std::move(inj);
   }
