@@ -46,3 +46,7 @@ add_test(NAME regression.ex3_smoke
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/crack_smoke.sh ${MUPPM_BIN} ${PY} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ex3-smoke ex3-smoke crack_suction)
 add_test(NAME regression.ex4_smoke
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/crack_smoke.sh ${MUPPM_BIN} ${PY} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ex4-smoke ex4-smoke tip_speed)
+add_test(NAME regression.ex1_low_smoke
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/crack_smoke.sh ${MUPPM_BIN} ${PY} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ex1-low-smoke ex1-low-smoke leak_off)
+add_test(NAME regression.ex1_high_smoke
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/crack_smoke.sh ${MUPPM_BIN} ${PY} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ex1-high-smoke ex1-high-smoke sneddon_length)

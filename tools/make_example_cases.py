@@ -175,6 +175,13 @@ def ex1_cases():
                    "5 x 10 m, 75 x 150 points.", 75, 150, **high)
     yield ex1_case("ex1-high-grid2", "Example 1, high flux q = 2e-3 m^2/min, grid 2.", "5 x 10 m, 100 x 200 points.",
                    100, 200, **high)
+    # Smoke variants (tests/regression, check_crack_smoke.py): grid 1, the first 40 s (low) and 30 s (high).
+    yield ex1_case("ex1-low-smoke", "Example 1, low flux, smoke variant (tests/regression).",
+                   "Grid 1 (75 x 150 points), the first 40 s.", 75, 150, rate=low["rate"], end="40.0",
+                   times=["40.0"], magnification=300)
+    yield ex1_case("ex1-high-smoke", "Example 1, high flux, smoke variant (tests/regression).",
+                   "Grid 1 (75 x 150 points), the first 30 s.", 75, 150, rate=high["rate"], end="30.0",
+                   times=["30.0"], magnification=25)
     yield ex1_case("ex1-low-grid2-k1e-12", "Example 1, low flux, grid 2, hydraulic conductivity 1e-12 m/s (not the paper's).",
                    "5 x 10 m, 100 x 200 points; almost no leak-off: the fracture the K vertex describes.",
                    100, 200, conductivity="1.0e-12", **low)

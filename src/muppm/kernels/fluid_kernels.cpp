@@ -45,6 +45,18 @@ void update_fracture_fractions(const FluidSpec& spec, const FluidContext<Dim>& c
     if (f.has_fracture[i]) f.fracture_fraction[i] = fracture_fraction(std::max(crack_width[i], spec.residual_aperture), ctx.spacing);
 }
 
+// The fracture space's saturation, storage and mobility at point i from its pressure and crack
+// width (its fracture fraction already set); beta the water's compressibility.
+template <int Dim>
+void update_fracture_point(const FluidSpec& spec, const FluidContext<Dim>& ctx, double crack_width, double beta, Index i,
+                           FluidState<Dim>& f) {
+  const double aperture = std::max(crack_width, spec.residual_aperture);
+  const RetentionSpec::State sf = spec.retention.for_aperture(aperture, spec.water.surface_tension).state(f.fracture_pressure[i]);  // (27)
+  f.fracture_saturation[i] = sf.saturation;
+  f.fracture_storage[i] = f.fracture_fraction[i] * (sf.slope + sf.saturation * beta);
+  f.fracture_mobility[i] = sf.relative_permeability * fracture_mobility(aperture, ctx.spacing, spec.water.viscosity);  // (25), (28)
+}
+
 template <int Dim>
 void update_fluid_constitutive(const FluidSpec& spec, const FluidContext<Dim>& ctx, const std::vector<double>& crack_width,
                                FluidState<Dim>& f) {
@@ -59,29 +71,20 @@ void update_fluid_constitutive(const FluidSpec& spec, const FluidContext<Dim>& c
     f.storage[i] = storage_coefficient(ctx.porosity, st, spec.water);                    // §5
     f.mobility[i] = st.relative_permeability * saturated_mobility;                       // (24)
     if (!f.has_fracture[i]) continue;
-    const double aperture = std::max(crack_width[i], spec.residual_aperture);
-    const RetentionSpec::State sf = r.for_aperture(aperture, spec.water.surface_tension).state(f.fracture_pressure[i]);  // (27)
-    f.fracture_saturation[i] = sf.saturation;
-    f.fracture_fraction[i] = fracture_fraction(aperture, ctx.spacing);
-    f.fracture_storage[i] = f.fracture_fraction[i] * (sf.slope + sf.saturation * beta);
-    f.fracture_mobility[i] = sf.relative_permeability * fracture_mobility(aperture, ctx.spacing, spec.water.viscosity);  // (25), (28)
+    f.fracture_fraction[i] = fracture_fraction(std::max(crack_width[i], spec.residual_aperture), ctx.spacing);
+    update_fracture_point(spec, ctx, crack_width[i], beta, i, f);
   }
 }
 
 template <int Dim>
 void update_fracture_constitutive(const FluidSpec& spec, const FluidContext<Dim>& ctx, const std::vector<double>& crack_width,
                                   const std::vector<Index>& points, FluidState<Dim>& f) {
-  const RetentionSpec& r = spec.retention;
   const double beta = compressibility(spec.water);
   const Index count = static_cast<Index>(points.size());
 #pragma omp parallel for schedule(static)
   for (Index k = 0; k < count; ++k) {
     const Index i = points[k];
-    const double aperture = std::max(crack_width[i], spec.residual_aperture);
-    const RetentionSpec::State sf = r.for_aperture(aperture, spec.water.surface_tension).state(f.fracture_pressure[i]);  // (27)
-    f.fracture_saturation[i] = sf.saturation;
-    f.fracture_storage[i] = f.fracture_fraction[i] * (sf.slope + sf.saturation * beta);
-    f.fracture_mobility[i] = sf.relative_permeability * fracture_mobility(aperture, ctx.spacing, spec.water.viscosity);  // (25), (28)
+    update_fracture_point(spec, ctx, crack_width[i], beta, i, f);
   }
 }
 
