@@ -4,7 +4,7 @@
 set -u
 muppm=$1; dir=$2; out=$3
 fail=0
-for c in determinism_2d determinism_3d determinism_fluid; do
+for c in determinism_2d determinism_3d determinism_fluid determinism_hydraulic; do
   for t in 1 2; do
     rm -rf "$out/$c-$t"
     "$muppm" run "$dir/$c.yaml" --out "$out/$c-$t" --threads $t --quiet >/dev/null || { echo "FAIL: run $c with $t threads"; exit 1; }
