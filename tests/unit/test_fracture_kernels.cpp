@@ -119,7 +119,7 @@ TEST(Damage, IsTheBrokenShareOfTheFamily) {
   EXPECT_EQ(s.fractured[c], s.damage[c] >= 0.35 ? 1 : 0);
 }
 
-TEST(CrackWidth, OpeningOfAPrecrackIsTheJumpOfNormalDisplacement) {
+TEST(CrackWidth, BondMeanOpeningIsTheJumpTimesTheMeanCosine) {
   ExplicitDynamics<2> sim(test::block_case(cracked_block()));
   const double jump = 1e-4;
   for (Index i = 0; i < sim.cloud().size(); ++i)
@@ -137,6 +137,35 @@ TEST(CrackWidth, OpeningOfAPrecrackIsTheJumpOfNormalDisplacement) {
   }
   // The mean of jump * |xi_y| / |xi| over the bonds crossing the line: between jump/2 and jump.
   EXPECT_GT(largest, 0.5 * jump);
+}
+
+TEST(CrackWidth, NormalOpeningIsTheJumpAcrossTheCrack) {
+  // (49'): projected on the mean direction of the broken bonds, every broken bond of a point on a
+  // rigidly opened pre-crack reports the jump itself, where (48) reports jump x its cosine to the
+  // normal. Away from the pre-crack's ends and the free left face (a horizon from each) the broken
+  // bonds are symmetric about the normal and the width is the jump; everywhere it is at most the
+  // jump, and at least (48)'s.
+  ExplicitDynamics<2> paper(test::block_case(cracked_block()));
+  ExplicitDynamics<2> sim(test::block_case(cracked_block("  crack_width: normal\n")));
+  const double jump = 1e-4, delta = 0.015;
+  for (auto* s : {&paper, &sim}) {
+    for (Index i = 0; i < s->cloud().size(); ++i)
+      if (s->cloud().position[i][1] > 0.03) s->state().displacement[i][1] = jump;
+    s->update_fracture_output();
+  }
+  int interior = 0;
+  for (Index i = 0; i < sim.cloud().size(); ++i) {
+    const double w = sim.state().crack_width[i], x = sim.cloud().position[i][0];
+    EXPECT_LE(w, jump * (1 + 1e-12));
+    EXPECT_GE(w, paper.state().crack_width[i] * (1 - 1e-12));
+    if (!sim.state().fractured[i]) continue;
+    if (x > delta && x < 0.05 - delta) {
+      EXPECT_NEAR(w, jump, 1e-12 * jump) << "point " << i << " at x = " << x;
+      EXPECT_LT(paper.state().crack_width[i], 0.9 * jump);  // (48): the mean cosine
+      ++interior;
+    }
+  }
+  EXPECT_EQ(interior, 8);  // two rows of four
 }
 
 TEST(CriticalBondEnergy, GridCalibrationDissipatesGcrOnEveryGrid) {

@@ -43,6 +43,7 @@ struct FractureSpec {
   double energy_release_rate = 0.0;  // G_cr (J/m^2)
   double critical_damage = 0.35;     // D_cr
   bool grid_calibrated = false;      // W_cr from the grid's crossing pairs, else the continuum (45)
+  bool normal_opening = false;       // crack width (49) from the opening normal to the crack, else (48)
   std::vector<Precrack> precracks;
 };
 

@@ -435,6 +435,10 @@ class CaseReader {
     if (calibration != "grid" && calibration != "continuum")
       r.error("calibration", fmt::format("unknown calibration '{}' (grid or continuum)", calibration));
     f.grid_calibrated = calibration == "grid";
+    const std::string width = r.string("crack_width", "bond_mean");
+    if (width != "bond_mean" && width != "normal")
+      r.error("crack_width", fmt::format("unknown crack width '{}' (bond_mean or normal)", width));
+    f.normal_opening = width == "normal";
     for (NodeReader& p : r.sequence("precracks")) {
       Precrack crack;
       if (dim() == 2) {

@@ -107,8 +107,25 @@ void update_damage(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const Fractur
   }
 }
 
+// The crack's normal at point i (49'): the mean direction of its broken bonds, which cross the
+// crack; zero when they cancel (a point cut on opposite sides).
 template <int Dim>
-void update_crack_width(const SolidMesh<Dim>& mesh, SolidState<Dim>& s) {
+Vec<Dim> broken_bond_direction(const SolidMesh<Dim>& mesh, Index i) {
+  const Family& fam = mesh.family;
+  const auto& X = mesh.cloud.position;
+  Vec<Dim> sum = Vec<Dim>::Zero();
+  int broken = 0;
+  for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+    if (mesh.bonds.intact[b]) continue;
+    sum += (X[fam.neighbor[b]] - X[i]).normalized();
+    ++broken;
+  }
+  const double norm = sum.norm();
+  return norm > 1e-6 * broken ? Vec<Dim>(sum / norm) : Vec<Dim>::Zero();
+}
+
+template <int Dim>
+void update_crack_width(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, bool normal_opening) {
   const Family& fam = mesh.family;
   const auto& X = mesh.cloud.position;
   const Index n = mesh.cloud.size();
@@ -117,17 +134,21 @@ void update_crack_width(const SolidMesh<Dim>& mesh, SolidState<Dim>& s) {
     double sum = 0.0;
     int broken = 0;
     if (s.fractured[i]) {
+      const Vec<Dim> normal = normal_opening ? broken_bond_direction(mesh, i) : Vec<Dim>::Zero();
+      const bool along_normal = normal.squaredNorm() > 0.0;
       for (Index b = fam.begin(i); b < fam.end(i); ++b) {
         if (mesh.bonds.intact[b]) continue;
         const Index j = fam.neighbor[b];
         const Vec<Dim> xi = X[j] - X[i];
         const Rot<Dim> mean_rot = 0.5 * (s.micro_rotation[i] + s.micro_rotation[j]);
         const Vec<Dim> composite = (s.displacement[j] - s.displacement[i]) - cross(mean_rot, xi);
-        sum += std::max(0.0, composite.dot(xi) / xi.norm());  // (48)
+        // (48) projects the opening on the bond, which takes its cosine to the crack normal;
+        // (49') projects it on the normal.
+        sum += std::max(0.0, along_normal ? composite.dot(normal) : composite.dot(xi) / xi.norm());
         ++broken;
       }
     }
-    s.crack_width[i] = broken > 0 ? sum / broken : 0.0;  // (49)
+    s.crack_width[i] = broken > 0 ? sum / broken : 0.0;  // (49), (49')
   }
 }
 
@@ -156,7 +177,7 @@ template std::vector<Index> apply_precracks<3>(const PointCloud<3>&, const Famil
                                                const std::vector<Precrack>&);
 template void update_damage<2>(const SolidMesh<2>&, SolidState<2>&, const FractureParams&, const std::vector<Index>*);
 template void update_damage<3>(const SolidMesh<3>&, SolidState<3>&, const FractureParams&, const std::vector<Index>*);
-template void update_crack_width<2>(const SolidMesh<2>&, SolidState<2>&);
-template void update_crack_width<3>(const SolidMesh<3>&, SolidState<3>&);
+template void update_crack_width<2>(const SolidMesh<2>&, SolidState<2>&, bool);
+template void update_crack_width<3>(const SolidMesh<3>&, SolidState<3>&, bool);
 
 }  // namespace muppm

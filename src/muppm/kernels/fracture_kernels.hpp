@@ -12,6 +12,7 @@ namespace muppm {
 struct FractureParams {
   double critical_work = 0.0;     // W_cr (45)
   double critical_damage = 0.35;  // D_cr
+  bool normal_opening = false;    // crack width: opening along the crack normal (49'), else (48)-(49)
 };
 
 struct Breakage {
@@ -42,9 +43,10 @@ void update_damage(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const Fractur
                    const std::vector<Index>* only = nullptr);
 
 // Crack width (49) at fractured points: the mean opening max(0, U~ . xi / |xi|) (48) of the
-// point's broken bonds; zero elsewhere.
+// point's broken bonds; with `normal_opening`, the mean of max(0, U~ . n) with n the mean direction
+// of the broken bonds (49', formulation.md §6): the jump of the normal displacement. Zero elsewhere.
 template <int Dim>
-void update_crack_width(const SolidMesh<Dim>& mesh, SolidState<Dim>& s);
+void update_crack_width(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, bool normal_opening);
 
 // The largest W_ij / W_cr over each point's intact bonds: how close the point is to breaking.
 template <int Dim>

@@ -52,7 +52,7 @@ class ExplicitDynamics {
   long broken_bonds() const { return broken_bonds_; }
   // Recomputes the crack width (49) and the bond-work ratio at the current state (for output).
   void update_fracture_output() {
-    muppm::update_crack_width(mesh(), state_);
+    muppm::update_crack_width(mesh(), state_, fracture_.normal_opening);
     muppm::update_work_ratio(mesh(), state_, fracture_.critical_work);
   }
   SolidMesh<Dim> mesh() const { return {cloud_, family_, bonds_}; }
