@@ -50,3 +50,13 @@ add_test(NAME regression.ex1_low_smoke
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/crack_smoke.sh ${MUPPM_BIN} ${PY} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ex1-low-smoke ex1-low-smoke leak_off)
 add_test(NAME regression.ex1_high_smoke
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/crack_smoke.sh ${MUPPM_BIN} ${PY} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ex1-high-smoke ex1-high-smoke sneddon_length)
+
+# The case-level tests run muppm with 2 threads each and declare them, so that `ctest -j N` never
+# puts more threads on the cores than there are: OpenMP's threads spin while they wait, and two
+# 2-thread runs sharing 2 cores slowed V11 from 35 s to 754 s (docs/performance.md).
+set(muppm_threaded_tests
+    verification.V12_thread_determinism io.vtk_reader_reads_output regression.demo_wave_2d
+    regression.ex2a_smoke regression.ex2b_smoke verification.V8_terzaghi verification.kgd_toughness
+    verification.injection_budget verification.quasi_static regression.ex3_smoke regression.ex4_smoke
+    regression.ex1_low_smoke regression.ex1_high_smoke)
+set_tests_properties(${muppm_threaded_tests} PROPERTIES PROCESSORS 2 ENVIRONMENT OMP_NUM_THREADS=2)
