@@ -46,13 +46,13 @@ if check == "crack_suction":
 if check in ("sneddon_length", "leak_off"):
     case = yaml.safe_load(open(f"{run}/case.yaml"))
     number = lambda section, key: float(case[section][key])  # PyYAML reads 1.42e10 as a string
+    K, G = number("material", "bulk_modulus"), number("material", "shear_modulus")
     values = [{k: float(v) for k, v in r.items()} for r in rows]
     balance = max(abs(r["injected_volume"] - r["fracture_volume"] - r["leaked_off"] - r["compression_storage"]) / r["injected_volume"]
                   for r in values if r["injected_volume"] > 0)
     print(f"injected = fracture volume + leaked-off + compression storage within {100 * balance:.2f} % at every row (2 %)")
     end = values[-1]
     if check == "sneddon_length":
-        K, G = number("material", "bulk_modulus"), number("material", "shear_modulus")
         E, nu = 9 * K * G / (3 * K + G), (3 * K - 2 * G) / (2 * (3 * K + G))
         p_max = max(r["pf_wellbore"] for r in values)
         lo, hi = math.sqrt(end["fracture_volume"] * E / (1 - nu * nu) / (math.pi * p_max)), case["domain"]["box"]["max"][0]
@@ -61,7 +61,6 @@ if check in ("sneddon_length", "leak_off"):
         sys.exit(0 if lo <= length <= hi and balance < 0.02 else 1)
     water = case["fluid"]["water"]
     mobility = number("fluid", "hydraulic_conductivity") / (float(water["density"]) * 9.81)
-    K, G = number("material", "bulk_modulus"), number("material", "shear_modulus")
     storage = number("material", "porosity") / float(water["bulk_modulus"]) + 1 / (K + 4 * G / 3)
     reach = math.sqrt(4 * mobility / storage * end["time"])
     spacing = (case["domain"]["box"]["max"][0] - case["domain"]["box"]["min"][0]) / case["domain"]["points"][0]

@@ -51,7 +51,7 @@ void ExplicitDynamics<Dim>::set_up_fluid() {
       state_.initial_stress_zz[i] = sp;
     }
   }
-  muppm::update_crack_width(mesh(), state_, fracture_.normal_opening);
+  update_crack_width();
   compute_deformation(mesh(), stab_, state_);
   fluid_->start(mesh(), state_);
   fluid_->update_masses(mesh(), state_);
@@ -61,7 +61,7 @@ void ExplicitDynamics<Dim>::set_up_fluid() {
 // forces and the mixture density it leaves.
 template <int Dim>
 void ExplicitDynamics<Dim>::fluid_update(double t_start) {
-  if (case_.fracture.enabled) muppm::update_crack_width(mesh(), state_, fracture_.normal_opening);
+  if (case_.fracture.enabled) update_crack_width();
   fluid_->advance(t_start, dt_, mesh(), state_);
   fluid_->update_masses(mesh(), state_, mass_scale_);
   fluid_->pore_forces(mesh(), state_);
@@ -301,7 +301,7 @@ void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
   if (with_energy) store_energy_density();
   if (advance && fluid_ && !case_.fluid.fluid_first) fluid_update(time_ - dt);  // with this step's volume change
   if (!advance && fluid_ && fluid_->coupled()) {  // the crack's water follows the pseudo-step's opening
-    muppm::update_crack_width(mesh(), s, fracture_.normal_opening);
+    update_crack_width();
     fluid_->redistribute(dt, mesh(), s);
     fluid_->pore_forces(mesh(), s);
   }

@@ -52,10 +52,12 @@ class ExplicitDynamics {
   long broken_bonds() const { return broken_bonds_; }
   // Recomputes the crack width (49) and the bond-work ratio at the current state (for output).
   void update_fracture_output() {
-    muppm::update_crack_width(mesh(), state_, fracture_.normal_opening);
+    update_crack_width();
     muppm::update_work_ratio(mesh(), state_, fracture_.critical_work);
   }
   SolidMesh<Dim> mesh() const { return {cloud_, family_, bonds_}; }
+  // The crack width (49) or (49') at the current state, by the case's rule.
+  void update_crack_width() { muppm::update_crack_width(mesh(), state_, fracture_.normal_opening); }
   double dt() const { return dt_; }
   double time() const { return time_; }
   long steps_done() const { return steps_done_; }
