@@ -20,6 +20,7 @@ struct Block {
   double safety = 0.8;
   std::string extra;  // more top-level YAML (boundaries, initial, ...)
   std::string material_extra;
+  std::string time_extra;  // more keys of `time`, each with a leading comma
 };
 
 inline std::string block_yaml(const Block& b) {
@@ -40,12 +41,12 @@ material:
   solid_density: {}
   porosity: {}
 {}
-time: {{end: {}, safety: {}}}
+time: {{end: {}, safety: {}{}}}
 output: {{every: 1000000}}
 {}
 )",
                      b.dim, box, b.dx, b.factor, b.E, b.nu, b.mu_c, l, b.G, b.rho_s, b.porosity, b.material_extra, b.end,
-                     b.safety, b.extra);
+                     b.safety, b.time_extra, b.extra);
 }
 
 inline Case block_case(const Block& b) { return read_case_text(block_yaml(b), "test-block.yaml"); }

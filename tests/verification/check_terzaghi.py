@@ -50,7 +50,8 @@ for ds in ET.parse(f"{run}/fields.pvd").getroot().iter("DataSet"):
     out = reader.GetOutput()
     X = vtk_to_numpy(out.GetPoints().GetData())
     p = vtk_to_numpy(out.GetPointData().GetArray("pore_pressure"))
-    column = (np.abs(X[:, 0] - 0.025) < 1e-6) & (X[:, 1] > 0) & (X[:, 1] < H)
+    W = float(case["domain"]["box"]["max"][0])
+    column = (X[:, 0] > 0) & (X[:, 0] < W) & (X[:, 1] > 0) & (X[:, 1] < H)
     errors = [abs(pp - reference(H - y, t)) / p0 for y, pp in zip(X[column, 1], p[column])]
     worst = max(errors)
     ok = worst <= 0.05

@@ -106,6 +106,15 @@ PointCloud<Dim> generate_points(const Case& c) {
   return cloud;
 }
 
+template <int Dim>
+std::string describe_point(const PointCloud<Dim>& cloud, Index i) {
+  std::string at = "(";
+  for (int a = 0; a < Dim; ++a) at += fmt::format("{}{:.6g}", a > 0 ? ", " : "", cloud.position[i][a]);
+  return at + (cloud.in_body(i) ? ") in the body" : fmt::format(") in boundary layer {}", cloud.layer[i]));
+}
+
+template std::string describe_point<2>(const PointCloud<2>&, Index);
+template std::string describe_point<3>(const PointCloud<3>&, Index);
 template PointCloud<2> generate_points<2>(const Case&);
 template PointCloud<3> generate_points<3>(const Case&);
 

@@ -2,6 +2,7 @@
 // ceil(horizon/spacing) rows outside each face that carries a load (formulation.md §7).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "muppm/core/types.hpp"
@@ -32,5 +33,9 @@ struct PointCloud {
 
 template <int Dim>
 PointCloud<Dim> generate_points(const Case& c);
+
+// Where point i lies, for messages: "(x, y) in the body" or "(x, y) in boundary layer k".
+template <int Dim>
+std::string describe_point(const PointCloud<Dim>& cloud, Index i);
 
 }  // namespace muppm

@@ -69,6 +69,7 @@ void mirror_solid_state(const std::vector<MirrorPair>& mirrors, SolidState<Dim>&
   for (const auto& m : mirrors) {
     const Index l = m.point, i = m.image;
     s.shape_ok[l] = s.shape_ok[i];
+    s.shape_inv[l] = reflect<Dim>(s.shape_inv[i], m.axes);
     s.strain[l] = reflect<Dim>(s.strain[i], m.axes);
     s.stress[l] = reflect<Dim>(s.stress[i], m.axes);
     s.stress_shape[l] = reflect<Dim>(s.stress_shape[i], m.axes);

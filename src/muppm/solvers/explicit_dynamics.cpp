@@ -300,6 +300,11 @@ void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
   }
   if (with_energy) store_energy_density();
   if (advance && fluid_ && !case_.fluid.fluid_first) fluid_update(time_ - dt);  // with this step's volume change
+  if (advance && fluid_ && case_.fluid.fluid_first) {  // the bulk's undrained response to this step's volume change
+    fluid_->follow_volume_change(time_, dt, mesh(), s);
+    fluid_->update_masses(mesh(), s, mass_scale_);
+    fluid_->pore_forces(mesh(), s);
+  }
   if (!advance && fluid_ && fluid_->coupled()) {  // the crack's water follows the pseudo-step's opening
     update_crack_width();
     fluid_->redistribute(dt, mesh(), s);

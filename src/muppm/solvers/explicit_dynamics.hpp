@@ -48,6 +48,7 @@ class ExplicitDynamics {
   const BondState& bonds() const { return bonds_; }
   bool fracture_enabled() const { return case_.fracture.enabled; }
   const PoreFluid<Dim>* fluid() const { return fluid_.get(); }
+  PoreFluid<Dim>* fluid() { return fluid_.get(); }
   const FractureParams& fracture_params() const { return fracture_; }
   long broken_bonds() const { return broken_bonds_; }
   // Recomputes the crack width (49) and the bond-work ratio at the current state (for output).

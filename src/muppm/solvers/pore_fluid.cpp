@@ -170,20 +170,8 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
   if (fracture_set_changed_) compute_fracture_norm(mesh, state_);
   fracture_set_changed_ = false;
   const Index n = static_cast<Index>(state_.pressure.size());
-  // V-dot = tr(eps-dot) (§2), over the coupling step; a point without correspondence strain
-  // (too few bonds, §2) has no measured volume change.
-  // A point that lost bonds since the last step re-measures its strain over the new family: that
-  // jump is not a volume change, so the step starts its volume from the new measure.
-  for (Index i = 0; i < n; ++i) {
-    if (!solid.shape_ok[i]) {
-      state_.volumetric_rate[i] = 0.0;
-      continue;
-    }
-    const double strain = solid.strain[i].trace();
-    state_.volumetric_rate[i] = state_.family_changed[i] ? 0.0 : (strain - state_.volumetric_strain[i]) / dt;
-    state_.volumetric_strain[i] = strain;
-    state_.family_changed[i] = 0;
-  }
+  if (spec_.fluid_first) std::fill(state_.volumetric_rate.begin(), state_.volumetric_rate.end(), 0.0);  // follow_volume_change
+  else measure_volume_change(solid, dt);
   update_fracture_fractions(spec_, ctx_, solid.crack_width, state_);
   if (!coupled()) open_fractures(spec_, ctx_.spacing, state_);  // else the implicit step stores the opening's water
   update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
@@ -207,11 +195,46 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
   }
   apply_boundary(t + dt);
   update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
+  check_pressures(t + dt, mesh);
+}
+
+// V-dot = tr(eps-dot) (§2) over the span dt since the last measure; a point without
+// correspondence strain (too few bonds, §2) has no measured volume change. A point that lost bonds
+// since the last measure re-measures its strain over the new family: that jump is not a volume
+// change, so its volume starts from the new measure.
+template <int Dim>
+void PoreFluid<Dim>::measure_volume_change(const SolidState<Dim>& solid, double dt) {
+  const Index n = static_cast<Index>(state_.pressure.size());
   for (Index i = 0; i < n; ++i) {
+    if (!solid.shape_ok[i]) {
+      state_.volumetric_rate[i] = 0.0;
+      continue;
+    }
+    const double strain = solid.strain[i].trace();
+    state_.volumetric_rate[i] = state_.family_changed[i] ? 0.0 : (strain - state_.volumetric_strain[i]) / dt;
+    state_.volumetric_strain[i] = strain;
+    state_.family_changed[i] = 0;
+  }
+}
+
+template <int Dim>
+void PoreFluid<Dim>::follow_volume_change(double t, double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid) {
+  measure_volume_change(solid, dt);
+  const Index n = static_cast<Index>(state_.pressure.size());
+  for (Index i = 0; i < n; ++i)
+    if (!state_.prescribed[i]) state_.pressure[i] -= dt * state_.saturation[i] * state_.volumetric_rate[i] / state_.storage[i];  // (12)
+  for (const auto& m : mirrors_) state_.pressure[m.point] = state_.pressure[m.image];
+  update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
+  check_pressures(t, mesh);
+}
+
+template <int Dim>
+void PoreFluid<Dim>::check_pressures(double t, const SolidMesh<Dim>& mesh) const {
+  for (Index i = 0; i < mesh.cloud.size(); ++i) {
     const double p = state_.pressure[i], pf = state_.has_fracture[i] ? state_.fracture_pressure[i] : 0.0;
     if (!std::isfinite(p) || !std::isfinite(pf) || std::abs(p) > pressure_limit_ || std::abs(pf) > pressure_limit_)
-      throw InstabilityError(fmt::format("pore pressure {:.4g} Pa (fracture {:.4g} Pa) at point {} at t = {:.6g} s is "
-                                         "not finite or beyond {:.3g} Pa", p, pf, i, t + dt, pressure_limit_));
+      throw InstabilityError(fmt::format("pore pressure {:.4g} Pa (fracture {:.4g} Pa) at point {} {} at t = {:.6g} s is "
+                                         "not finite or beyond {:.3g} Pa", p, pf, i, describe_point(mesh.cloud, i), t, pressure_limit_));
   }
 }
 

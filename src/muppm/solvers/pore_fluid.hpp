@@ -39,9 +39,14 @@ class PoreFluid {
   // Sets the initial pressures (case `initial`, then the boundary layers' values at t = 0).
   PoreFluid(const Case& c, const SolidMesh<Dim>& mesh);
 
-  // Advances p and p_f over [t, t + dt] with the skeleton's volumetric rate since the last call
-  // (tr eps now - tr eps then) / dt; gives fracture spaces to newly fractured points first (p_f = p).
+  // Advances p and p_f over [t, t + dt]; gives fracture spaces to newly fractured points first
+  // (p_f = p). solid_first: with the skeleton's volumetric rate since the last call, (tr eps now -
+  // tr eps then) / dt; fluid_first: without it (follow_volume_change applies it).
   void advance(double t, double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
+  // fluid_first, after the skeleton's drift: the bulk pressure's undrained response to the step's
+  // volume change, C dp = -S_r d(tr eps) (12), so that the pore forces the step ends with are those
+  // of its own strain (formulation.md §8: a pressure that lags the strain by a step is unstable).
+  void follow_volume_change(double t, double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
   // Crack-compliance coupling only (else nothing): after a relaxation pseudo-step of the
   // quasi-static solid, the fracture water redistributes over the new openings (no time passes:
   // no injection, no exchange); new fracture spaces join first.
@@ -87,6 +92,9 @@ class PoreFluid {
 
  private:
   void apply_boundary(double t);
+  void measure_volume_change(const SolidState<Dim>& solid, double dt);
+  // Stops the run (InstabilityError) at a pressure that is not finite or beyond pressure_limit_.
+  void check_pressures(double t, const SolidMesh<Dim>& mesh) const;
   void find_injection_points(const SolidMesh<Dim>& mesh);
   // sum V A S_rf and sum V A S_rf p_f / K_w over the body's fracture spaces.
   std::pair<double, double> fracture_water_parts(const SolidMesh<Dim>& mesh) const;
