@@ -1,9 +1,18 @@
-"""V8: the pore pressure of the Terzaghi column (terzaghi.yaml) against the series solution at
-T_v = 0.05, 0.2, 0.5, within 5 % of the initial excess pressure p0 at every depth.
+"""V8: the pore pressure of a Terzaghi column (terzaghi.yaml and the matrix of terzaghi_matrix.sh)
+against the series solution at the snapshot times, within a bound (default 5 %) of the initial
+excess pressure p0 at every body point.
 
-Undrained loading of a confined column: p0 = sigma / (1 + C M) with M = lambda + 2 mu and the
-storage C = phi / K_w; consolidation coefficient c_v = (k / mu_w) / (1/M + C). The load ramps
-over t_r: the reference is the step solution averaged over the ramp (superposition)."""
+The column is read from the run's case.yaml: its width, whether its sides are symmetry layers
+(confined, the 1-D oedometer) or free (plane strain with zero lateral total stress), and whether
+its base is drained too (a pressure face: drainage length H/2) or a no-flow symmetry plane.
+With the volumetric strain e_v = a_q q - a_p p under the top load q (compression positive),
+  confined: a_q = a_p = 1/M, M = lambda + 2 mu;
+  free:     a_q = (1 + nu)(1 - 2 nu)/E, a_p = 2 a_q (sigma_xx = 0, sigma_zz from plane strain),
+and the storage C = phi / K_w, the mass balance is (C + a_p) dp/dt = a_q dq/dt + (k / mu_w) p'':
+undrained p0 = a_q q / (C + a_p), consolidation coefficient c_v = (k / mu_w) / (C + a_p). The load
+ramps over t_r: the reference is the step solution averaged over the ramp (superposition).
+
+Usage: check_terzaghi.py RUN [BOUND]; prints one line per snapshot and exits 1 when one is off."""
 import sys
 import xml.etree.ElementTree as ET
 
@@ -13,28 +22,39 @@ import yaml
 from vtk.util.numpy_support import vtk_to_numpy
 
 run = sys.argv[1]
+bound = float(sys.argv[2]) if len(sys.argv) > 2 else 0.05
 case = yaml.safe_load(open(f"{run}/case.yaml"))
 m, f = case["material"], case["fluid"]
 E, nu, phi = (float(m[k]) for k in ("youngs_modulus", "poissons_ratio", "porosity"))  # YAML 1.1 reads 5.0e9 as text
 lam, mu = E * nu / ((1 + nu) * (1 - 2 * nu)), E / (2 * (1 + nu))
-M = lam + 2 * mu
+faces = {b["face"]: b for b in case["boundaries"]}
+confined = faces.get("left", {}).get("symmetry", False)
+double_drained = "pressure" in faces.get("bottom", {})
+if confined:
+    a_q = a_p = 1 / (lam + 2 * mu)
+else:
+    a_q = (1 + nu) * (1 - 2 * nu) / E
+    a_p = 2 * a_q
 C = phi / float(f["water"]["bulk_modulus"])
-cv = float(f["permeability"]) / float(f["water"]["viscosity"]) / (1 / M + C)
-load = case["boundaries"][3]["traction"]["y"]
+cv = float(f["permeability"]) / float(f["water"]["viscosity"]) / (C + a_p)
+load = faces["top"]["traction"]["y"]
 sigma, ramp = -float(load["value"]), float(load["ramp_time"])
-H = float(case["domain"]["box"]["max"][1])
-p0 = sigma / (1 + C * M)
+box = case["domain"]["box"]
+W, H = float(box["max"][0]), float(box["max"][1])
+drainage = H / 2 if double_drained else H  # the longest path to a drained face
+p0 = a_q * sigma / (C + a_p)
 
 
-def step_solution(z, t):  # z: depth below the drained top
+def step_solution(z, t):  # z: distance from the nearest drained face
     if t <= 0:
         return 1.0
     k = np.arange(400)
     Mk = np.pi * (2 * k + 1) / 2
-    return float(np.sum(2 / Mk * np.sin(Mk * z / H) * np.exp(-Mk**2 * cv * t / H**2)))
+    return float(np.sum(2 / Mk * np.sin(Mk * z / drainage) * np.exp(-Mk**2 * cv * t / drainage**2)))
 
 
-def reference(z, t):
+def reference(y, t):
+    z = min(H - y, y) if double_drained else H - y
     taus = np.linspace(0, min(t, ramp), 201)
     return p0 * np.mean([step_solution(z, t - s) for s in taus]) * min(t, ramp) / ramp
 
@@ -50,13 +70,14 @@ for ds in ET.parse(f"{run}/fields.pvd").getroot().iter("DataSet"):
     out = reader.GetOutput()
     X = vtk_to_numpy(out.GetPoints().GetData())
     p = vtk_to_numpy(out.GetPointData().GetArray("pore_pressure"))
-    W = float(case["domain"]["box"]["max"][0])
-    column = (X[:, 0] > 0) & (X[:, 0] < W) & (X[:, 1] > 0) & (X[:, 1] < H)
-    errors = [abs(pp - reference(H - y, t)) / p0 for y, pp in zip(X[column, 1], p[column])]
+    body = (X[:, 0] > 0) & (X[:, 0] < W) & (X[:, 1] > 0) & (X[:, 1] < H)
+    cache = {}
+    errors = [abs(pp - cache.setdefault(y, reference(y, t))) / p0 for y, pp in zip(X[body, 1], p[body])]
     worst = max(errors)
-    ok = worst <= 0.05
+    ok = worst <= bound
     failed |= not ok
-    print(f"T_v = {cv * t / H**2:.3f}: largest |p - p_series| / p0 = {worst:.4f} over {len(errors)} depths "
-          f"({'ok' if ok else 'FAIL'}, bound 0.05)")
-print(f"p0 = {p0:.6g} Pa, c_v = {cv:.6g} m^2/s")
+    print(f"T_v = {cv * t / drainage**2:.3f}: largest |p - p_series| / p0 = {worst:.4f} over {len(errors)} points "
+          f"({'ok' if ok else 'FAIL'}, bound {bound})")
+print(f"{'confined' if confined else 'free sides'}, {'double' if double_drained else 'single'} drainage: "
+      f"p0 = {p0:.6g} Pa, c_v = {cv:.6g} m^2/s")
 sys.exit(1 if failed else 0)

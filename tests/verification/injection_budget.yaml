@@ -1,5 +1,7 @@
 # Water budget of injection into a pre-crack (issue 5, docs/hydraulic-fracture.md): a saturated block,
 # water injected at the mouth, a drained top face; the budget of the fracture spaces must close at every row.
+# A fluid-driven crack runs with the quasi-static solid and the crack-compliance coupling (the
+# dynamic skeleton is refused: it gains energy the injection never put in).
 dimension: 2
 domain:
   box: {min: [0, 0], max: [0.2, 0.1]}
@@ -16,6 +18,7 @@ fluid:
   hydraulic_conductivity: 8.0e-9
   retention: {model: saturated}
   order: fluid_first
+  crack_compliance: auto
   injection: {at: [0.0, 0.05], rate: 0.2, radius: 0.012}
 fracture:
   energy_release_rate: 100
@@ -23,7 +26,7 @@ fracture:
     - {from: [-0.01, 0.05], to: [0.05, 0.05]}
 boundaries:
   - {face: top, pressure: 0}
-time: {end: 2.0e-4}
+time: {end: 2.0e-4, step: 2.0e-6, quasi_static: {}}
 output:
   every: 50
   series_every: 10

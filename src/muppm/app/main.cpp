@@ -41,6 +41,9 @@ int main(int argc, char** argv) {
       muppm::check_case(c);
       fmt::print("{}: ok\n", check_file);
     }
+  } catch (const muppm::InterruptedError& e) {
+    fmt::print(stderr, "\nmuppm: {}\n", e.what());
+    return 128 + e.signal();
   } catch (const muppm::InstabilityError& e) {
     fmt::print(stderr, "muppm: {}\n", e.what());
     return 3;

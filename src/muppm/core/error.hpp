@@ -18,6 +18,17 @@ class InstabilityError : public Error {
   using Error::Error;
 };
 
+// Raised when a run stops on SIGINT or SIGTERM (after writing what it had); the process then
+// exits with 128 + the signal number, as a shell expects of an interrupted program.
+class InterruptedError : public Error {
+ public:
+  InterruptedError(const std::string& what, int signal) : Error(what), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
+};
+
 // One problem found in a case file: the key path, the line (1-based, 0 if unknown) and why.
 struct CaseIssue {
   std::string key;

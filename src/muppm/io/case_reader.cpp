@@ -689,6 +689,10 @@ class CaseReader {
   void check_fluid_keys() {
     if (c_.injection && !c_.fracture.enabled)
       root_.child("fluid").error("injection", "injection feeds fracture spaces: it needs the 'fracture' section (and a pre-crack at the injection point)");
+    if (c_.injection && !c_.time.quasi_static)
+      root_.child("fluid").error("injection", "a fluid-driven crack needs the quasi-static solid (time.quasi_static, with a given "
+                                               "time.step): with the dynamic skeleton a pressurised crack gains energy the injection "
+                                               "never put in and the run goes unstable (docs/hydraulic-fracture.md)");
     if (!c_.fluid.enabled || !std::isinf(c_.fluid.water.bulk_modulus)) return;
     bool saturated = c_.fluid.retention.saturated();
     for (const auto& init : c_.initial)

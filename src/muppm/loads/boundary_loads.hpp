@@ -29,6 +29,11 @@ class BoundaryLoads {
   void prescribe_displacement(double t, Array<Vec<Dim>>& displacement) const;
 
   std::size_t prescribed_count() const { return prescribed_.size(); }
+  // Calls f(point, component) for every prescribed component.
+  template <typename F>
+  void for_each_prescribed(F&& f) const {
+    for (const auto& p : prescribed_) f(p.point, p.component);
+  }
   std::size_t traction_count() const { return tractions_.size(); }
 
  private:

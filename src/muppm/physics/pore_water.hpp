@@ -89,6 +89,24 @@ inline double storage_coefficient(double porosity, const RetentionSpec& r, const
   return storage_coefficient(porosity, r.state(p), w);
 }
 
+// The energy the pore water stores per unit volume at pressure p, psi(p) = int_0^p s C(s) ds with
+// C the storage (formulation.md §8, "Instability guard"): the water's share of the coupled
+// energy, which without a source can only fall. Closed form where the pores are saturated
+// (p >= 0 or the saturated model: C = phi / K_w), 8-point Gauss-Legendre over the suction else.
+inline double water_energy_density(double porosity, const RetentionSpec& r, const WaterSpec& w, double p) {
+  const double beta = compressibility(w);
+  if (r.saturated() || p >= 0.0) return 0.5 * porosity * beta * p * p;
+  static constexpr double node[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
+  static constexpr double weight[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+  double sum = 0.0;  // int_p^0 (-s) C(s) ds on [p, 0], nodes mirrored about its middle
+  for (int k = 0; k < 4; ++k)
+    for (double side : {-1.0, 1.0}) {
+      const double s = 0.5 * p * (1.0 + side * node[k]);
+      sum += weight[k] * (-s) * storage_coefficient(porosity, r, w, s);
+    }
+  return 0.5 * (-p) * sum;
+}
+
 // Fracture space at a fractured point (25), (28): the crack of width a fills the fraction
 // a / (2 d) of each of the two rows of points that border it (docs/formulation.md §5), so that
 // the two rows together hold the crack's volume a d h once and carry its cubic-law flux once.

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <type_traits>
 
 #include "muppm/core/deterministic_sum.hpp"
 #include "muppm/physics/bond_breakage.hpp"
@@ -24,6 +25,9 @@ ExplicitDynamics<Dim>::ExplicitDynamics(const Case& c)
     state_.mass[i] = c.material.dry_density() * cloud_.volume[i];
     state_.inertia[i] = c.material.micro_inertia() * cloud_.volume[i];
   }
+  motion_kind_.assign(n, {});
+  loads_.for_each_prescribed([&](Index i, int a) { motion_kind_[i][a] = 1; });
+  for (const auto& m : cloud_.mirrors) motion_kind_[m.point].fill(2);
   apply_initial_conditions();
   compute_shape_tensors(mesh(), state_);  // intact families: sets the reference lambda_min
   set_up_fracture();
@@ -169,6 +173,7 @@ void ExplicitDynamics<Dim>::choose_time_step() {
       state_.inertia[i] *= mass_scale_;
     }
     damping_ = case_.time.damping >= 0.0 ? case_.time.damping : 0.0;
+    update_accelerations();  // the first step moves with the scaled masses too
     previous_acceleration_ = state_.acceleration;
   }
   double chosen = case_.time.safety * limit;
@@ -264,6 +269,11 @@ void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
   previous_force_ = s.force;
   previous_angular_velocity_ = s.angular_velocity;
   previous_moment_ = s.moment;
+  previous_external_force_ = s.external_force;
+  if (fluid_) {
+    previous_pore_force_ = s.pore_force;
+    previous_pore_moment_ = s.pore_moment;
+  }
 
   // Half-step velocities; prescribed components take the load's motion over the step.
   // Viscous damping (quasi-static solid only, c = 0 otherwise): a = F/m' - c v, the second kick
@@ -320,23 +330,46 @@ void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
   loads_.prescribe_velocity(time_, s.velocity);
   mirror_layers<Dim>(cloud_.mirrors, s.velocity, s.angular_velocity);
 
-  // External work of the step: dW = sum [m (v_new - v_old) - dt/2 (f_old + f_new)] . v_half, with f
-  // the internal force. For a free component this is exactly the applied force (traction, gravity)
-  // times the displacement increment; for a prescribed one, the reaction's work.
-  const auto work = deterministic_sums<1>(n, [&](Index i) {
+  account_work(dt);
+  if (case_.time.quasi_static && case_.time.damping < 0.0) update_adaptive_damping();
+}
+
+// The work of the step, each force's impulse over the two half-kicks times v_half. External
+// work: dW = sum [m (v_new - v_old) - dt/2 (f_old + f_new)] . v_half, with f the internal force;
+// for a free component exactly the applied forces (traction, gravity, pore forces, damping) times
+// the displacement increment, for a prescribed one the reaction's work. The load work (the
+// instability guard's) takes the tractions and gravity on free components and the reactions of
+// prescribed ones; the pore work the pore forces on free points.
+template <int Dim>
+void ExplicitDynamics<Dim>::account_work(double dt) {
+  auto& s = state_;
+  const bool with_fluid = fluid_ != nullptr;
+  const auto work = deterministic_sums<3>(cloud_.size(), [&](Index i) {
     const Vec<Dim> impulse = s.mass[i] * (s.velocity[i] - previous_velocity_[i]) - 0.5 * dt * (previous_force_[i] + s.force[i]);
     const Rot<Dim> angular_impulse = s.inertia[i] * (s.angular_velocity[i] - previous_angular_velocity_[i]) -
                                      0.5 * dt * (previous_moment_[i] + s.moment[i]);
-    return std::array<double, 1>{impulse.dot(half_velocity_[i]) + angular_impulse.dot(half_angular_velocity_[i])};
+    const Vec<Dim>& v = half_velocity_[i];
+    const Vec<Dim> applied = 0.5 * dt * (previous_external_force_[i] + s.external_force[i]);
+    double load = 0.0, pore = 0.0;
+    for (int a = 0; a < Dim; ++a) {
+      if (motion_kind_[i][a] == 0) load += applied[a] * v[a];
+      else if (motion_kind_[i][a] == 1) load += impulse[a] * v[a];
+    }
+    if (with_fluid && motion_kind_[i][0] != 2)
+      pore = 0.5 * dt * ((previous_pore_force_[i] + s.pore_force[i]).dot(v) +
+                         (previous_pore_moment_[i] + s.pore_moment[i]).dot(half_angular_velocity_[i]));
+    return std::array<double, 3>{impulse.dot(v) + angular_impulse.dot(half_angular_velocity_[i]), load, pore};
   }, work_blocks_);
   external_work_ += work[0];
-  if (case_.time.quasi_static && case_.time.damping < 0.0) update_adaptive_damping();
+  load_work_ += work[1];
+  pore_work_ += work[2];
 }
 
 template <int Dim>
 Energies ExplicitDynamics<Dim>::energies() const {
   Energies e;
   e.external_work = external_work_;
+  e.load_work = load_work_;
   e.dissipated = dissipated_;
   const Index n = cloud_.size();
   const auto sums = deterministic_sums<3>(n, [&](Index i) {
@@ -348,7 +381,57 @@ Energies ExplicitDynamics<Dim>::energies() const {
   e.kinetic = kin + kin_rot;
   e.kinetic_rotation = kin_rot;
   e.strain = strain;
+  if (fluid_) {
+    e.pore_work = pore_work_;
+    e.water_energy = fluid_->water_energy(mesh());
+    e.water_work = fluid_->water_work();
+  }
   return e;
+}
+
+namespace {
+
+template <typename Array>
+bool all_finite(const Array& values, Index i) {
+  if constexpr (std::is_same_v<typename Array::value_type, double>) return std::isfinite(values[i]);
+  else return values[i].allFinite();
+}
+
+}  // namespace
+
+template <int Dim>
+std::string ExplicitDynamics<Dim>::find_non_finite() const {
+  std::string found;
+  auto scan = [&](const char* field, const auto& values, const std::vector<unsigned char>* only) {
+    for (Index i = 0; found.empty() && i < static_cast<Index>(values.size()); ++i)
+      if ((!only || (*only)[i]) && !all_finite(values, i))
+        found = fmt::format("{} at point {} {} is not finite", field, i, describe_point(cloud_, i));
+  };
+  scan("displacement", state_.displacement, nullptr);
+  scan("velocity", state_.velocity, nullptr);
+  scan("micro-rotation", state_.micro_rotation, nullptr);
+  scan("angular velocity", state_.angular_velocity, nullptr);
+  scan("internal force", state_.force, nullptr);
+  if (fluid_) {
+    scan("pore pressure", fluid_->state().pressure, nullptr);
+    scan("fracture pressure", fluid_->state().fracture_pressure, &fluid_->state().has_fracture);
+  }
+  return found;
+}
+
+template <int Dim>
+std::string ExplicitDynamics<Dim>::describe_extremes() const {
+  Index fastest = 0;
+  for (Index i = 1; i < cloud_.size(); ++i)
+    if (state_.velocity[i].squaredNorm() > state_.velocity[fastest].squaredNorm()) fastest = i;
+  std::string text = fmt::format("largest speed {:.4g} m/s at point {} {}", state_.velocity[fastest].norm(), fastest,
+                                 describe_point(cloud_, fastest));
+  if (!fluid_) return text;
+  const auto& p = fluid_->state().pressure;
+  Index largest = 0;
+  for (Index i = 1; i < cloud_.size(); ++i)
+    if (std::abs(p[i]) > std::abs(p[largest])) largest = i;
+  return text + fmt::format("; largest |pore pressure| {:.4g} Pa at point {} {}", p[largest], largest, describe_point(cloud_, largest));
 }
 
 template class ExplicitDynamics<2>;

@@ -24,6 +24,16 @@ struct Energies {
   double strain = 0.0;            // stored energy (local + stabilization)
   double external_work = 0.0;     // work done on the body by loads, reactions and gravity
   double dissipated = 0.0;        // sum over broken pairs of W_ij V_i V_j (bond work at breakage)
+  // With pore water: the work the pore forces did on the points that move freely (not the layers
+  // whose motion is prescribed or mirrored), the energy the bulk water stores and the energy the water's sources put in (summed without
+  // sign; PoreFluid).
+  double pore_work = 0.0;
+  double water_energy = 0.0;
+  double water_work = 0.0;
+  // The work of the loads alone: tractions and gravity on the points that move freely, and the
+  // reactions of prescribed motions (not the symmetry layers', which do none on the mirrored body,
+  // nor the damping's, which only takes energy out).
+  double load_work = 0.0;
 };
 
 template <int Dim>
@@ -72,6 +82,12 @@ class ExplicitDynamics {
   int max_relaxation_in_step() const { return max_relaxation_in_step_; }
   long relaxation_capped() const { return relaxation_capped_; }
 
+  // The instability guard's views of the state (formulation.md §8): the first value that is not
+  // finite ("velocity at point 12 (x, y) in the body is nan"), "" if there is none; and where the
+  // largest speed and the largest pore pressure are.
+  std::string find_non_finite() const;
+  std::string describe_extremes() const;
+
   // Recomputes stresses and forces at the current state (after editing the state by hand).
   void refresh(bool with_energy = true);
 
@@ -87,6 +103,7 @@ class ExplicitDynamics {
   void verlet_step(bool with_energy, bool advance);
   void relax_after_breakage(bool with_energy);
   void update_adaptive_damping();
+  void account_work(double dt);
 
   Case case_;
   PointCloud<Dim> cloud_;
@@ -103,14 +120,18 @@ class ExplicitDynamics {
   long steps_done_ = 0;
   long total_steps_ = 0;
   double external_work_ = 0.0;
+  double pore_work_ = 0.0;
+  double load_work_ = 0.0;
   double dissipated_ = 0.0;
   long broken_bonds_ = 0;
   FractureParams fracture_;
   Breakage breakage_;  // reused every step
   // Buffers of the previous step, kept to account the external work without allocating.
-  Array<Vec<Dim>> previous_velocity_, previous_force_;
-  Array<Rot<Dim>> previous_angular_velocity_, previous_moment_;
-  std::vector<std::array<double, 1>> work_blocks_;
+  Array<Vec<Dim>> previous_velocity_, previous_force_, previous_pore_force_, previous_external_force_;
+  // Per point and component: 0 moves freely, 1 prescribed by a load, 2 mirrored (symmetry layer).
+  std::vector<std::array<unsigned char, Dim>> motion_kind_;
+  Array<Rot<Dim>> previous_angular_velocity_, previous_moment_, previous_pore_moment_;
+  std::vector<std::array<double, 3>> work_blocks_;
   Array<Vec<Dim>> half_velocity_;
   Array<Rot<Dim>> half_angular_velocity_;
   double mass_scale_ = 1.0;  // quasi-static: fictitious masses m' = s m, inertias I' = s I

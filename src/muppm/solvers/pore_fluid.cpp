@@ -169,9 +169,8 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
   register_fractures(mesh, solid, false);
   if (fracture_set_changed_) compute_fracture_norm(mesh, state_);
   fracture_set_changed_ = false;
-  const Index n = static_cast<Index>(state_.pressure.size());
   if (spec_.fluid_first) std::fill(state_.volumetric_rate.begin(), state_.volumetric_rate.end(), 0.0);  // follow_volume_change
-  else measure_volume_change(solid, dt);
+  else measure_volume_change(mesh, solid, dt);
   update_fracture_fractions(spec_, ctx_, solid.crack_width, state_);
   if (!coupled()) open_fractures(spec_, ctx_.spacing, state_);  // else the implicit step stores the opening's water
   update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
@@ -202,8 +201,10 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
 // correspondence strain (too few bonds, §2) has no measured volume change. A point that lost bonds
 // since the last measure re-measures its strain over the new family: that jump is not a volume
 // change, so its volume starts from the new measure.
+// The prescribed layers' pressure works on their own volume change (S_r p d(tr eps) V): a source
+// of the water work the instability guard allows for.
 template <int Dim>
-void PoreFluid<Dim>::measure_volume_change(const SolidState<Dim>& solid, double dt) {
+void PoreFluid<Dim>::measure_volume_change(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid, double dt) {
   const Index n = static_cast<Index>(state_.pressure.size());
   for (Index i = 0; i < n; ++i) {
     if (!solid.shape_ok[i]) {
@@ -215,11 +216,44 @@ void PoreFluid<Dim>::measure_volume_change(const SolidState<Dim>& solid, double 
     state_.volumetric_strain[i] = strain;
     state_.family_changed[i] = 0;
   }
+  for (const auto& load : pressure_loads_) {
+    const Index i = load.point;
+    water_work_ += std::abs(mesh.cloud.volume[i] * state_.saturation[i] * state_.pressure[i] * state_.volumetric_rate[i] * dt);
+  }
+}
+
+// The energy the water's sources put in over h, summed without sign (the instability guard's
+// allowance, formulation.md §8): p q at the pressure faces (bulk and fracture), the flux faces'
+// and the injection's p s, and the water's weight on its flow.
+template <int Dim>
+void PoreFluid<Dim>::add_water_work(const SolidMesh<Dim>& mesh, double h) {
+  const auto& V = mesh.cloud.volume;
+  double work = 0.0;
+  for (const auto& load : pressure_loads_) {
+    const Index i = load.point;
+    work += std::abs(V[i] * state_.pressure[i] * state_.boundary_inflow[i]);
+    if (state_.has_fracture[i]) work += std::abs(V[i] * state_.fracture_pressure[i] * state_.fracture_boundary_inflow[i]);
+  }
+  for (const auto& load : flux_loads_) work += std::abs(V[load.point] * state_.pressure[load.point] * state_.source[load.point]);
+  for (Index i : injection_points_) work += std::abs(V[i] * state_.fracture_pressure[i] * state_.fracture_source[i]);
+  if (ctx_.water_weight.squaredNorm() > 0.0)
+    for (Index i = 0; i < mesh.cloud.size(); ++i)
+      if (!state_.prescribed[i]) work += std::abs(V[i] * state_.flux[i].dot(ctx_.water_weight));
+  water_work_ += h * work;
+}
+
+template <int Dim>
+double PoreFluid<Dim>::water_energy(const SolidMesh<Dim>& mesh) const {
+  double total = 0.0;
+  for (Index i = 0; i < mesh.cloud.size(); ++i)
+    if (!state_.prescribed[i])
+      total += mesh.cloud.volume[i] * water_energy_density(ctx_.porosity, spec_.retention, spec_.water, state_.pressure[i]);
+  return total;
 }
 
 template <int Dim>
 void PoreFluid<Dim>::follow_volume_change(double t, double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid) {
-  measure_volume_change(solid, dt);
+  measure_volume_change(mesh, solid, dt);
   const Index n = static_cast<Index>(state_.pressure.size());
   for (Index i = 0; i < n; ++i)
     if (!state_.prescribed[i]) state_.pressure[i] -= dt * state_.saturation[i] * state_.volumetric_rate[i] / state_.storage[i];  // (12)
@@ -322,6 +356,7 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
     // The water the prescribed layers take from the body, at the new pressures (boundary_outflow).
     for (const auto& m : mirrors_) state_.pressure[m.point] = state_.pressure[m.image];
     compute_bulk_flow(mesh);
+    add_water_work(mesh, h);
     return;
   }
   const Index n = static_cast<Index>(state_.pressure.size());
@@ -330,6 +365,7 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
     if (state_.prescribed[i]) continue;
     state_.pressure[i] += h * state_.rate[i] - state_.exchange_integral[i] / state_.storage[i];  // (12) with -Q_s
   }
+  add_water_work(mesh, h);
 }
 
 // The gradient (20), the flux (24) and the bulk rates (12), (38) at the current pressures; the

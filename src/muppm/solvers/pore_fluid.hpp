@@ -84,6 +84,11 @@ class PoreFluid {
   // Water leaving the body through pressure-prescribed layers (m^3/s; per thickness h in 2-D),
   // at the pressures of the last sub-step.
   double boundary_outflow(const SolidMesh<Dim>& mesh) const;
+  // The energy the bulk water stores, sum V psi(p) over the points whose pressure is free (J, for the
+  // modelled slab as the skeleton's energies), and the energy its sources have put in since t = 0, summed without sign
+  // (the instability guard's allowance, formulation.md §8).
+  double water_energy(const SolidMesh<Dim>& mesh) const;
+  double water_work() const { return water_work_; }
   // Water volume in the body (bulk + fracture spaces), for mass-balance checks.
   double water_volume(const SolidMesh<Dim>& mesh) const;
   bool injecting() const { return case_.injection.has_value(); }
@@ -92,7 +97,8 @@ class PoreFluid {
 
  private:
   void apply_boundary(double t);
-  void measure_volume_change(const SolidState<Dim>& solid, double dt);
+  void measure_volume_change(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid, double dt);
+  void add_water_work(const SolidMesh<Dim>& mesh, double h);
   // Stops the run (InstabilityError) at a pressure that is not finite or beyond pressure_limit_.
   void check_pressures(double t, const SolidMesh<Dim>& mesh) const;
   void find_injection_points(const SolidMesh<Dim>& mesh);
@@ -140,6 +146,7 @@ class PoreFluid {
   int max_fracture_iterations_ = 0;
   long fracture_iterations_ = 0, fracture_factorizations_ = 0;
   double last_stable_step_ = 0.0;
+  double water_work_ = 0.0;
 };
 
 }  // namespace muppm

@@ -4,7 +4,9 @@
 #include <omp.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -22,6 +24,30 @@ namespace muppm {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// SIGINT / SIGTERM during a run: the handler only notes the signal; the time loop stops after
+// the step it is in, keeps what it has and says where it stopped (run.log, stderr).
+volatile std::sig_atomic_t interrupt_signal = 0;
+extern "C" void note_interrupt(int signal) { interrupt_signal = signal; }
+
+class InterruptHandlers {
+ public:
+  InterruptHandlers() {
+    interrupt_signal = 0;
+    previous_int_ = std::signal(SIGINT, note_interrupt);
+    previous_term_ = std::signal(SIGTERM, note_interrupt);
+  }
+  ~InterruptHandlers() {
+    std::signal(SIGINT, previous_int_);
+    std::signal(SIGTERM, previous_term_);
+  }
+  InterruptHandlers(const InterruptHandlers&) = delete;
+  InterruptHandlers& operator=(const InterruptHandlers&) = delete;
+
+ private:
+  void (*previous_int_)(int) = SIG_DFL;
+  void (*previous_term_)(int) = SIG_DFL;
+};
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -85,6 +111,7 @@ class Runner {
   }
 
   RunSummary run() {
+    InterruptHandlers interrupts;  // before run.log exists: a signal after it is always noted
     std::filesystem::create_directories(std::filesystem::path(dir_) / "fields");
     write_resolved_case();
     describe();
@@ -94,17 +121,19 @@ class Runner {
     Progress progress(options_.progress, total);
     const Energies e0 = sim_.energies();
     initial_energy_ = e0.kinetic + e0.strain;
+    initial_stored_ = initial_energy_ + e0.water_energy;
     record(e0);
     if (schedule.due(0, 0.0)) snapshot();
     const auto t0 = Clock::now();
     for (long k = 1; k <= total; ++k) {
+      if (interrupt_signal != 0) stop_interrupted(progress);
       const bool series_step = k % case_.output.series_every == 0 || k == total;
       const bool snap = schedule.due(k, k * sim_.dt());
       try {
         sim_.step(series_step || snap);
       } catch (const InstabilityError& e) {  // e.g. the pore pressure lost finiteness: keep what we have
         log_.push_back(fmt::format("UNSTABLE at step {} (t = {:.6g} s): {}", k, sim_.time(), e.what()));
-        keep_unstable_state();
+        keep_last_state("unstable");
         throw;
       }
       if (series_step || snap) {
@@ -309,6 +338,7 @@ class Runner {
     }
     if (const auto* fluid = sim_.fluid()) {
       row.push_back(static_cast<double>(fluid->last_substeps()));
+      row.insert(row.end(), {e.pore_work, e.water_energy, e.water_work});
       if (sim_.fracture_enabled()) {
         const CrackPressures cp = measure_crack_pressures(sim_.cloud(), sim_.state().fractured, fluid->state().pressure,
                                                           last_cracks_.tips, case_.horizon);
@@ -328,14 +358,14 @@ class Runner {
       }
     }
     series_.push_back(std::move(row));
-    max_scale_ = std::max({max_scale_, std::abs(initial_energy_) + std::abs(e.external_work)});
+    max_scale_ = std::max(max_scale_, std::abs(initial_stored_) + std::abs(e.load_work) + e.water_work);
   }
 
   void write_series() {
     std::string csv = "time,step,kinetic,kinetic_rotation,strain,external_work,energy_balance,dissipated,broken_bonds";
     if (sim_.fracture_enabled()) csv += ",crack_tips,branch_count,crack_length,tip_x,tip_y,tip_speed";
     if (sim_.fluid()) {
-      csv += ",fluid_substeps";
+      csv += ",fluid_substeps,pore_work,water_energy,water_source_work";
       if (sim_.fracture_enabled()) csv += ",p_tips,p_crack_path,p_far_field";
       for (const auto& probe : case_.output.probes) csv += fmt::format(",p_{0},pf_{0}", probe.name);
       if (sim_.fluid()->injecting())
@@ -366,15 +396,33 @@ class Runner {
     write_series();
   }
 
-  // On an instability: the log and series so far, and the fields of the state it stopped at as a
-  // last snapshot (where the blow-up starts is what a user needs to see); a snapshot that cannot
-  // be written (non-finite fields are written as they are) must not hide the instability.
-  void keep_unstable_state() {
+  // Stopped by a signal between two steps: a series row and a snapshot of the state it stopped at,
+  // and where and how to go on, in run.log and on stderr.
+  [[noreturn]] void stop_interrupted(Progress& progress) {
+    progress.finish();
+    const int signal = interrupt_signal;
+    const char* name = signal == SIGTERM ? "SIGTERM" : "SIGINT";
+    const std::string where = fmt::format("step {} of {} (t = {:.6g} s of {:.6g} s)", sim_.steps_done(), sim_.total_steps(),
+                                          sim_.time(), case_.time.end);
+    log_.push_back(fmt::format("INTERRUPTED by {} after {}", name, where));
+    sim_.refresh(true);  // the stored energy of the state it stopped at (a step without it may have run)
+    record(sim_.energies());
+    keep_last_state("last");
+    throw InterruptedError(fmt::format("interrupted by {} after {}; the results so far are in {} (series.csv and the fields "
+                                       "up to this step). There is no restart yet: to go on, run the case again (a shorter "
+                                       "time.end, or output.times, gets the part you need sooner)", name, where, dir_), signal);
+  }
+
+  // On an instability or an interruption: the log and series so far, and the fields of the state
+  // it stopped at as a last snapshot (where a blow-up starts is what a user needs to see); a
+  // snapshot that cannot be written (non-finite fields are written as they are) must not hide why
+  // the run stopped. `which`: the step's name in run.log ("unstable", "last").
+  void keep_last_state(const char* which) {
     write_log();
     write_series();
     try {
       snapshot();
-      log_.push_back(fmt::format("the fields at the unstable step are the last snapshot ({})", snapshots_.back().second));
+      log_.push_back(fmt::format("the fields at the {} step are the last snapshot ({})", which, snapshots_.back().second));
       write_log();
     } catch (const std::exception&) {
     }
@@ -387,15 +435,25 @@ class Runner {
     write_file_atomic(dir_ + "/crack_profile.csv", "time,x,bands\n" + profile_);
   }
 
-  // NaN anywhere, or an energy far above all the energy that ever went in, means the step is unstable.
+  // The instability guard (formulation.md §8): a value of the state that is not finite, or the
+  // stored energy (kinetic, strain and the bulk water's) far above all the energy ever put in
+  // (the initial energy, the loads' work and the water's sources'). Without a source the coupled
+  // energy can only fall (flow and breakage dissipate), so a run-away in any field shows here.
   void check_stability(const Energies& e) {
-    const double total = e.kinetic + e.strain;
-    const bool finite = std::isfinite(total) && std::isfinite(e.external_work);
-    if (finite && total <= 100.0 * max_scale_ + 1e-300) return;
-    const std::string why = finite ? fmt::format("energy {:.4g} J exceeds 100x the energy put in ({:.4g} J)", total, max_scale_)
-                                   : std::string("energy is not finite (NaN or inf)");
+    std::string why = sim_.find_non_finite();
+    const double stored = e.kinetic + e.strain + e.water_energy;
+    if (why.empty() && !(std::isfinite(stored) && std::isfinite(e.external_work))) why = "the energy is not finite (NaN or inf)";
+    if (why.empty() && stored > 100.0 * max_scale_ + 1e-300) {
+      const double parts[3] = {e.kinetic, e.strain, e.water_energy};
+      const char* names[3] = {"kinetic", "strain", "the water's"};
+      const int largest = static_cast<int>(std::max_element(parts, parts + 3) - parts);
+      why = fmt::format("the stored energy {:.4g} J (kinetic {:.4g}, strain {:.4g}, water {:.4g}; mostly {}) exceeds 100 x the "
+                        "energy put in ({:.4g} J: initial {:.4g}, loads {:.4g}, water's sources {:.4g}); {}", stored, e.kinetic, e.strain,
+                        e.water_energy, names[largest], max_scale_, initial_stored_, e.load_work, e.water_work, sim_.describe_extremes());
+    }
+    if (why.empty()) return;
     log_.push_back(fmt::format("UNSTABLE at step {} (t = {:.6g} s): {}", sim_.steps_done(), sim_.time(), why));
-    keep_unstable_state();
+    keep_last_state("unstable");
     throw InstabilityError(fmt::format("run went unstable at step {} (t = {:.6g} s): {}; results so far are in {}",
                                        sim_.steps_done(), sim_.time(), why, dir_));
   }
@@ -407,7 +465,8 @@ class Runner {
   std::vector<std::string> log_;
   std::vector<std::vector<double>> series_;
   std::vector<std::pair<double, std::string>> snapshots_;
-  double initial_energy_ = 0.0;
+  double initial_energy_ = 0.0;  // kinetic + strain at t = 0 (the energy_balance column's reference)
+  double initial_stored_ = 0.0;  // and the bulk water's energy (the instability guard's)
   double max_scale_ = 0.0;
   CrackMetrics last_cracks_;
   std::vector<Index> probe_points_;
