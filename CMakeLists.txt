@@ -16,6 +16,12 @@ option(MUPPM_BENCH "Build benchmarks" ON)
 # step ran 17 % faster (bench/compare-lammps.sh, docs/performance.md). Off for a portable binary.
 option(MUPPM_NATIVE "Compile with -march=native" ON)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer on everything (.ci/run builds it into build-asan and
+# runs the unit and verification tests there; any report fails the test).
+option(MUPPM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The case reader's libFuzzer target (needs clang: CMAKE_CXX_COMPILER=clang++; make validate runs it).
+option(MUPPM_FUZZ "Build the case reader's fuzz target (clang, libFuzzer)" OFF)
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
@@ -32,11 +38,23 @@ if(MUPPM_NATIVE)
   # packets, which fails the -Werror build; AVX2 + FMA units are used.
   add_compile_options(-march=native -mno-avx512f)
 endif()
+if(MUPPM_SANITIZE OR MUPPM_FUZZ)
+  set(muppm_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  if(MUPPM_FUZZ)
+    list(APPEND muppm_sanitizers -fsanitize=fuzzer-no-link)
+  endif()
+  add_compile_options(${muppm_sanitizers})
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(MUPPM_WERROR)
   add_compile_options(-Werror)
 endif()
 
 add_subdirectory(src/muppm)
+
+if(MUPPM_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(MUPPM_BENCH)
   add_subdirectory(bench/micro)

@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 PY := /usr/bin/python3
 
-.PHONY: all deps build demo test bench bench-cases validate clean
+.PHONY: all deps build demo test bench bench-cases validate sanitize fuzz clean
 
 all: build
 
@@ -31,7 +31,16 @@ bench-cases: build
 
 validate: build
 	cd $(BUILD) && ctest --output-on-failure -L verification -V | grep -E "^[0-9]-D|^dim|Passed|Failed|tests passed"
+	bash scripts/fuzz-case-reader.sh
 	bash scripts/validate-examples.sh $(BUILD)/bin/muppm
 
+# The unit and verification tests under AddressSanitizer + UBSan (build-asan/; CI runs it).
+sanitize: deps
+	bash scripts/sanitize-tests.sh
+
+# The case reader's fuzz target for FUZZ_SECONDS (default 120; build-fuzz/, clang + libFuzzer).
+fuzz: deps
+	bash scripts/fuzz-case-reader.sh
+
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) build-asan build-fuzz out

@@ -24,6 +24,8 @@ add_test(NAME cli.check_good_cases
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_good_cases.sh ${MUPPM_BIN} ${PROJECT_SOURCE_DIR}/cases)
 add_test(NAME cli.unstable_run_stops
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/unstable_run_stops.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_BINARY_DIR}/cli-unstable)
+add_test(NAME cli.run_log_fluid_steps
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_log_fluid_steps.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_BINARY_DIR}/cli-run-log)
 add_test(NAME cli.interrupt_stops
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_stops.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_BINARY_DIR}/cli-interrupt)
 add_test(NAME verification.V12_thread_determinism

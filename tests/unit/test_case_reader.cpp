@@ -158,3 +158,31 @@ TEST(CaseReader, UnknownTimeFunctionAndOutputField) {
   EXPECT_TRUE(names(issues, "boundaries[0].traction.y.function"));
   EXPECT_TRUE(names(issues, "output.fields"));
 }
+
+namespace {
+
+std::string reason_for(const std::vector<CaseIssue>& issues, const std::string& key) {
+  for (const auto& i : issues)
+    if (i.key == key) return i.reason;
+  return "";
+}
+
+}  // namespace
+
+TEST(CaseReader, UnknownMaterialModelListsTheModels) {
+  test::Block b;
+  b.material_extra = "  model: micropolar_elastc";
+  const std::string reason = reason_for(issues_of(test::block_yaml(b)), "material.model");
+  EXPECT_NE(reason.find("unknown material model 'micropolar_elastc'"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("micropolar_elastic"), std::string::npos) << "the known models are not listed: " << reason;
+}
+
+TEST(CaseReader, AFractionGetsItsDecimalValue) {
+  test::Block b;
+  b.material_extra = "  micro_inertia_length: 1/3";
+  const std::string reason = reason_for(issues_of(test::block_yaml(b)), "material.micro_inertia_length");
+  EXPECT_NE(reason.find("fraction '1/3'"), std::string::npos) << reason;
+  EXPECT_NE(reason.find("0.3333333333"), std::string::npos) << reason;
+  b.material_extra = "  micro_inertia_length: 5 mm";
+  EXPECT_NE(reason_for(issues_of(test::block_yaml(b)), "material.micro_inertia_length").find("SI units"), std::string::npos);
+}

@@ -1,5 +1,6 @@
 // Reads a case file into a Case, reporting every problem at once (docs/case-format.md).
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -238,7 +239,11 @@ class CaseReader {
     MaterialSpec& m = c_.material;
     m.model = r.string("model", "micropolar_elastic");
     auto model = solid_model_registry().find(m.model);
-    if (model == solid_model_registry().end()) r.error("model", fmt::format("unknown material model '{}'", m.model));
+    if (model == solid_model_registry().end()) {
+      std::vector<std::string> known;
+      for (const auto& [name, entry] : solid_model_registry()) known.push_back(name);
+      r.error("model", fmt::format("unknown material model '{}' (the models: {})", m.model, fmt::join(known, ", ")));
+    }
 
     auto E = r.maybe_number("youngs_modulus");
     auto nu = r.maybe_number("poissons_ratio");
@@ -718,7 +723,11 @@ Case read_yaml(const std::string& text, const std::string& name) {
     throw CaseError(name, {{"(syntax)", e.mark.line + 1, "malformed YAML: " + e.msg}});
   }
   if (!root.IsMap()) throw CaseError(name, {{"(document)", 1, "a case file must be a map of keys"}});
-  return CaseReader(root, name).read();
+  try {
+    return CaseReader(root, name).read();
+  } catch (const YAML::Exception& e) {  // a shape the reader does not expect: still a case error, with its line
+    throw CaseError(name, {{"(document)", e.mark.line + 1, "the case's structure could not be read: " + e.msg}});
+  }
 }
 
 }  // namespace

@@ -22,6 +22,20 @@ std::optional<double> parse_number(const YAML::Node& scalar) {
   return value;
 }
 
+// Why a value is not a number, with the hint that fits what was written: a fraction such as
+// 1/3 gets its decimal value, a unit gets the SI form.
+std::string not_a_number(const YAML::Node& value) {
+  if (!value.IsScalar()) return "expected a number in SI units, got a map or list";
+  const std::string text = value.Scalar();
+  if (const auto slash = text.find('/'); slash != std::string::npos) {
+    YAML::Node top(text.substr(0, slash)), bottom(text.substr(slash + 1));
+    const auto a = parse_number(top), b = parse_number(bottom);
+    if (a && b && *b != 0.0)
+      return fmt::format("expected a number, got the fraction '{}': write it as a decimal, {:.10g} (YAML has no arithmetic)", text, *a / *b);
+  }
+  return fmt::format("expected a number in SI units, got '{}' (write 5 GPa as 5.0e9)", text);
+}
+
 NodeReader::NodeReader(YAML::Node node, std::string path, CaseDiagnostics& diag)
     : node_(std::move(node)), path_(std::move(path)), diag_(&diag) {}
 
@@ -46,7 +60,9 @@ bool NodeReader::has(const std::string& key) const {
 
 YAML::Node NodeReader::raw(const std::string& key) const {
   const YAML::Node& c = node_;
-  return c.IsMap() ? c[key] : YAML::Node();
+  if (!c.IsMap()) return YAML::Node();
+  const YAML::Node sub = c[key];
+  return sub.IsDefined() ? sub : YAML::Node();  // an absent key: a null node, not an invalid one
 }
 
 void NodeReader::error(const std::string& key, const std::string& reason) const {
@@ -58,12 +74,12 @@ std::optional<double> NodeReader::maybe_number(const std::string& key) {
   if (!has(key)) return std::nullopt;
   auto value = parse_number(raw(key));
   if (!value) {
-    error(key, fmt::format("expected a number in SI units, got '{}' (write 5 GPa as 5.0e9)",
-                           raw(key).IsScalar() ? raw(key).Scalar() : "a map or list"));
+    error(key, not_a_number(raw(key)));
     return std::nullopt;
   }
   return value;
 }
+
 
 double NodeReader::number(const std::string& key, double default_value) {
   bool present = has(key);
@@ -146,7 +162,7 @@ std::optional<std::vector<double>> NodeReader::maybe_numbers(const std::string& 
   for (const auto& item : list) {
     auto value = parse_number(item);
     if (!value) {
-      error(key, "every entry must be a number");
+      error(key, "every entry must be a number: " + not_a_number(item));
       return std::nullopt;
     }
     values.push_back(*value);

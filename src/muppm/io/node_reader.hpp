@@ -77,5 +77,7 @@ class NodeReader {
 
 // Parses a number written as YAML scalar, accepting "inf" and "1e9"-style text.
 std::optional<double> parse_number(const YAML::Node& scalar);
+// The reason a value is not a number, with a hint for fractions (1/3) and units (5 GPa).
+std::string not_a_number(const YAML::Node& value);
 
 }  // namespace muppm

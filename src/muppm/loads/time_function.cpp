@@ -153,7 +153,7 @@ TimeFunctionPtr read_time_function(NodeReader& parent, const std::string& key) {
   YAML::Node node = parent.raw(key);
   if (node.IsScalar()) {
     auto value = parse_number(node);
-    if (!value) parent.error(key, "expected a number or a map {function: NAME, ...}");
+    if (!value) parent.error(key, not_a_number(node) + ", or a map {function: NAME, ...}");
     return constant_function(value.value_or(0.0));
   }
   if (!node.IsMap()) {

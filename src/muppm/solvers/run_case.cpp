@@ -155,8 +155,8 @@ class Runner {
     log_.push_back(fmt::format("time loop: {} steps in {:.3f} s ({:.1f} steps/s)", total, summary.loop_seconds,
                                total / std::max(summary.loop_seconds, 1e-12)));
     log_.push_back(fmt::format("bond-steps per second: {:.4e} ({} directed bonds)", summary.bond_steps_per_second, summary.bonds));
-    if (const auto* fluid = sim_.fluid())
-      log_.push_back(fmt::format("fluid: at most {} explicit fracture sub-steps per coupling step (last step {}; stable fluid step then {:.6g} s)",
+    if (const auto* fluid = sim_.fluid(); fluid && explicit_fluid_steps())
+      log_.push_back(fmt::format("fluid: at most {} explicit sub-steps per coupling step (last step {}; stable fluid step then {:.6g} s)",
                                  fluid->max_substeps(), fluid->last_substeps(), fluid->last_stable_step()));
     if (const auto* fluid = sim_.fluid(); fluid && case_.fluid.fracture_implicit && fluid->fracture_iterations() > 0)
       log_.push_back(fmt::format("implicit fracture flow: {} Newton iterations in all ({} factorisations), at most {} in one step",
@@ -303,8 +303,16 @@ class Runner {
                                    one_wing ? "twice the rate" : "the rate", kgd));
       }
       const auto limits = fluid->stable_steps(sim_.mesh());
-      log_.push_back(fmt::format("fluid explicit steps at t = 0: bulk {:.6g} s, fracture spaces {:.6g} s (safety {}); "
-                                 "sub-steps are chosen every coupling step", limits.bulk, limits.fracture, fl.safety));
+      if (fl.bulk_implicit)
+        log_.push_back("bulk pressure: implicit (backward Euler, one sparse solve per coupling step)");
+      else
+        log_.push_back(fmt::format("bulk pressure: explicit (forward Euler), stable step at t = 0 {:.6g} s; sub-stepped at {} of "
+                                   "it, the count chosen every coupling step", limits.bulk, fl.safety));
+      if (sim_.fracture_enabled() && fl.fracture_implicit)
+        log_.push_back("fracture spaces: implicit (backward Euler, Newton to convergence, one solve per bulk step)");
+      else if (sim_.fracture_enabled())
+        log_.push_back(fmt::format("fracture spaces: explicit (forward Euler), stable step at t = 0 {:.6g} s; sub-stepped at {} "
+                                   "of it inside each bulk step", limits.fracture, fl.safety));
     }
     if (case_.time.quasi_static)
       log_.push_back(fmt::format("quasi-static solid: masses and micro-inertias x {:.6g} (the step is {:.3f} of the scaled stable "
@@ -313,6 +321,11 @@ class Runner {
                                                            : std::string("adaptive (Kilic-Madenci), from the last step's stiffness")));
     else if (sim_.dt() > st.value())
       log_.push_back("WARNING: time.override_stable_limit lets the step exceed the stable limit; the run may go unstable");
+  }
+
+  // Whether the fluid takes explicit sub-steps at all (the bulk's, or the fracture spaces').
+  bool explicit_fluid_steps() const {
+    return !case_.fluid.bulk_implicit || (sim_.fracture_enabled() && !case_.fluid.fracture_implicit);
   }
 
   void write_log() {
