@@ -24,6 +24,9 @@ struct Patch {
   std::string order = "solid_first", bulk = "explicit";
   bool symmetry_sides = true;
   double step_factor = 0.0;  // > 0: time.step = factor x the stable limit (override); else automatic
+  std::string top = "{face: top, pressure: 0}";  // the drained top face (formulation.md §7)
+  std::string water = "bulk_modulus: 2.2e9";
+  std::string permeability = "2.7e-13";
 };
 
 test::Block patch_block(const Patch& p) {
@@ -32,9 +35,9 @@ test::Block patch_block(const Patch& p) {
   b.ny = p.height;
   b.dx = 0.05 / 6;
   b.mu_c = 0.0;
-  b.extra = "fluid:\n  water: {density: 1000, viscosity: 1.0e-3, bulk_modulus: 2.2e9}\n  permeability: 2.7e-13\n"
+  b.extra = "fluid:\n  water: {density: 1000, viscosity: 1.0e-3, " + p.water + "}\n  permeability: " + p.permeability + "\n"
             "  retention: {model: saturated}\n  order: " + p.order + "\n  bulk_flow: " + p.bulk + "\n"
-            "boundaries:\n  - {face: bottom, symmetry: true}\n  - {face: top, pressure: 0}\n";
+            "boundaries:\n  - {face: bottom, symmetry: true}\n  - " + p.top + "\n";
   if (p.symmetry_sides) b.extra += "  - {face: left, symmetry: true}\n  - {face: right, symmetry: true}\n";
   return b;
 }
@@ -109,7 +112,7 @@ class StepMap {
     const auto& mirrors = sim_.cloud().mirrors;
     mirror_layers<2>(mirrors, s.displacement, s.micro_rotation);
     mirror_layers<2>(mirrors, s.velocity, s.angular_velocity);
-    for (const auto& m : mirrors) f.pressure[m.point] = f.pressure[m.image];
+    sim_.fluid()->apply_images(sim_.time());  // every layer's pressure from the body's
     sim_.refresh(false);  // the accelerations of this state, as the last step left them
   }
   Eigen::VectorXd read() const {
@@ -157,7 +160,8 @@ double critical_step_factor(Patch p) {
 }
 
 std::string describe(const Patch& p) {
-  return fmt::format("{} x {}, {}, {} bulk, {} sides", p.width, p.height, p.order, p.bulk, p.symmetry_sides ? "symmetry" : "free");
+  return fmt::format("{} x {}, {}, {} bulk, {} sides, top {}", p.width, p.height, p.order, p.bulk,
+                     p.symmetry_sides ? "symmetry" : "free", p.top);
 }
 
 void expect_stable_at_the_automatic_step(const Patch& p) {
@@ -192,4 +196,24 @@ TEST(CoupledStability, AutomaticStepIsBelowTheTrueLimit) {
     std::printf("%s: largest stable step %.3f x the skeleton's stable limit (automatic: 0.8)\n", describe(p).c_str(), critical);
     EXPECT_GT(critical, 0.8) << describe(p);
   }
+}
+
+// Every kind of face (formulation.md §7): drained and free of load (its layer has no skeleton),
+// drained and loaded (a skeleton layer whose pore force is the face's value), impermeable and
+// loaded (its layer mirrors the water and has no pore force), a drained support (the layer
+// method), an impermeable reflected roller (a mirror for skeleton and water), and the layer
+// method for the drained faces. A pore force that followed the reflected pressure of a loaded
+// drained face made V8 blow up at 0.04 s; a reflected roller whose layer pushed with the face's
+// pressure while its skeleton mirrored the body's, 1 + 9e-6 (refused by the case reader).
+TEST(CoupledStability, EveryFaceKindIsStable) {
+  for (const char* top : {"{face: top, pressure: 0}", "{face: top, traction: {y: 0}, pressure: 0}",
+                          "{face: top, traction: {y: 0}}", "{face: top, displacement: {y: 0}, pressure: 0}",
+                          "{face: top, displacement: {y: 0}}",
+                          "{face: top, pressure: 0, method: layer}", "{face: top, traction: {y: 0}, pressure: 0, method: layer}"})
+    for (const char* order : {"solid_first", "fluid_first"})
+      for (const char* bulk : {"explicit", "implicit"}) {
+        Patch p{6, 8, order, bulk, true};
+        p.top = top;
+        expect_stable_at_the_automatic_step(p);
+      }
 }

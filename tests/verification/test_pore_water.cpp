@@ -397,7 +397,7 @@ std::pair<double, double> assembled_vs_explicit_divergence(const ExplicitDynamic
     if (!f.prescribed[i]) unknown[i] = static_cast<Index>(points.size()), points.push_back(i);
   Eigen::SparseMatrix<double> L;
   Eigen::VectorXd d;
-  assemble_bulk_operator(sim.mesh(), stab, ctx, f, unknown, L, d);
+  assemble_bulk_operator(sim.mesh(), stab, ctx, f, cloud.mirrors, unknown, L, d);
   Eigen::VectorXd p(static_cast<Index>(points.size()));
   for (std::size_t r = 0; r < points.size(); ++r) p[r] = f.pressure[points[r]];
   const Eigen::VectorXd div = L * p + d;
@@ -445,7 +445,10 @@ TEST(ImplicitBulk, BackwardEulerConvergesToTheExplicitSolutionAndStaysBounded) {
     const double limit = rig.fluid.stable_steps(rig.sim.mesh()).bulk;
     if (total <= 0.0) total = 20.0 * limit;
     for (int k = 0; k < steps; ++k) rig.fluid.advance(k * total / steps, total / steps, rig.sim.mesh(), rig.sim.state());
-    return std::make_pair(rig.fluid.state().pressure, total);
+    std::vector<double> body;  // the body's pressures (a reflected face's layer holds 2 p_b - p_image)
+    for (Index i = 0; i < rig.sim.cloud().size(); ++i)
+      if (rig.sim.cloud().in_body(i)) body.push_back(rig.fluid.state().pressure[i]);
+    return std::make_pair(body, total);
   };
   const auto [reference, total] = run("explicit", 1, 0.0);  // sub-cycles itself
   const auto coarse = run("implicit", 4, total).first;
@@ -456,7 +459,7 @@ TEST(ImplicitBulk, BackwardEulerConvergesToTheExplicitSolutionAndStaysBounded) {
     err_fine = std::max(err_fine, std::abs(fine[i] - reference[i]));
     lowest = std::min(lowest, coarse[i]);
     highest = std::max(highest, coarse[i]);
-    if (reference[i] != 0.0) drop = std::max(drop, 1.0e5 - reference[i]);  // body points (the face's layer is at 0)
+    drop = std::max(drop, 1.0e5 - reference[i]);
   }
   std::printf("explicit drop %.4g Pa; backward Euler error %.4g Pa (4 steps), %.4g Pa (16 steps); range [%.4g, %.4g]\n", drop,
               err_coarse, err_fine, lowest, highest);

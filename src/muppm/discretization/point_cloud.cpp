@@ -100,6 +100,19 @@ PointCloud<Dim> generate_points(const Case& c) {
                               "within one horizon of the face?)", c.boundaries[layer].face.name));
     cloud.mirrors.push_back({i, found->second, axes});
   }
+  // Other layers: the image of each point across its own face (a body point, when the body is at
+  // least a layer thick there).
+  cloud.face_image.assign(cloud.position.size(), -1);
+  for (Index i = 0; i < static_cast<Index>(cloud.position.size()); ++i) {
+    const int layer = cloud.layer[i];
+    if (layer < 0 || c.boundaries[layer].symmetry) continue;
+    const Face& face = c.boundaries[layer].face;
+    std::array<long, 3> image = cell_of_point[i];
+    const int a = face.axis;
+    image[a] = face.side < 0 ? -1 - image[a] : 2 * c.points[a] - 1 - image[a];
+    const auto found = index_of.find(key(image));
+    if (found != index_of.end() && cloud.layer[found->second] < 0) cloud.face_image[i] = found->second;
+  }
   if (cloud.position.empty()) throw Error("the case generates no material points");
   if (cloud.position.size() > static_cast<std::size_t>(std::numeric_limits<Index>::max()))
     throw Error(fmt::format("{} points exceed the index range", cloud.position.size()));

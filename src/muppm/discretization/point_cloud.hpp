@@ -15,6 +15,9 @@ struct MirrorPair {
   Index point;  // the layer point
   Index image;   // the point reflected across the face(s): a body point or another layer's
   unsigned axes;  // bit a set: reflected across the face normal to axis a
+  // A reflected roller's (formulation.md §7): the plane's normal displacement u_b(t) along the
+  // one reflected axis, so that the layer's u = R u_image + 2 u_b n; null for a fixed plane.
+  const TimeFunction* plane = nullptr;
 };
 
 template <int Dim>
@@ -26,6 +29,10 @@ struct PointCloud {
   double spacing = 0.0;
   double thickness = 1.0;  // 2-D out-of-plane thickness (1 in 3-D)
   std::vector<MirrorPair> mirrors;  // the points of symmetry layers, each with its image
+  // A point of another face's layer: the body point it reflects across that face (its face's
+  // axis is the reflected one), -1 where there is none (body points, symmetry layers, or a body
+  // thinner than the layer); the reflected faces of formulation.md §7.
+  std::vector<Index> face_image;
 
   Index size() const { return static_cast<Index>(position.size()); }
   bool in_body(Index i) const { return layer[i] < 0; }

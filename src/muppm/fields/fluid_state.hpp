@@ -2,6 +2,8 @@
 // Bulk pressure at every point; fracture pressure only where `has_fracture` (formulation.md §1).
 #pragma once
 
+#include <limits>
+
 #include "muppm/core/types.hpp"
 
 namespace muppm {
@@ -41,6 +43,18 @@ struct FluidState {
 
   // Boundary layers: prescribed pressure (flag) and the flux source per unit volume (1/s).
   std::vector<unsigned char> prescribed;
+  // A pressure face's: the face's value p_b (Pa) and, reflected, the body point whose pressure
+  // the layer's reflects (p = 2 p_b - p_image; -1: p = p_b on the layer, formulation.md §7).
+  std::vector<double> boundary_value;
+  std::vector<Index> pressure_image;
+  // A reflected pressure face's S_r(p_b) p_b: what its layer's points (and their mirrors) push the
+  // skeleton with (37), a load at the face's value (their reflected pressure serves the flow alone:
+  // a pore force that followed the image's pressure without its volume change would make energy);
+  // NaN elsewhere.
+  std::vector<double> face_load;
+  // The layer of an impermeable face: no pore water of its own (it mirrors the body's for the
+  // flow) and no pore-pressure force on the skeleton.
+  std::vector<unsigned char> dry;
   std::vector<double> source;
   std::vector<double> fracture_source;  // injection into the fracture space per unit volume (1/s)
   // At prescribed points, the water flowing in from the body per unit volume (1/s): summed
@@ -52,11 +66,15 @@ struct FluidState {
     for (auto* a : {&pressure, &fracture_pressure, &saturation, &storage, &mobility, &fracture_saturation,
                     &fracture_storage, &fracture_mobility, &fracture_fraction, &fracture_fraction_old, &fracture_content, &fracture_compliance,
                     &inverse_length_sum, &fracture_norm, &volumetric_strain, &volumetric_rate, &rate,
-                    &fracture_rate, &exchange, &source, &fracture_source, &boundary_inflow, &fracture_boundary_inflow, &exchange_integral})
+                    &fracture_rate, &exchange, &source, &fracture_source, &boundary_inflow, &fracture_boundary_inflow, &exchange_integral,
+                    &boundary_value})
       a->assign(n, 0.0);
     has_fracture.assign(n, 0);
     family_changed.assign(n, 0);
     prescribed.assign(n, 0);
+    pressure_image.assign(n, -1);
+    dry.assign(n, 0);
+    face_load.assign(n, std::numeric_limits<double>::quiet_NaN());
     shape_inv.assign(n, M::Zero());
     gradient.assign(n, V::Zero());
     flux.assign(n, V::Zero());

@@ -68,6 +68,21 @@ struct BoundarySpec {
   TimeFunctionPtr pressure;  // prescribed pore pressure of the layer points (Pa), or null
   TimeFunctionPtr flux;      // water flux into the body through the face (m/s), or null
   bool symmetry = false;     // the layer mirrors the body: a plane of symmetry (§7)
+  // How a prescribed pressure or displacement acts (formulation.md §7): true, the layer's values
+  // are the body's reflected about the face (odd about the prescribed value, second order); false,
+  // the value is prescribed on the layer's points (the boundary-layer method, first order).
+  bool reflected = true;
+  // With pore water: whether water crosses the face (false: the layer's pore water mirrors the
+  // body's, no flow, and its layer carries no pore-pressure force), and whether the layer carries
+  // no skeleton (a drained face free of load: the skeleton ends at the face).
+  bool permeable = true;
+  bool traction_free = false;
+  // Whether the layer mirrors the body about the face moved by its prescribed normal
+  // displacement (a reflected roller: only the normal component prescribed; formulation.md §7).
+  bool reflects_displacement() const {
+    return reflected && !pressure && !flux && loads.size() == 1 && loads[0].kind == LoadKind::displacement &&
+           loads[0].component == face.axis;
+  }
 };
 
 struct InitialSpec {

@@ -368,9 +368,56 @@ class CaseReader {
         r.error("symmetry", "a symmetry face takes no other load (its layer mirrors the body)");
       if (b.loads.empty() && !b.pressure && !b.flux && !b.symmetry)
         r.error("face", "a boundary needs a traction, displacement, velocity, pressure, flux or symmetry: true");
+      read_face_method(r, b);
       r.finish();
       if (face) c_.boundaries.push_back(b);
     }
+  }
+
+  // method (reflection | layer), and with pore water permeable and traction_free (formulation.md §7).
+  void read_face_method(NodeReader& r, BoundarySpec& b) {
+    bool has_displacement = false;
+    for (const auto& l : b.loads) has_displacement = has_displacement || l.kind == LoadKind::displacement;
+    if (b.pressure || has_displacement) {
+      const bool given = r.has("method");
+      // A drained displacement face keeps the layer method: a reflected roller whose layer also
+      // reflects the pressure was unstable (the coupled step's spectral radius 1.0012 undrained,
+      // test_coupled_stability.cpp), so it is refused below.
+      const bool drained_support = has_displacement && (b.pressure || b.flux);
+      const std::string method = r.string("method", drained_support ? "layer" : "reflection");
+      if (method != "reflection" && method != "layer")
+        r.error("method", fmt::format("unknown method '{}' (reflection: the body's values reflected about the face, second "
+                                      "order; layer: the value prescribed on the layer's points)", method));
+      b.reflected = method == "reflection";
+      if (given && b.reflected && has_displacement && !b.pressure && !b.reflects_displacement())
+        r.error("method", "a displacement is reflected only on a roller (the face's normal component its only load): this "
+                          "face's layer holds its displacement on its points (use method: layer)");
+      if (given && b.reflected && drained_support)
+        r.error("method", "a drained displacement face is not reflected (a reflected roller with a reflected pressure is "
+                          "unstable, formulation.md §7): use method: layer, or drain another face");
+    } else if (r.has("method")) {
+      r.mark_known("method");
+      r.error("method", "method applies to a face with a prescribed pressure or displacement");
+    }
+    const bool water = b.pressure || b.flux;
+    if (!c_.fluid.enabled || b.symmetry) {
+      for (const char* key : {"permeable", "traction_free"})
+        if (r.has(key)) {
+          r.mark_known(key);
+          r.error(key, b.symmetry ? "a symmetry face neither passes water nor carries load (its layer mirrors the body)"
+                                  : "applies to a case with pore water (the 'fluid' section)");
+        }
+      b.permeable = !b.symmetry;
+      return;
+    }
+    b.permeable = r.boolean("permeable", water);
+    if (!b.permeable && water) r.error("permeable", "a face with a pressure or a flux passes water (permeable: true)");
+    b.traction_free = r.boolean("traction_free", water && b.loads.empty());
+    if (b.traction_free && !b.loads.empty())
+      r.error("traction_free", "a face with a traction, displacement or velocity carries load (traction_free: false)");
+    if (b.traction_free && !water)
+      r.error("traction_free", "a traction-free face without a pressure or flux would carry nothing: give it a pressure or "
+                               "leave it out (a face without a boundary entry is free)");
   }
 
   void read_initial() {

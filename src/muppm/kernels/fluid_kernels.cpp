@@ -505,7 +505,10 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
   // energy instead of creating it (a point without correspondence strain has no volume change,
   // so no bulk term). Broken bonds carry the crack's pressure (9) with K^p, so a pressurised
   // crack pushes its faces apart.
-  auto bulk_term = [&](Index i) { return solid.shape_ok[i] ? f.saturation[i] * f.pressure[i] : 0.0; };
+  auto bulk_term = [&](Index i) {
+    if (!solid.shape_ok[i] || f.dry[i]) return 0.0;
+    return std::isnan(f.face_load[i]) ? f.saturation[i] * f.pressure[i] : f.face_load[i];
+  };
   // The crack pressure S_rf p_f each point's broken bonds carry: its own where it has a fracture
   // space; else, where its broken bonds reach fractured points (a row further from the crack
   // whose bonds across it broke too), their mean, weighted as the bonds; else none (NaN). Every
@@ -523,7 +526,7 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
     double weighted = 0.0, weight = 0.0;
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       const Index j = fam.neighbor[b];
-      if (mesh.bonds.intact[b] || !f.has_fracture[j]) continue;
+      if (!mesh.bonds.broken(b) || !f.has_fracture[j]) continue;
       const double w = fam.influence[b] * V[j];
       weighted += w * f.fracture_saturation[j] * f.fracture_pressure[j];
       weight += w;
@@ -544,7 +547,7 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
         if (solid.shape_ok[i]) p_net += bulk_i * (solid.shape_inv[i] * xi);
         if (solid.shape_ok[j]) p_net += bulk_term(j) * (solid.shape_inv[j] * xi);
         p_net *= fam.influence[b];
-      } else if (!std::isnan(crack[i]) && !std::isnan(crack[j])) {  // (9): across the crack
+      } else if (mesh.bonds.broken(b) && !std::isnan(crack[i]) && !std::isnan(crack[j])) {  // (9): across the crack
         p_net = fam.influence[b] * (crack[i] * (f.shape_inv[i] * xi) + crack[j] * (f.shape_inv[j] * xi));
       } else {
         continue;

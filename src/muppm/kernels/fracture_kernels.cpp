@@ -96,8 +96,9 @@ void update_damage(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const Fractur
 #pragma omp parallel for schedule(static)
   for (Index k = 0; k < n; ++k) {
     const Index i = only ? (*only)[k] : k;
-    double all = 0.0, intact = 0.0;
+    double all = 0.0, intact = 0.0;  // over the skeleton's bonds (a traction-free layer is no damage)
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      if (!mesh.bonds.solid[b]) continue;
       const double wv = fam.influence[b] * V[fam.neighbor[b]];
       all += wv;
       intact += mesh.bonds.intact[b] ? wv : 0.0;
@@ -116,7 +117,7 @@ Vec<Dim> broken_bond_direction(const SolidMesh<Dim>& mesh, Index i) {
   Vec<Dim> sum = Vec<Dim>::Zero();
   int broken = 0;
   for (Index b = fam.begin(i); b < fam.end(i); ++b) {
-    if (mesh.bonds.intact[b]) continue;
+    if (!mesh.bonds.broken(b)) continue;
     sum += (X[fam.neighbor[b]] - X[i]).normalized();
     ++broken;
   }
@@ -137,7 +138,7 @@ void update_crack_width(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, bool nor
       const Vec<Dim> normal = normal_opening ? broken_bond_direction(mesh, i) : Vec<Dim>::Zero();
       const bool along_normal = normal.squaredNorm() > 0.0;
       for (Index b = fam.begin(i); b < fam.end(i); ++b) {
-        if (mesh.bonds.intact[b]) continue;
+        if (!mesh.bonds.broken(b)) continue;
         const Index j = fam.neighbor[b];
         const Vec<Dim> xi = X[j] - X[i];
         const Rot<Dim> mean_rot = 0.5 * (s.micro_rotation[i] + s.micro_rotation[j]);

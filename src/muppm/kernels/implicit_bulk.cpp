@@ -17,13 +17,12 @@ struct Owner {
   unsigned axes;
 };
 
-template <int Dim>
-std::vector<Owner> owners(const PointCloud<Dim>& cloud) {
-  std::vector<Owner> own(cloud.size());
-  std::vector<Index> image(cloud.size(), -1);
-  std::vector<unsigned> axes(cloud.size(), 0u);
-  for (const auto& m : cloud.mirrors) image[m.point] = m.image, axes[m.point] = m.axes;
-  for (Index i = 0; i < cloud.size(); ++i) {
+std::vector<Owner> owners(Index n, const std::vector<MirrorPair>& mirrors) {
+  std::vector<Owner> own(n);
+  std::vector<Index> image(n, -1);
+  std::vector<unsigned> axes(n, 0u);
+  for (const auto& m : mirrors) image[m.point] = m.image, axes[m.point] = m.axes;
+  for (Index i = 0; i < n; ++i) {
     Owner o{i, 0u};
     for (int hops = 0; image[o.point] >= 0 && hops < 8; ++hops) o = {image[o.point], o.axes ^ axes[o.point]};
     own[i] = o;
@@ -41,20 +40,20 @@ struct Row {
 
 template <int Dim>
 void assemble_bulk_operator(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
-                            const FluidState<Dim>& f, const std::vector<Index>& unknown,
+                            const FluidState<Dim>& f, const std::vector<MirrorPair>& mirrors, const std::vector<Index>& unknown,
                             Eigen::SparseMatrix<double>& operator_matrix, Eigen::VectorXd& offset) {
   const auto& X = mesh.cloud.position;
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
   const Index n = mesh.cloud.size();
-  const std::vector<Owner> own = owners(mesh.cloud);
+  const std::vector<Owner> own = owners(n, mirrors);
   Index count = 0;
   for (Index i = 0; i < n; ++i) count = std::max(count, unknown[i] + 1);
   const double half_g = 0.5 * stab.G;
   std::vector<Row> rows(count);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    if (unknown[i] < 0) continue;
+    if (unknown[i] < 0 || f.prescribed[i]) continue;  // a prescribed unknown's row is its face's condition
     Row& row = rows[unknown[i]];
     auto add_pressure = [&](Index k, double coef) {  // coef x p_k
       const Index o = own[k].point;
@@ -103,21 +102,37 @@ void assemble_bulk_operator(const SolidMesh<Dim>& mesh, const FlowStabilization&
 
 template <int Dim>
 void implicit_bulk_step(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
-                        double h, bool reuse, BulkSystem& sys, FluidState<Dim>& f) {
+                        const std::vector<MirrorPair>& mirrors, double h, bool reuse, BulkSystem& sys, FluidState<Dim>& f) {
   const Index n = mesh.cloud.size();
   if (!(reuse && sys.factorised_step == h && static_cast<Index>(sys.unknown.size()) == n)) {
+    // Unknowns: every point but the mirrors (they take their images'). A pressure face's point is
+    // an unknown whose row is its face's condition, scaled as a storage row: p = p_b, or reflected
+    // p + p_image = 2 p_b (§7); its value then follows the step's end, and the factorisation
+    // holds while the face's value changes.
+    std::vector<unsigned char> mirrored(n, 0);
+    for (const auto& m : mirrors) mirrored[m.point] = 1;
     sys.unknown.assign(n, -1);
     sys.points.clear();
     for (Index i = 0; i < n; ++i)
-      if (!f.prescribed[i]) {
+      if (!mirrored[i]) {
         sys.unknown[i] = static_cast<Index>(sys.points.size());
         sys.points.push_back(i);
       }
     Eigen::SparseMatrix<double> divergence;
-    assemble_bulk_operator(mesh, stab, ctx, f, sys.unknown, divergence, sys.offset);
+    assemble_bulk_operator(mesh, stab, ctx, f, mirrors, sys.unknown, divergence, sys.offset);
     Eigen::SparseMatrix<double> storage(divergence.rows(), divergence.cols());
     std::vector<Eigen::Triplet<double>> diagonal;
-    for (std::size_t r = 0; r < sys.points.size(); ++r) diagonal.emplace_back(r, r, f.storage[sys.points[r]] / h);
+    sys.condition_scale.assign(sys.points.size(), 0.0);
+    for (std::size_t r = 0; r < sys.points.size(); ++r) {
+      const Index i = sys.points[r];
+      if (!f.prescribed[i]) {
+        diagonal.emplace_back(r, r, f.storage[i] / h);
+        continue;
+      }
+      sys.condition_scale[r] = (f.storage[i] > 0.0 ? f.storage[i] : 1.0) / h;  // incompressible and saturated: no storage
+      diagonal.emplace_back(r, r, sys.condition_scale[r]);
+      if (f.pressure_image[i] >= 0) diagonal.emplace_back(r, sys.unknown[f.pressure_image[i]], sys.condition_scale[r]);
+    }
     storage.setFromTriplets(diagonal.begin(), diagonal.end());
     sys.matrix = storage + divergence;
     sys.solver.analyzePattern(sys.matrix);
@@ -128,6 +143,10 @@ void implicit_bulk_step(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
   Eigen::VectorXd rhs(static_cast<Index>(sys.points.size()));
   for (std::size_t r = 0; r < sys.points.size(); ++r) {
     const Index i = sys.points[r];
+    if (f.prescribed[i]) {  // the face's condition at the step's end
+      rhs[r] = sys.condition_scale[r] * (f.pressure_image[i] >= 0 ? 2.0 : 1.0) * f.boundary_value[i];
+      continue;
+    }
     rhs[r] = f.storage[i] / h * f.pressure[i] - f.saturation[i] * f.volumetric_rate[i] + f.source[i] -
              f.exchange_integral[i] / h - sys.offset[r];  // (12), the exchange as the fracture step took it
   }
@@ -136,14 +155,14 @@ void implicit_bulk_step(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
 }
 
 template void assemble_bulk_operator<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&,
-                                        const FluidState<2>&, const std::vector<Index>&, Eigen::SparseMatrix<double>&,
-                                        Eigen::VectorXd&);
+                                        const FluidState<2>&, const std::vector<MirrorPair>&, const std::vector<Index>&,
+                                        Eigen::SparseMatrix<double>&, Eigen::VectorXd&);
 template void assemble_bulk_operator<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&,
-                                        const FluidState<3>&, const std::vector<Index>&, Eigen::SparseMatrix<double>&,
-                                        Eigen::VectorXd&);
-template void implicit_bulk_step<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, double, bool,
-                                    BulkSystem&, FluidState<2>&);
-template void implicit_bulk_step<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, double, bool,
-                                    BulkSystem&, FluidState<3>&);
+                                        const FluidState<3>&, const std::vector<MirrorPair>&, const std::vector<Index>&,
+                                        Eigen::SparseMatrix<double>&, Eigen::VectorXd&);
+template void implicit_bulk_step<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&,
+                                    const std::vector<MirrorPair>&, double, bool, BulkSystem&, FluidState<2>&);
+template void implicit_bulk_step<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&,
+                                    const std::vector<MirrorPair>&, double, bool, BulkSystem&, FluidState<3>&);
 
 }  // namespace muppm

@@ -8,16 +8,18 @@
 #include <vector>
 
 #include "muppm/fields/fluid_state.hpp"
+#include "muppm/discretization/point_cloud.hpp"
 #include "muppm/kernels/fluid_kernels.hpp"
 
 namespace muppm {
 
-// L and d over the unknowns: point i is unknown number `unknown[i]` (-1: prescribed, its
-// pressure is known, or a mirror, which takes its image's). Row r is the divergence at the r-th
-// unknown point, per unit volume, exactly as compute_bulk_rates computes it.
+// L and d over the unknowns: point i is unknown number `unknown[i]` (-1: known, its pressure is
+// given, or one of `mirrors`, which takes its image's). Row r is the divergence at the r-th
+// unknown point, per unit volume, exactly as compute_bulk_rates computes it; the row of a
+// prescribed unknown (a pressure face's point) is left empty for its face's condition.
 template <int Dim>
 void assemble_bulk_operator(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
-                            const FluidState<Dim>& f, const std::vector<Index>& unknown,
+                            const FluidState<Dim>& f, const std::vector<MirrorPair>& mirrors, const std::vector<Index>& unknown,
                             Eigen::SparseMatrix<double>& operator_matrix, Eigen::VectorXd& offset);
 
 // The sparse system of the backward-Euler bulk step, kept between steps: with saturated water
@@ -29,6 +31,7 @@ struct BulkSystem {
   Eigen::VectorXd offset;               // d
   Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
   double factorised_step = 0.0;         // h of the factorisation (0: none)
+  std::vector<double> condition_scale;  // a face's row: its scale (storage / h), else 0
 };
 
 // One backward-Euler step of length h of (12): C (p - p^n) / h = -S_r Vdot - div q(p) + source
@@ -36,6 +39,6 @@ struct BulkSystem {
 // factorisation when h is unchanged.
 template <int Dim>
 void implicit_bulk_step(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
-                        double h, bool reuse, BulkSystem& sys, FluidState<Dim>& f);
+                        const std::vector<MirrorPair>& mirrors, double h, bool reuse, BulkSystem& sys, FluidState<Dim>& f);
 
 }  // namespace muppm

@@ -9,7 +9,7 @@ BoundaryLoads<Dim>::BoundaryLoads(const Case& c, const PointCloud<Dim>& cloud) {
     for (const auto& load : b.loads) owned_.push_back(load.function);
   for (Index i = 0; i < cloud.size(); ++i) {
     const int layer = cloud.layer[i];
-    if (layer < 0) continue;
+    if (layer < 0 || c.boundaries[layer].reflects_displacement()) continue;  // a moving mirror (symmetry.hpp)
     for (const auto& load : c.boundaries[layer].loads) {
       if (load.kind == LoadKind::traction)
         tractions_.push_back({i, load.component, cloud.volume[i] / layer_thickness, load.function.get()});

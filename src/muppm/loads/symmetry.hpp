@@ -11,6 +11,7 @@
 
 #include "muppm/discretization/point_cloud.hpp"
 #include "muppm/fields/solid_state.hpp"
+#include "muppm/loads/time_function.hpp"
 
 namespace muppm {
 
@@ -53,13 +54,26 @@ RotMat<Dim> reflect_rotation(const RotMat<Dim>& a, unsigned axes) {
   else return det * (a * s.asDiagonal());
 }
 
-// The layer points' displacement-like vector and rotation from their images.
-template <int Dim>
-void mirror_layers(const std::vector<MirrorPair>& mirrors, Array<Vec<Dim>>& vector, Array<Rot<Dim>>& rotation) {
+// The layer points' displacement-like vector and rotation from their images, in order (a corner
+// mirrors another layer's point after it). A moving mirror (a reflected roller, formulation.md §7)
+// adds twice its plane's motion along the plane's normal: `offset(plane)` is that motion (u_b(t),
+// its rate, or its increment over a step divided by the step).
+template <int Dim, typename Offset>
+void mirror_layers(const std::vector<MirrorPair>& mirrors, Array<Vec<Dim>>& vector, Array<Rot<Dim>>& rotation, Offset&& offset) {
   for (const auto& m : mirrors) {
     vector[m.point] = reflect<Dim>(vector[m.image], m.axes);
+    if (m.plane) {
+      int axis = 0;
+      while (!((m.axes >> axis) & 1u)) ++axis;
+      vector[m.point][axis] += 2.0 * offset(*m.plane);
+    }
     rotation[m.point] = reflect_rotation<Dim>(rotation[m.image], m.axes);
   }
+}
+
+template <int Dim>
+void mirror_layers(const std::vector<MirrorPair>& mirrors, Array<Vec<Dim>>& vector, Array<Rot<Dim>>& rotation) {
+  mirror_layers<Dim>(mirrors, vector, rotation, [](const TimeFunction&) { return 0.0; });
 }
 
 // The per-point states the force pass reads at a neighbour: strain, wryness, the stress factors

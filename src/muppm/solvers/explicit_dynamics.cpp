@@ -25,9 +25,13 @@ ExplicitDynamics<Dim>::ExplicitDynamics(const Case& c)
     state_.mass[i] = c.material.dry_density() * cloud_.volume[i];
     state_.inertia[i] = c.material.micro_inertia() * cloud_.volume[i];
   }
+  detach_traction_free_layers();
+  set_up_mirrors();
   motion_kind_.assign(n, {});
   loads_.for_each_prescribed([&](Index i, int a) { motion_kind_[i][a] = 1; });
-  for (const auto& m : cloud_.mirrors) motion_kind_[m.point].fill(2);
+  for (const auto& m : mirrors_) motion_kind_[m.point].fill(2);
+  for (Index i = 0; i < n; ++i)
+    if (!skeleton_[i]) motion_kind_[i].fill(2);
   apply_initial_conditions();
   compute_shape_tensors(mesh(), state_);  // intact families: sets the reference lambda_min
   set_up_fracture();
@@ -35,6 +39,58 @@ ExplicitDynamics<Dim>::ExplicitDynamics(const Case& c)
   if (c.fluid.enabled) set_up_fluid();
   refresh(true);
   choose_time_step();
+}
+
+// The layer of a traction-free face (a drained face free of load, §7) carries pore water but no
+// skeleton: its bonds carry no skeleton force (never intact, never broken), its points never move,
+// and the body's skeleton ends at the face.
+template <int Dim>
+void ExplicitDynamics<Dim>::detach_traction_free_layers() {
+  const Index n = cloud_.size();
+  skeleton_.assign(n, 1);
+  for (Index i = 0; i < n; ++i)
+    if (cloud_.layer[i] >= 0 && case_.boundaries[cloud_.layer[i]].traction_free) skeleton_[i] = 0;
+  for (Index i = 0; i < n; ++i)
+    for (Index b = family_.begin(i); b < family_.end(i); ++b)
+      if (!skeleton_[i] || !skeleton_[family_.neighbor[b]]) bonds_.intact[b] = bonds_.solid[b] = 0;
+}
+
+template <int Dim>
+void ExplicitDynamics<Dim>::mirror_fracture_into_free_layers() {
+  for (Index i = 0; i < cloud_.size(); ++i) {
+    const Index image = cloud_.face_image[i];
+    if (skeleton_[i] || image < 0) continue;
+    state_.fractured[i] = state_.fractured[image];
+    state_.crack_width[i] = state_.crack_width[image];
+  }
+}
+
+// The skeleton's mirrors (§7): the layers of reflected rollers, moving with their face's
+// prescribed normal displacement, then the symmetry layers (a corner mirrors another layer).
+template <int Dim>
+void ExplicitDynamics<Dim>::set_up_mirrors() {
+  for (Index i = 0; i < cloud_.size(); ++i) {
+    if (cloud_.layer[i] < 0) continue;
+    const BoundarySpec& b = case_.boundaries[cloud_.layer[i]];
+    if (!b.reflects_displacement()) continue;
+    if (cloud_.face_image[i] < 0)
+      throw Error(fmt::format("face '{}': a reflected displacement needs a body at least a layer thick there (and no removed "
+                              "region within a layer of the face); use method: layer", b.face.name));
+    mirrors_.push_back({i, cloud_.face_image[i], 1u << b.face.axis, b.loads[0].function.get()});
+  }
+  mirrors_.insert(mirrors_.end(), cloud_.mirrors.begin(), cloud_.mirrors.end());
+  mirrored_.assign(cloud_.size(), 0);
+  for (const auto& m : mirrors_) mirrored_[m.point] = 1;
+}
+
+template <int Dim>
+void ExplicitDynamics<Dim>::mirror_motion(double t) {
+  mirror_layers<Dim>(mirrors_, state_.displacement, state_.micro_rotation, [t](const TimeFunction& u) { return u.value(t); });
+}
+
+template <int Dim>
+void ExplicitDynamics<Dim>::mirror_velocity(double t) {
+  mirror_layers<Dim>(mirrors_, state_.velocity, state_.angular_velocity, [t](const TimeFunction& u) { return u.rate(t); });
 }
 
 // The pore water: initial pressures, the initial effective stress that balances them (zero total
@@ -113,8 +169,10 @@ void ExplicitDynamics<Dim>::apply_initial_conditions() {
   }
   loads_.prescribe_displacement(0.0, state_.displacement);
   loads_.prescribe_velocity(0.0, state_.velocity);
-  mirror_layers<Dim>(cloud_.mirrors, state_.displacement, state_.micro_rotation);
-  mirror_layers<Dim>(cloud_.mirrors, state_.velocity, state_.angular_velocity);
+  for (Index i = 0; i < cloud_.size(); ++i)
+    if (!skeleton_[i]) state_.displacement[i] = state_.velocity[i] = Vec<Dim>::Zero();
+  mirror_motion(0.0);
+  mirror_velocity(0.0);
 }
 
 // Boundary layers that carry the skeleton's loads (tractions, motions, symmetry) and no-fail
@@ -142,8 +200,9 @@ void ExplicitDynamics<Dim>::set_up_fracture() {
     state_.can_fail[i] = fails ? 1 : 0;
   }
   apply_precracks(cloud_, family_, bonds_, state_, case_.fracture.precracks);
-  for (unsigned char intact : bonds_.intact) broken_bonds_ += intact ? 0 : 1;
+  for (Index b = 0; b < static_cast<Index>(bonds_.intact.size()); ++b) broken_bonds_ += bonds_.broken(b) ? 1 : 0;
   update_damage(mesh(), state_, fracture_);
+  mirror_fracture_into_free_layers();
 }
 
 template <int Dim>
@@ -154,6 +213,7 @@ void ExplicitDynamics<Dim>::fracture_update() {
   dissipated_ += breakage_.released;
   compute_shape_tensors(mesh(), state_, &breakage_.points);
   update_damage(mesh(), state_, fracture_, &breakage_.points);  // both ends of a broken bond are listed
+  mirror_fracture_into_free_layers();
   if (fluid_) fluid_->family_changed(breakage_.points);
 }
 
@@ -197,7 +257,7 @@ template <int Dim>
 void ExplicitDynamics<Dim>::refresh(bool with_energy) {
   compute_deformation(mesh(), stab_, state_);
   compute_stresses(*model_, state_);
-  mirror_solid_state(cloud_.mirrors, state_);
+  mirror_solid_state(mirrors_, state_);
   compute_internal_forces(mesh(), stab_, state_, with_energy);
   if (with_energy) store_energy_density();
   if (fluid_) fluid_->pore_forces(mesh(), state_);
@@ -225,6 +285,11 @@ void ExplicitDynamics<Dim>::update_accelerations() {
   loads_.add_tractions(time_, state_.external_force);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
+    if (!skeleton_[i]) {  // a traction-free layer's point does not move
+      state_.acceleration[i].setZero();
+      state_.angular_acceleration[i].setZero();
+      continue;
+    }
     state_.acceleration[i] = (state_.force[i] + state_.pore_force[i] + state_.external_force[i]) / state_.mass[i];
     state_.angular_acceleration[i] = (state_.moment[i] + state_.pore_moment[i] + state_.external_moment[i]) / state_.inertia[i];
   }
@@ -284,8 +349,12 @@ void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
     s.velocity[i] += 0.5 * dt * (s.acceleration[i] - c * s.velocity[i]);
     s.angular_velocity[i] += 0.5 * dt * (s.angular_acceleration[i] - c * s.angular_velocity[i]);
   }
-  loads_.prescribe_step_velocity(advance ? time_ : time_ - dt, dt, s.displacement, s.velocity);  // held: lands on now
-  mirror_layers<Dim>(cloud_.mirrors, s.velocity, s.angular_velocity);
+  const double step_start = advance ? time_ : time_ - dt;  // held: lands on now
+  loads_.prescribe_step_velocity(step_start, dt, s.displacement, s.velocity);
+  plane_from_ = time_;  // a moving mirror plane moves over the step (a pseudo-step holds it)
+  plane_to_ = advance ? time_ + dt : time_;
+  mirror_layers<Dim>(mirrors_, s.velocity, s.angular_velocity,
+                     [&](const TimeFunction& u) { return (u.value(plane_to_) - u.value(plane_from_)) / dt; });
   half_velocity_ = s.velocity;
   half_angular_velocity_ = s.angular_velocity;
 #pragma omp parallel for schedule(static)
@@ -293,15 +362,15 @@ void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
     s.displacement[i] += dt * s.velocity[i];
     s.micro_rotation[i] += dt * s.angular_velocity[i];
   }
-  mirror_layers<Dim>(cloud_.mirrors, s.displacement, s.micro_rotation);
   if (advance) {
     time_ += dt;
     ++steps_done_;
   }
+  mirror_motion(time_);
 
   compute_deformation(mesh(), stab_, s);
   compute_stresses(*model_, s);
-  mirror_solid_state(cloud_.mirrors, s);
+  mirror_solid_state(mirrors_, s);
   if (case_.fracture.enabled) {
     const BondWorkStep<Dim> work_step{half_velocity_, half_angular_velocity_, dt, bonds_.work};
     compute_internal_forces(mesh(), stab_, s, with_energy, &work_step);
@@ -328,7 +397,7 @@ void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
     s.angular_velocity[i] = damped * (half_angular_velocity_[i] + 0.5 * dt * s.angular_acceleration[i]);
   }
   loads_.prescribe_velocity(time_, s.velocity);
-  mirror_layers<Dim>(cloud_.mirrors, s.velocity, s.angular_velocity);
+  mirror_velocity(time_);
 
   account_work(dt);
   if (case_.time.quasi_static && case_.time.damping < 0.0) update_adaptive_damping();
@@ -358,10 +427,21 @@ void ExplicitDynamics<Dim>::account_work(double dt) {
     if (with_fluid && motion_kind_[i][0] != 2)
       pore = 0.5 * dt * ((previous_pore_force_[i] + s.pore_force[i]).dot(v) +
                          (previous_pore_moment_[i] + s.pore_moment[i]).dot(half_angular_velocity_[i]));
+    if (motion_kind_[i][0] == 2) return std::array<double, 3>{0.0, 0.0, 0.0};  // a mirror: the body's energy is the half's
     return std::array<double, 3>{impulse.dot(v) + angular_impulse.dot(half_angular_velocity_[i]), load, pore};
   }, work_blocks_);
-  external_work_ += work[0];
-  load_work_ += work[1];
+  // A moving mirror plane (a reflected roller) works on the body: with E the body's energy and the
+  // mirror points at R u_image + 2 u_b n, dE/du_b = -sum_m f_m . n over its layer's points (f_m
+  // their internal forces), so it puts in -sum_m f_m . n du_b over the step.
+  double plane = 0.0;
+  for (const auto& m : mirrors_) {
+    if (!m.plane) continue;
+    int axis = 0;
+    while (!((m.axes >> axis) & 1u)) ++axis;
+    plane -= 0.5 * (previous_force_[m.point][axis] + s.force[m.point][axis]) * (m.plane->value(plane_to_) - m.plane->value(plane_from_));
+  }
+  external_work_ += work[0] + plane;
+  load_work_ += work[1] + plane;
   pore_work_ += work[2];
 }
 
@@ -372,7 +452,10 @@ Energies ExplicitDynamics<Dim>::energies() const {
   e.load_work = load_work_;
   e.dissipated = dissipated_;
   const Index n = cloud_.size();
+  // Over every point but the mirrors (symmetry layers, reflected rollers): the body's points hold
+  // the energy of the half the mirror completes (§7).
   const auto sums = deterministic_sums<3>(n, [&](Index i) {
+    if (mirrored_[i]) return std::array<double, 3>{0.0, 0.0, 0.0};
     return std::array<double, 3>{0.5 * state_.mass[i] * state_.velocity[i].squaredNorm(),
                                  0.5 * state_.inertia[i] * state_.angular_velocity[i].squaredNorm(),
                                  cloud_.volume[i] * state_.energy_density[i]};

@@ -68,7 +68,10 @@ class ExplicitDynamics {
   }
   SolidMesh<Dim> mesh() const { return {cloud_, family_, bonds_}; }
   // The crack width (49) or (49') at the current state, by the case's rule.
-  void update_crack_width() { muppm::update_crack_width(mesh(), state_, fracture_.normal_opening); }
+  void update_crack_width() {
+    muppm::update_crack_width(mesh(), state_, fracture_.normal_opening);
+    mirror_fracture_into_free_layers();
+  }
   double dt() const { return dt_; }
   double time() const { return time_; }
   long steps_done() const { return steps_done_; }
@@ -92,6 +95,13 @@ class ExplicitDynamics {
   void refresh(bool with_energy = true);
 
  private:
+  void detach_traction_free_layers();
+  // A traction-free layer (no skeleton, §7) takes its image's fracture state and crack width, so
+  // that a crack which reaches a drained face drains into its layer.
+  void mirror_fracture_into_free_layers();
+  void set_up_mirrors();
+  void mirror_motion(double t);    // u, theta of the mirrors at t
+  void mirror_velocity(double t);  // v, omega of the mirrors at t
   void apply_initial_conditions();
   void set_up_fracture();
   void fracture_update();
@@ -130,6 +140,10 @@ class ExplicitDynamics {
   Array<Vec<Dim>> previous_velocity_, previous_force_, previous_pore_force_, previous_external_force_;
   // Per point and component: 0 moves freely, 1 prescribed by a load, 2 mirrored (symmetry layer).
   std::vector<std::array<unsigned char, Dim>> motion_kind_;
+  std::vector<MirrorPair> mirrors_;  // reflected rollers' layers, then the symmetry layers
+  std::vector<unsigned char> mirrored_;  // 1: a point of mirrors_
+  double plane_from_ = 0.0, plane_to_ = 0.0;  // the span a moving mirror plane moves over this step
+  std::vector<unsigned char> skeleton_;  // 0: a point of a traction-free layer (no skeleton, §7)
   Array<Rot<Dim>> previous_angular_velocity_, previous_moment_, previous_pore_moment_;
   std::vector<std::array<double, 3>> work_blocks_;
   Array<Vec<Dim>> half_velocity_;

@@ -25,7 +25,6 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
   thickness_ = cloud.thickness;
   initial_fracture_pressure_.assign(n, std::numeric_limits<double>::quiet_NaN());
   compute_fluid_shape(mesh, state_);
-  for (const auto& m : cloud.mirrors) state_.shape_inv[m.point] = reflect<Dim>(state_.shape_inv[m.image], m.axes);
   // A pressure ten times every stiffness of the problem (a volumetric strain of order ten at the
   // undrained modulus K_w / phi) means the update diverged.
   pressure_limit_ = 10.0 * (c.material.p_wave_modulus() +
@@ -38,38 +37,68 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
       if (init.fracture_pressure) initial_fracture_pressure_[i] = *init.fracture_pressure;
     }
   }
+  // The faces (formulation.md §7): a pressure face's layer holds the pressure prescribed on its
+  // points or, reflected, the body's pressure reflected odd about it; an impermeable face's layer
+  // mirrors the body's water (no flow crosses it) and carries no pore-pressure force; symmetry
+  // layers mirror it too (after the others: a corner mirrors another face's layer).
+  auto image_of = [&](Index i, const BoundarySpec& b) {
+    if (cloud.face_image[i] < 0)
+      throw Error(fmt::format("face '{}': its layer reflects the body's pore water, which needs a body at least a layer "
+                              "thick there (and no removed region within a layer of the face){}", b.face.name,
+                              b.pressure ? "; use method: layer" : ""));
+    return cloud.face_image[i];
+  };
   for (Index i = 0; i < n; ++i) {
     if (cloud.layer[i] < 0) continue;
     const BoundarySpec& b = c.boundaries[cloud.layer[i]];
     if (b.pressure) {
-      pressure_loads_.push_back({i, b.pressure.get()});
+      pressure_loads_.push_back({i, b.pressure.get(), b.reflected ? image_of(i, b) : Index{-1}});
       state_.prescribed[i] = 1;
+      state_.pressure_image[i] = pressure_loads_.back().image;
     }
-    if (b.flux) flux_loads_.push_back({i, b.flux.get()});
+    if (b.flux) flux_loads_.push_back({i, b.flux.get(), -1});
+    if (!b.permeable && !b.symmetry) {  // a reflected roller's layer mirrors the water as a symmetry plane does
+      mirrors_.push_back({i, image_of(i, b), 1u << b.face.axis});
+      state_.prescribed[i] = 1;
+      state_.dry[i] = b.reflects_displacement() ? 0 : 1;
+    }
   }
   for (const auto& m : cloud.mirrors) state_.prescribed[m.point] = 1;  // takes its image's pressure
-  mirrors_ = cloud.mirrors;
+  mirrors_.insert(mirrors_.end(), cloud.mirrors.begin(), cloud.mirrors.end());
+  for (const auto& m : mirrors_) state_.dry[m.point] = state_.dry[m.point] || state_.dry[m.image];  // a corner of a dry layer
+  for (const auto& m : mirrors_) state_.shape_inv[m.point] = reflect<Dim>(state_.shape_inv[m.image], m.axes);
   apply_boundary(0.0);
 }
 
 template <int Dim>
 void PoreFluid<Dim>::apply_boundary(double t) {
-  for (const auto& load : pressure_loads_) {  // a pressure face drains both spaces of its points
-    state_.pressure[load.point] = load.function->value(t);
-    if (state_.has_fracture[load.point]) state_.fracture_pressure[load.point] = state_.pressure[load.point];
-  }
-  // No flow across a symmetry plane: a mirror takes its image's pressures, the fracture
-  // pressure too where both carry a fracture space (a crack that meets the plane).
-  for (const auto& m : mirrors_) {
-    state_.pressure[m.point] = state_.pressure[m.image];
-    if (state_.has_fracture[m.point] && state_.has_fracture[m.image]) state_.fracture_pressure[m.point] = state_.fracture_pressure[m.image];
-  }
+  apply_images(t);
   // A flux q_n (m/s) into the body spread over the layer as a source q_n / thickness (§7).
   for (const auto& load : flux_loads_) state_.source[load.point] = load.function->value(t) / layer_thickness_;
   // The injection, shared by volume: Q h / sum V per unit volume (h the 2-D thickness).
   if (!injection_points_.empty()) {
     const double per_volume = case_.injection->rate->value(t) * thickness_ / injection_volume_;
     for (Index i : injection_points_) state_.fracture_source[i] = per_volume;
+  }
+}
+
+// The layers' pressures from the body's (§7): a pressure face's, prescribed or reflected odd about
+// the face's value (2 p_b - p_image), which also drains its points' fracture spaces (at p_b); then
+// every mirror (impermeable faces, symmetry planes) takes its image's pressures, the fracture
+// pressure too where both carry a fracture space (a crack that meets the plane).
+template <int Dim>
+void PoreFluid<Dim>::apply_images(double t) {
+  for (const auto& load : pressure_loads_) {
+    const double value = load.function->value(t);
+    state_.boundary_value[load.point] = value;
+    state_.pressure[load.point] = load.image >= 0 ? 2.0 * value - state_.pressure[load.image] : value;
+    if (load.image >= 0) state_.face_load[load.point] = spec_.retention.saturation(value) * value;
+    if (state_.has_fracture[load.point]) state_.fracture_pressure[load.point] = value;
+  }
+  for (const auto& m : mirrors_) {
+    state_.pressure[m.point] = state_.pressure[m.image];
+    state_.face_load[m.point] = state_.face_load[m.image];  // a corner of a reflected pressure face pushes as it does
+    if (state_.has_fracture[m.point] && state_.has_fracture[m.image]) state_.fracture_pressure[m.point] = state_.fracture_pressure[m.image];
   }
 }
 
@@ -257,7 +286,7 @@ void PoreFluid<Dim>::follow_volume_change(double t, double dt, const SolidMesh<D
   const Index n = static_cast<Index>(state_.pressure.size());
   for (Index i = 0; i < n; ++i)
     if (!state_.prescribed[i]) state_.pressure[i] -= dt * state_.saturation[i] * state_.volumetric_rate[i] / state_.storage[i];  // (12)
-  for (const auto& m : mirrors_) state_.pressure[m.point] = state_.pressure[m.image];
+  apply_images(t);
   update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
   check_pressures(t, mesh);
 }
@@ -352,9 +381,10 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
     if (mesh.cloud.in_body(i)) budget_.leaked_off -= state_.exchange_integral[i] * mesh.cloud.volume[i] / thickness_;
   if (spec_.bulk_implicit) {
     // Saturated water keeps storage and mobilities constant: one factorisation per step length.
-    implicit_bulk_step(mesh, stab_, ctx_, h, spec_.retention.saturated(), bulk_system_, state_);
+    for (const auto& load : pressure_loads_) state_.boundary_value[load.point] = load.function->value(t + h);
+    implicit_bulk_step(mesh, stab_, ctx_, mirrors_, h, spec_.retention.saturated(), bulk_system_, state_);
     // The water the prescribed layers take from the body, at the new pressures (boundary_outflow).
-    for (const auto& m : mirrors_) state_.pressure[m.point] = state_.pressure[m.image];
+    apply_images(t + h);
     compute_bulk_flow(mesh);
     add_water_work(mesh, h);
     return;

@@ -52,6 +52,9 @@ class PoreFluid {
   // no injection, no exchange); new fracture spaces join first.
   void redistribute(double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
   bool coupled() const { return spec_.crack_compliance > 0.0; }
+  // The layers' pressures from the body's at t (pressure faces, impermeable faces' and symmetry
+  // mirrors, formulation.md §7): after editing the pressures by hand.
+  void apply_images(double t);
   // At t = 0, after the pre-cracks: fracture spaces on the pre-cracks' fractured points (p_f from
   // the case, else p), the skeleton's volumetric strain as the start of the first coupling step.
   void start(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
@@ -125,9 +128,10 @@ class PoreFluid {
   struct PressureLoad {
     Index point;
     const TimeFunction* function;
+    Index image;  // a reflected pressure face's: the body point reflected; else -1
   };
   std::vector<PressureLoad> pressure_loads_, flux_loads_;
-  std::vector<MirrorPair> mirrors_;
+  std::vector<MirrorPair> mirrors_;  // impermeable faces' layers, then the symmetry layers
   std::vector<Index> fracture_points_;  // the points with a fracture space, ascending
   FractureSystem system_;              // the implicit fracture step's sparse system
   mutable std::vector<double> crack_pressure_;  // compute_pore_forces's scratch (the crack pressure each point sees)
