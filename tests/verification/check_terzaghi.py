@@ -4,7 +4,8 @@ excess pressure p0 at every body point.
 
 The column is read from the run's case.yaml: its width, whether its sides are symmetry layers
 (confined, the 1-D oedometer) or free (plane strain with zero lateral total stress), and whether
-its base is drained too (a pressure face: drainage length H/2) or a no-flow symmetry plane.
+its base is drained too (a pressure face: drainage length H/2) or a no-flow symmetry plane, or
+the load comes through an impermeable top and the water leaves through the base.
 With the volumetric strain e_v = a_q q - a_p p under the top load q (compression positive),
   confined: a_q = a_p = 1/M, M = lambda + 2 mu;
   free:     a_q = (1 + nu)(1 - 2 nu)/E, a_p = 2 a_q (sigma_xx = 0, sigma_zz from plane strain),
@@ -29,7 +30,8 @@ E, nu, phi = (float(m[k]) for k in ("youngs_modulus", "poissons_ratio", "porosit
 lam, mu = E * nu / ((1 + nu) * (1 - 2 * nu)), E / (2 * (1 + nu))
 faces = {b["face"]: b for b in case["boundaries"]}
 confined = faces.get("left", {}).get("symmetry", False)
-double_drained = "pressure" in faces.get("bottom", {})
+top_drained = "pressure" in faces["top"]
+double_drained = top_drained and "pressure" in faces.get("bottom", {})
 if confined:
     a_q = a_p = 1 / (lam + 2 * mu)
 else:
@@ -54,7 +56,7 @@ def step_solution(z, t):  # z: distance from the nearest drained face
 
 
 def reference(y, t):
-    z = min(H - y, y) if double_drained else H - y
+    z = min(H - y, y) if double_drained else (H - y if top_drained else y)
     taus = np.linspace(0, min(t, ramp), 201)
     return p0 * np.mean([step_solution(z, t - s) for s in taus]) * min(t, ramp) / ramp
 
@@ -78,6 +80,6 @@ for ds in ET.parse(f"{run}/fields.pvd").getroot().iter("DataSet"):
     failed |= not ok
     print(f"T_v = {cv * t / drainage**2:.3f}: largest |p - p_series| / p0 = {worst:.4f} over {len(errors)} points "
           f"({'ok' if ok else 'FAIL'}, bound {bound})")
-print(f"{'confined' if confined else 'free sides'}, {'double' if double_drained else 'single'} drainage: "
+print(f"{'confined' if confined else 'free sides'}, {'double' if double_drained else 'top' if top_drained else 'base'} drainage: "
       f"p0 = {p0:.6g} Pa, c_v = {cv:.6g} m^2/s")
 sys.exit(1 if failed else 0)

@@ -5,7 +5,8 @@
 # bound at every body point, or, where the run stops, stopped by the instability guard (status 3).
 # No variant may exit 0 with fields that are not finite.
 # Usage: terzaghi_matrix.sh MUPPM PY DIR OUT WIDTH ROWS ORDER BULK SIDES DRAINAGE "TV1 TV2 ..." [BOUND]
-#   SIDES symmetry|free; DRAINAGE single (drained top, no-flow base) | double (drained top and base)
+#   SIDES symmetry|free; DRAINAGE single (drained top, no-flow base) | double (drained top and base) |
+#   base (an impermeable loaded top, a drained base)
 set -u
 muppm=$1; py=$2; here=$3; out=$4; width=$5; rows=$6; order=$7; bulk=$8; sides=$9; drainage=${10}; tvs=${11}; bound=${12:-0.05}
 rm -rf "$out"; mkdir -p "$out"
@@ -20,7 +21,9 @@ case["name"] = f"terzaghi-{width}x{rows}-{order}-{bulk}-{sides}-{drainage}"
 case["domain"] = {"box": {"min": [0, 0], "max": [width * H / rows, H]}, "points": [width, rows]}
 case["fluid"]["order"], case["fluid"]["bulk_flow"] = order, bulk
 top = [b for b in case["boundaries"] if b["face"] == "top"][0]
-bottom = {"face": "bottom", "displacement": {"y": 0}, "pressure": 0} if drainage == "double" else {"face": "bottom", "symmetry": True}
+bottom = {"face": "bottom", "displacement": {"y": 0}, "pressure": 0} if drainage != "single" else {"face": "bottom", "symmetry": True}
+if drainage == "base":  # loaded through an impermeable plate, drained through the base
+    top = {"face": "top", "traction": top["traction"]}
 case["boundaries"] = [bottom, top] + ([{"face": "left", "symmetry": True}, {"face": "right", "symmetry": True}] if sides == "symmetry" else [])
 # The snapshot times of the requested T_v (c_v of check_terzaghi.py; drainage length H or H/2).
 E, nu, phi = (float(case["material"][k]) for k in ("youngs_modulus", "poissons_ratio", "porosity"))

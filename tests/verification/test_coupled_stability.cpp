@@ -200,11 +200,11 @@ TEST(CoupledStability, AutomaticStepIsBelowTheTrueLimit) {
 
 // Every kind of face (formulation.md §7): drained and free of load (its layer has no skeleton),
 // drained and loaded (a skeleton layer whose pore force is the face's value), impermeable and
-// loaded (its layer mirrors the water and has no pore force), a drained support (the layer
-// method), an impermeable reflected roller (a mirror for skeleton and water), and the layer
-// method for the drained faces. A pore force that followed the reflected pressure of a loaded
-// drained face made V8 blow up at 0.04 s; a reflected roller whose layer pushed with the face's
-// pressure while its skeleton mirrored the body's, 1 + 9e-6 (refused by the case reader).
+// loaded (its layer mirrors the water and has no pore force), a drained reflected roller (a
+// moving mirror for the skeleton, the pressure reflected odd), an impermeable reflected roller (a
+// mirror for skeleton and water), and the layer method for the drained faces. A pore force that followed the reflected pressure of a loaded
+// drained face made V8 blow up at 0.04 s; a drained reflected roller whose layer pushed with the
+// face's pressure while its skeleton mirrored the body's, 1 + 9e-6 (it pushes with its image's).
 TEST(CoupledStability, EveryFaceKindIsStable) {
   for (const char* top : {"{face: top, pressure: 0}", "{face: top, traction: {y: 0}, pressure: 0}",
                           "{face: top, traction: {y: 0}}", "{face: top, displacement: {y: 0}, pressure: 0}",

@@ -80,7 +80,7 @@ struct BoundarySpec {
   // Whether the layer mirrors the body about the face moved by its prescribed normal
   // displacement (a reflected roller: only the normal component prescribed; formulation.md §7).
   bool reflects_displacement() const {
-    return reflected && !pressure && !flux && loads.size() == 1 && loads[0].kind == LoadKind::displacement &&
+    return reflected && loads.size() == 1 && loads[0].kind == LoadKind::displacement &&
            loads[0].component == face.axis;
   }
 };

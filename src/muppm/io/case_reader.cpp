@@ -380,11 +380,7 @@ class CaseReader {
     for (const auto& l : b.loads) has_displacement = has_displacement || l.kind == LoadKind::displacement;
     if (b.pressure || has_displacement) {
       const bool given = r.has("method");
-      // A drained displacement face keeps the layer method: a reflected roller whose layer also
-      // reflects the pressure was unstable (the coupled step's spectral radius 1.0012 undrained,
-      // test_coupled_stability.cpp), so it is refused below.
-      const bool drained_support = has_displacement && (b.pressure || b.flux);
-      const std::string method = r.string("method", drained_support ? "layer" : "reflection");
+      const std::string method = r.string("method", "reflection");
       if (method != "reflection" && method != "layer")
         r.error("method", fmt::format("unknown method '{}' (reflection: the body's values reflected about the face, second "
                                       "order; layer: the value prescribed on the layer's points)", method));
@@ -392,9 +388,7 @@ class CaseReader {
       if (given && b.reflected && has_displacement && !b.pressure && !b.reflects_displacement())
         r.error("method", "a displacement is reflected only on a roller (the face's normal component its only load): this "
                           "face's layer holds its displacement on its points (use method: layer)");
-      if (given && b.reflected && drained_support)
-        r.error("method", "a drained displacement face is not reflected (a reflected roller with a reflected pressure is "
-                          "unstable, formulation.md §7): use method: layer, or drain another face");
+
     } else if (r.has("method")) {
       r.mark_known("method");
       r.error("method", "method applies to a face with a prescribed pressure or displacement");

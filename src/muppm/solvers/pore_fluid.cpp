@@ -52,11 +52,11 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
     if (cloud.layer[i] < 0) continue;
     const BoundarySpec& b = c.boundaries[cloud.layer[i]];
     if (b.pressure) {
-      pressure_loads_.push_back({i, b.pressure.get(), b.reflected ? image_of(i, b) : Index{-1}});
+      pressure_loads_.push_back({i, b.pressure.get(), b.reflected ? image_of(i, b) : Index{-1}, b.reflects_displacement()});
       state_.prescribed[i] = 1;
       state_.pressure_image[i] = pressure_loads_.back().image;
     }
-    if (b.flux) flux_loads_.push_back({i, b.flux.get(), -1});
+    if (b.flux) flux_loads_.push_back({i, b.flux.get(), -1, false});
     if (!b.permeable && !b.symmetry) {  // a reflected roller's layer mirrors the water as a symmetry plane does
       mirrors_.push_back({i, image_of(i, b), 1u << b.face.axis});
       state_.prescribed[i] = 1;
@@ -92,7 +92,12 @@ void PoreFluid<Dim>::apply_images(double t) {
     const double value = load.function->value(t);
     state_.boundary_value[load.point] = value;
     state_.pressure[load.point] = load.image >= 0 ? 2.0 * value - state_.pressure[load.image] : value;
-    if (load.image >= 0) state_.face_load[load.point] = spec_.retention.saturation(value) * value;
+    // A reflected pressure face's layer pushes with the face's value; a drained roller's, whose
+    // skeleton mirrors the body's, with its image's (the mirrored body's pore force: pushing with
+    // the face's value there made the coupled step unstable, 1 + 9e-6 a step).
+    if (load.image >= 0)
+      state_.face_load[load.point] = load.mirrors_skeleton ? state_.saturation[load.image] * state_.pressure[load.image]
+                                                           : spec_.retention.saturation(value) * value;
     if (state_.has_fracture[load.point]) state_.fracture_pressure[load.point] = value;
   }
   for (const auto& m : mirrors_) {

@@ -129,6 +129,7 @@ class PoreFluid {
     Index point;
     const TimeFunction* function;
     Index image;  // a reflected pressure face's: the body point reflected; else -1
+    bool mirrors_skeleton;  // a reflected roller's layer (its skeleton mirrors the body's)
   };
   std::vector<PressureLoad> pressure_loads_, flux_loads_;
   std::vector<MirrorPair> mirrors_;  // impermeable faces' layers, then the symmetry layers
