@@ -382,13 +382,10 @@ std::pair<double, double> assembled_vs_explicit_divergence(const ExplicitDynamic
     const double z = Dim == 3 ? std::cos(50.0 * x[Dim - 1]) : 1.0;
     f.pressure[i] = -6.0e4 + 3.0e4 * std::sin(90.0 * x[0]) * std::cos(70.0 * x[1]) * z + 1.0e4 * ((i * 7919) % 13) / 13.0;
   }
-  for (const auto& m : cloud.mirrors) f.pressure[m.point] = f.pressure[m.image];
+  fluid.apply_images(0.0);  // the layers' pressures from the body's
   update_fluid_constitutive(sim.spec().fluid, ctx, sim.state().crack_width, f);
   compute_potential_gradient(sim.mesh(), ctx, f);
-  for (const auto& m : cloud.mirrors) {
-    f.gradient[m.point] = reflect<Dim>(f.gradient[m.image], m.axes);
-    f.flux[m.point] = reflect<Dim>(f.flux[m.image], m.axes);
-  }
+  complete_layer_gradients(ctx, cloud.mirrors, f);
   std::fill(f.volumetric_rate.begin(), f.volumetric_rate.end(), 0.0);
   std::fill(f.source.begin(), f.source.end(), 0.0);
   compute_bulk_rates(sim.mesh(), stab, ctx, f);

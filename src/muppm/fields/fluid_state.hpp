@@ -47,6 +47,7 @@ struct FluidState {
   // the layer's reflects (p = 2 p_b - p_image; -1: p = p_b on the layer, formulation.md §7).
   std::vector<double> boundary_value;
   std::vector<Index> pressure_image;
+  std::vector<unsigned> image_axes;  // the reflection's axis bit (a pressure_image's)
   // A reflected pressure face's S_r(p_b) p_b: what its layer's points (and their mirrors) push the
   // skeleton with (37), a load at the face's value (their reflected pressure serves the flow alone:
   // a pore force that followed the image's pressure without its volume change would make energy);
@@ -73,6 +74,7 @@ struct FluidState {
     family_changed.assign(n, 0);
     prescribed.assign(n, 0);
     pressure_image.assign(n, -1);
+    image_axes.assign(n, 0u);
     dry.assign(n, 0);
     face_load.assign(n, std::numeric_limits<double>::quiet_NaN());
     shape_inv.assign(n, M::Zero());

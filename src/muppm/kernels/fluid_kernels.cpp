@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "muppm/core/error.hpp"
+#include "muppm/loads/symmetry.hpp"
 
 namespace muppm {
 
@@ -131,6 +132,21 @@ void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<D
     }
     f.gradient[i] = f.shape_inv[i] * sum;    // (20)
     f.flux[i] = -f.mobility[i] * f.gradient[i];  // (24)
+  }
+}
+
+template <int Dim>
+void complete_layer_gradients(const FluidContext<Dim>& ctx, const std::vector<MirrorPair>& mirrors, FluidState<Dim>& f) {
+  const Vec<Dim>& w = ctx.water_weight;
+  for (Index i = 0; i < static_cast<Index>(f.pressure.size()); ++i) {
+    const Index image = f.pressure_image[i];
+    if (image < 0) continue;
+    f.gradient[i] = -reflect<Dim>(Vec<Dim>(f.gradient[image] + w), f.image_axes[i]) - w;
+    f.flux[i] = -f.mobility[i] * f.gradient[i];  // (24)
+  }
+  for (const auto& m : mirrors) {
+    f.gradient[m.point] = reflect<Dim>(f.gradient[m.image], m.axes);
+    f.flux[m.point] = reflect<Dim>(f.flux[m.image], m.axes);
   }
 }
 
@@ -570,6 +586,8 @@ template void compute_fracture_norm<2>(const SolidMesh<2>&, FluidState<2>&);
 template void compute_fracture_norm<3>(const SolidMesh<3>&, FluidState<3>&);
 template void compute_potential_gradient<2>(const SolidMesh<2>&, const FluidContext<2>&, FluidState<2>&);
 template void compute_potential_gradient<3>(const SolidMesh<3>&, const FluidContext<3>&, FluidState<3>&);
+template void complete_layer_gradients<2>(const FluidContext<2>&, const std::vector<MirrorPair>&, FluidState<2>&);
+template void complete_layer_gradients<3>(const FluidContext<3>&, const std::vector<MirrorPair>&, FluidState<3>&);
 template void compute_bulk_rates<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, FluidState<2>&);
 template void compute_bulk_rates<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, FluidState<3>&);
 template void compute_fracture_rates<2>(const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&, FluidState<2>&);

@@ -8,6 +8,7 @@
 #include <Eigen/SparseCholesky>
 #include <vector>
 
+#include "muppm/discretization/point_cloud.hpp"
 #include "muppm/fields/fluid_state.hpp"
 #include "muppm/fields/solid_state.hpp"
 #include "muppm/kernels/solid_kernels.hpp"
@@ -56,6 +57,14 @@ void compute_fracture_norm(const SolidMesh<Dim>& mesh, FluidState<Dim>& f);
 // grad Phi (20) over all bonds and the Darcy flux q = -M grad Phi (24).
 template <int Dim>
 void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, FluidState<Dim>& f);
+
+// The layers' potential gradient and flux from the body's (§7), after compute_potential_gradient:
+// a reflected pressure face's point carries the odd reflection of its image's pressure, so its
+// gradient is the reflection's, grad Phi = -R (grad Phi_image + w) - w (w the water's weight), its
+// flux -M grad Phi with its own mobility (its shape tensor is the image's reflected); then every
+// mirror takes its image's, reflected.
+template <int Dim>
+void complete_layer_gradients(const FluidContext<Dim>& ctx, const std::vector<MirrorPair>& mirrors, FluidState<Dim>& f);
 
 // dp/dt of (12) at the current pressures without the exchange (the fracture step adds it), the
 // volumetric rate of the solid held over the step; at prescribed points the inflow from the body.

@@ -61,8 +61,15 @@ void assemble_bulk_operator(const SolidMesh<Dim>& mesh, const FlowStabilization&
       else row.constant += coef * f.pressure[o];
     };
     auto add_gradient = [&](Index k, const Vec<Dim>& u) {  // u . grad Phi_k, (20) expanded
-      const Index o = own[k].point;
-      const Vec<Dim> su = f.shape_inv[o] * reflect<Dim>(u, own[k].axes);  // u . R g_o = (R u) . g_o
+      Index o = own[k].point;
+      Vec<Dim> v = reflect<Dim>(u, own[k].axes);  // u . R g_o = (R u) . g_o
+      if (f.pressure_image[o] >= 0) {  // a reflected pressure face's point: g_o = -R (g_image + w) - w
+        const Vec<Dim> rv = reflect<Dim>(v, f.image_axes[o]);
+        row.constant -= rv.dot(ctx.water_weight) + v.dot(ctx.water_weight);
+        v = -rv;
+        o = f.pressure_image[o];
+      }
+      const Vec<Dim> su = f.shape_inv[o] * v;
       for (Index b = fam.begin(o); b < fam.end(o); ++b) {
         const Index m = fam.neighbor[b];
         const Vec<Dim> xi = X[m] - X[o];
@@ -81,7 +88,7 @@ void assemble_bulk_operator(const SolidMesh<Dim>& mesh, const FlowStabilization&
       const double w = fam.influence[b];
       const double c_j = stab.factor * f.mobility[j];
       const double spring = half_g * w / xi.norm();
-      const double flux_mobility_j = f.mobility[own[j].point];  // a mirror's flux is its image's, reflected
+      const double flux_mobility_j = f.mobility[own[j].point];  // a mirror's flux is its image's, reflected (a reflected face's point's own)
       add_gradient(i, V[j] * (-w * f.mobility[i] * (f.shape_inv[i] * xi) + spring * c_i * xi));
       add_gradient(j, V[j] * (-w * flux_mobility_j * (f.shape_inv[j] * xi) + spring * c_j * xi));
       const double potential = -V[j] * spring * (c_i + c_j);

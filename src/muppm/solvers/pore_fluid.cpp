@@ -52,11 +52,13 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
     if (cloud.layer[i] < 0) continue;
     const BoundarySpec& b = c.boundaries[cloud.layer[i]];
     if (b.pressure) {
-      pressure_loads_.push_back({i, b.pressure.get(), b.reflected ? image_of(i, b) : Index{-1}, b.reflects_displacement()});
+      pressure_loads_.push_back({i, b.pressure.get(), b.reflected ? image_of(i, b) : Index{-1}, 1u << b.face.axis,
+                                 b.reflects_displacement()});
       state_.prescribed[i] = 1;
       state_.pressure_image[i] = pressure_loads_.back().image;
+      state_.image_axes[i] = pressure_loads_.back().axes;
     }
-    if (b.flux) flux_loads_.push_back({i, b.flux.get(), -1, false});
+    if (b.flux) flux_loads_.push_back({i, b.flux.get(), -1, 0u, false});
     if (!b.permeable && !b.symmetry) {  // a reflected roller's layer mirrors the water as a symmetry plane does
       mirrors_.push_back({i, image_of(i, b), 1u << b.face.axis});
       state_.prescribed[i] = 1;
@@ -66,6 +68,8 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
   for (const auto& m : cloud.mirrors) state_.prescribed[m.point] = 1;  // takes its image's pressure
   mirrors_.insert(mirrors_.end(), cloud.mirrors.begin(), cloud.mirrors.end());
   for (const auto& m : mirrors_) state_.dry[m.point] = state_.dry[m.point] || state_.dry[m.image];  // a corner of a dry layer
+  for (const auto& load : pressure_loads_)
+    if (load.image >= 0) state_.shape_inv[load.point] = reflect<Dim>(state_.shape_inv[load.image], load.axes);
   for (const auto& m : mirrors_) state_.shape_inv[m.point] = reflect<Dim>(state_.shape_inv[m.image], m.axes);
   apply_boundary(0.0);
 }
@@ -408,10 +412,7 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
 template <int Dim>
 void PoreFluid<Dim>::compute_bulk_flow(const SolidMesh<Dim>& mesh) {
   compute_potential_gradient(mesh, ctx_, state_);
-  for (const auto& m : mirrors_) {
-    state_.gradient[m.point] = reflect<Dim>(state_.gradient[m.image], m.axes);
-    state_.flux[m.point] = reflect<Dim>(state_.flux[m.image], m.axes);
-  }
+  complete_layer_gradients(ctx_, mirrors_, state_);
   compute_bulk_rates(mesh, stab_, ctx_, state_);
 }
 

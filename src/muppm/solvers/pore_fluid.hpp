@@ -129,6 +129,7 @@ class PoreFluid {
     Index point;
     const TimeFunction* function;
     Index image;  // a reflected pressure face's: the body point reflected; else -1
+    unsigned axes;  // the face's axis bit (the reflection's)
     bool mirrors_skeleton;  // a reflected roller's layer (its skeleton mirrors the body's)
   };
   std::vector<PressureLoad> pressure_loads_, flux_loads_;
