@@ -32,6 +32,7 @@ bench-cases: build
 validate: build
 	cd $(BUILD) && ctest --output-on-failure -L verification -V | grep -E "^[0-9]-D|^dim|Passed|Failed|tests passed"
 	bash scripts/fuzz-case-reader.sh
+	bash scripts/validate-v8-matrix.sh $(BUILD)/bin/muppm
 	bash scripts/validate-examples.sh $(BUILD)/bin/muppm
 
 # The unit and verification tests under AddressSanitizer + UBSan (build-asan/; CI runs it).

@@ -57,6 +57,26 @@ add_test(NAME regression.ex1_low_smoke
 add_test(NAME regression.ex1_high_smoke
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/crack_smoke.sh ${MUPPM_BIN} ${PY} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ex1-high-smoke ex1-high-smoke sneddon_length)
 
+# V8's neighbours (docs/validation.md, "V8 matrix"): widths 3, 6, 12 x both orders x both bulk
+# solvers x symmetry or free sides x drained top or both, short runs (20 rows, checked at T_v =
+# 0.2, one thread each); scripts/validate-v8-matrix.sh runs them on 60 rows at T_v = 0.05, 0.2, 0.5.
+foreach(width 3 6 12)
+  foreach(order solid_first fluid_first)
+    foreach(bulk explicit implicit)
+      foreach(sides symmetry free)
+        foreach(drainage single double)
+          set(name verification.V8_matrix.${width}.${order}.${bulk}.${sides}.${drainage})
+          add_test(NAME ${name}
+                   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/terzaghi_matrix.sh ${MUPPM_BIN} ${PY}
+                           ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/v8-matrix/${width}-${order}-${bulk}-${sides}-${drainage}
+                           ${width} 20 ${order} ${bulk} ${sides} ${drainage} 0.2)
+          set_tests_properties(${name} PROPERTIES LABELS v8_matrix ENVIRONMENT OMP_NUM_THREADS=1)
+        endforeach()
+      endforeach()
+    endforeach()
+  endforeach()
+endforeach()
+
 # The case-level tests run muppm with 2 threads each and declare them, so that `ctest -j N` never
 # puts more threads on the cores than there are: OpenMP's threads spin while they wait, and two
 # 2-thread runs sharing 2 cores slowed V11 from 35 s to 754 s (docs/performance.md).

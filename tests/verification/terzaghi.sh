@@ -3,5 +3,6 @@
 set -u
 muppm=$1; py=$2; here=$3; out=$4
 rm -rf "$out"
-"$muppm" run "$here/terzaghi.yaml" --out "$out" --quiet --threads 1  # ctest -j2 runs beside it || { echo "FAIL: run"; exit 1; }
+# One thread: ctest -j2 runs another test beside it.
+"$muppm" run "$here/terzaghi.yaml" --out "$out" --quiet --threads 1 || { echo "FAIL: run"; exit 1; }
 "$py" "$here/check_terzaghi.py" "$out"

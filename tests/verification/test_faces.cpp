@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
 #include <functional>
 
@@ -57,10 +56,6 @@ double steady_pressure_error(int rows, const std::string& method, const std::str
     for (std::size_t i = 0; i < p.size(); ++i) change = std::max(change, std::abs(p[i] - before[i]));
     if (change < 1e-9 * std::abs(p_top - p_bottom)) break;
   }
-  if (std::getenv("MUPPM_FACES_DEBUG"))
-    for (Index i = 0; i < sim.cloud().size(); ++i)
-      if (std::abs(sim.cloud().position[i][0] - 1.5 / rows) < 1e-9)
-        std::printf("%s %d y %.4f p %.1f exact %.1f\n", method.c_str(), rows, sim.cloud().position[i][1], p[i], exact(sim.cloud().position[i][1]));
   return largest_error(sim, [&](Index i) { return p[i]; }, exact, std::abs(p_top - p_bottom));
 }
 
@@ -125,4 +120,84 @@ TEST(Faces, ReflectedPressureConvergesAtSecondOrderInAnUnsaturatedColumn) {
   print_orders("unsaturated steady column, layer method", layer);
   EXPECT_GE(order(reflected), 1.8);
   EXPECT_LT(reflected.back(), layer.back());
+}
+
+namespace {
+
+// A dry column between two rollers (bottom and top faces held at u_y = 0, symmetry sides) under
+// its weight, relaxed to rest by the quasi-static solid: u_y = (rho g_y / 2M)(y^2 - H y), M = lambda
+// + 2 mu (the weight acts on the real masses, not the scaled ones).
+double gravity_column_error(int rows, const std::string& method) {
+  test::Block b = column(rows);
+  b.porosity = 0.0;
+  b.end = 0.1 * rows;  // the relaxation takes longer on a finer grid (500 steps per 10 rows)
+  b.time_extra = ", step: 2.0e-3, quasi_static: {}";
+  b.extra = "gravity: [0, -1000.0]\nboundaries:\n  - {face: left, symmetry: true}\n  - {face: right, symmetry: true}\n" +
+            fmt::format("  - {{face: bottom, displacement: {{y: 0}}, method: {0}}}\n  - {{face: top, displacement: {{y: 0}}, method: {0}}}\n",
+                        method);
+  ExplicitDynamics<2> sim(test::block_case(b));
+  for (long k = 0; k < sim.total_steps(); ++k) sim.step(false);
+  const auto& m = sim.spec().material;
+  const double rho = m.dry_density(), modulus = m.lambda + 2.0 * m.shear;
+  auto exact = [&](double y) { return 1000.0 * rho / (2.0 * modulus) * (y * y - y); };  // M u'' = -rho g_y
+  return largest_error(sim, [&](Index i) { return sim.state().displacement[i][1]; }, exact, std::abs(exact(0.5)));
+}
+
+}  // namespace
+
+TEST(Faces, ReflectedRollerConvergesAtSecondOrder) {
+  std::vector<double> reflected, layer;
+  for (int rows : {20, 40, 80}) {
+    reflected.push_back(gravity_column_error(rows, "reflection"));
+    layer.push_back(gravity_column_error(rows, "layer"));
+  }
+  print_orders("column between rollers under its weight, reflection", reflected);
+  print_orders("column between rollers under its weight, layer method", layer);
+  EXPECT_GE(order(reflected), 1.8);
+  EXPECT_LT(reflected.back(), layer.back());
+}
+
+// A saturated block (undrained: no face passes water) with symmetry planes on its left and bottom,
+// compressed through its top by a reflected roller while a reflected roller holds its right face:
+// the total stress sigma_bar - S_r p is uniform within 1 % of the load at every body point, the
+// first rows and columns next to each face included. (Next to a symmetry plane the total stress
+// was off by +40 ... +57 kPa of a 1 MPa load while the pore forces there took the layer's own
+// truncated shape tensor instead of its image's.)
+TEST(Faces, BlockCompressedThroughItsFacesCarriesAUniformTotalStress) {
+  test::Block b;
+  b.nx = b.ny = 20;
+  b.dx = 0.01;
+  b.end = 1.0;
+  b.time_extra = ", step: 1.0e-3, quasi_static: {}";
+  b.extra = "fluid:\n  water: {density: 1000, viscosity: 1.0e-3, bulk_modulus: 2.2e9}\n  permeability: 1.0e-18\n"
+            "  retention: {model: saturated}\n"
+            "boundaries:\n  - {face: left, symmetry: true}\n  - {face: bottom, symmetry: true}\n"
+            "  - {face: right, displacement: {x: 0}}\n"
+            "  - {face: top, displacement: {y: {function: ramp_hold, value: -2.0e-5, ramp_time: 0.3}}}\n";
+  ExplicitDynamics<2> sim(test::block_case(b));
+  for (long k = 0; k < sim.total_steps(); ++k) sim.step(false);
+  sim.refresh(false);
+  const auto& s = sim.state();
+  const auto& f = sim.fluid()->state();
+  double mean_xx = 0.0, mean_yy = 0.0;
+  int count = 0;
+  for (Index i = 0; i < sim.cloud().size(); ++i)
+    if (sim.cloud().in_body(i)) {
+      mean_xx += s.stress[i](0, 0) - f.saturation[i] * f.pressure[i];
+      mean_yy += s.stress[i](1, 1) - f.saturation[i] * f.pressure[i];
+      ++count;
+    }
+  mean_xx /= count;
+  mean_yy /= count;
+  double worst = 0.0;
+  for (Index i = 0; i < sim.cloud().size(); ++i)
+    if (sim.cloud().in_body(i)) {
+      const double sp = f.saturation[i] * f.pressure[i];
+      worst = std::max({worst, std::abs(s.stress[i](1, 1) - sp - mean_yy), std::abs(s.stress[i](0, 0) - sp - mean_xx),
+                        std::abs(s.stress[i](0, 1))});
+    }
+  std::printf("compressed block: total stress %.4g, %.4g Pa (xx, yy), largest deviation %.3g of the load\n", mean_xx, mean_yy,
+              worst / std::abs(mean_yy));
+  EXPECT_LT(mean_yy, -1.0e5);  // loaded
+  EXPECT_LT(worst, 0.01 * std::abs(mean_yy));
 }

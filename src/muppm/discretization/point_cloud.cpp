@@ -11,11 +11,13 @@ namespace {
 // Which boundary layer, if any, holds the grid cell k (indices outside [0, n) lie outside the body).
 // A cell outside two (or three) faces is generated only when one of them is a symmetry face and
 // all of them have layers: it belongs to the symmetry layer, as the mirror image of the other
-// face's layer (formulation.md §7); other corners are not generated.
+// face's layer; or when all of them are reflected rollers (moving mirrors): it belongs to the
+// first, the image of a body point across all of them (formulation.md §7). Other corners are not
+// generated.
 template <int Dim>
 int layer_of(const std::array<long, 3>& k, const Case& c, long rows) {
   int layer = -1, outside = 0;
-  bool symmetric = false;
+  bool symmetric = false, rollers = true;
   for (int a = 0; a < Dim; ++a) {
     if (k[a] >= 0 && k[a] < c.points[a]) continue;
     const int side = k[a] < 0 ? -1 : +1;
@@ -29,8 +31,9 @@ int layer_of(const std::array<long, 3>& k, const Case& c, long rows) {
     const bool sym = c.boundaries[found].symmetry;
     if (layer < 0 || (sym && !symmetric)) layer = found;
     symmetric = symmetric || sym;
+    rollers = rollers && c.boundaries[found].reflects_displacement();
   }
-  if (outside > 1 && !symmetric) return -2;
+  if (outside > 1 && !symmetric && !rollers) return -2;
   return layer;
 }
 
@@ -98,20 +101,25 @@ PointCloud<Dim> generate_points(const Case& c) {
     if (!image_ok)
       throw Error(fmt::format("the symmetry face '{}' mirrors a point that is not generated (a removed region "
                               "within one horizon of the face?)", c.boundaries[layer].face.name));
-    cloud.mirrors.push_back({i, found->second, axes});
+    cloud.mirrors.push_back({i, found->second, axes, {}});
   }
   // Other layers: the image of each point across its own face (a body point, when the body is at
-  // least a layer thick there).
+  // least a layer thick there); a corner between rollers reflects across each of them.
   cloud.face_image.assign(cloud.position.size(), -1);
+  cloud.face_axes.assign(cloud.position.size(), 0u);
   for (Index i = 0; i < static_cast<Index>(cloud.position.size()); ++i) {
     const int layer = cloud.layer[i];
     if (layer < 0 || c.boundaries[layer].symmetry) continue;
-    const Face& face = c.boundaries[layer].face;
     std::array<long, 3> image = cell_of_point[i];
-    const int a = face.axis;
-    image[a] = face.side < 0 ? -1 - image[a] : 2 * c.points[a] - 1 - image[a];
+    unsigned axes = 0;
+    for (int a = 0; a < Dim; ++a) {
+      if (image[a] >= 0 && image[a] < c.points[a]) continue;
+      image[a] = image[a] < 0 ? -1 - image[a] : 2 * c.points[a] - 1 - image[a];
+      axes |= 1u << a;
+    }
     const auto found = index_of.find(key(image));
     if (found != index_of.end() && cloud.layer[found->second] < 0) cloud.face_image[i] = found->second;
+    cloud.face_axes[i] = axes;
   }
   if (cloud.position.empty()) throw Error("the case generates no material points");
   if (cloud.position.size() > static_cast<std::size_t>(std::numeric_limits<Index>::max()))

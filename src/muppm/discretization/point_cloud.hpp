@@ -2,6 +2,7 @@
 // ceil(horizon/spacing) rows outside each face that carries a load (formulation.md §7).
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -15,9 +16,9 @@ struct MirrorPair {
   Index point;  // the layer point
   Index image;   // the point reflected across the face(s): a body point or another layer's
   unsigned axes;  // bit a set: reflected across the face normal to axis a
-  // A reflected roller's (formulation.md §7): the plane's normal displacement u_b(t) along the
-  // one reflected axis, so that the layer's u = R u_image + 2 u_b n; null for a fixed plane.
-  const TimeFunction* plane = nullptr;
+  // A reflected roller's (formulation.md §7): per axis, the plane's normal displacement u_b(t),
+  // so that the layer's u = R u_image + 2 u_b n (two at a corner between rollers); null: fixed.
+  std::array<const TimeFunction*, 3> plane{};
 };
 
 template <int Dim>
@@ -33,6 +34,7 @@ struct PointCloud {
   // axis is the reflected one), -1 where there is none (body points, symmetry layers, or a body
   // thinner than the layer); the reflected faces of formulation.md §7.
   std::vector<Index> face_image;
+  std::vector<unsigned> face_axes;  // the axes it is reflected across (its face's; a roller corner's two)
 
   Index size() const { return static_cast<Index>(position.size()); }
   bool in_body(Index i) const { return layer[i] < 0; }

@@ -388,7 +388,6 @@ class CaseReader {
       if (given && b.reflected && has_displacement && !b.pressure && !b.reflects_displacement())
         r.error("method", "a displacement is reflected only on a roller (the face's normal component its only load): this "
                           "face's layer holds its displacement on its points (use method: layer)");
-
     } else if (r.has("method")) {
       r.mark_known("method");
       r.error("method", "method applies to a face with a prescribed pressure or displacement");

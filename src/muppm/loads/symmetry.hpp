@@ -62,11 +62,8 @@ template <int Dim, typename Offset>
 void mirror_layers(const std::vector<MirrorPair>& mirrors, Array<Vec<Dim>>& vector, Array<Rot<Dim>>& rotation, Offset&& offset) {
   for (const auto& m : mirrors) {
     vector[m.point] = reflect<Dim>(vector[m.image], m.axes);
-    if (m.plane) {
-      int axis = 0;
-      while (!((m.axes >> axis) & 1u)) ++axis;
-      vector[m.point][axis] += 2.0 * offset(*m.plane);
-    }
+    for (int a = 0; a < Dim; ++a)
+      if (m.plane[a]) vector[m.point][a] += 2.0 * offset(*m.plane[a]);
     rotation[m.point] = reflect_rotation<Dim>(rotation[m.image], m.axes);
   }
 }

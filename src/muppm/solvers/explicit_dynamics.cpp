@@ -76,7 +76,13 @@ void ExplicitDynamics<Dim>::set_up_mirrors() {
     if (cloud_.face_image[i] < 0)
       throw Error(fmt::format("face '{}': a reflected displacement needs a body at least a layer thick there (and no removed "
                               "region within a layer of the face); use method: layer", b.face.name));
-    mirrors_.push_back({i, cloud_.face_image[i], 1u << b.face.axis, b.loads[0].function.get()});
+    MirrorPair m{i, cloud_.face_image[i], cloud_.face_axes[i], {}};
+    for (const auto& face : case_.boundaries) {  // the rollers the point lies outside of (a corner: two)
+      const int a = face.face.axis;
+      const bool outside = face.face.side < 0 ? cloud_.position[i][a] < case_.box.min[a] : cloud_.position[i][a] > case_.box.max[a];
+      if (face.reflects_displacement() && outside) m.plane[a] = face.loads[0].function.get();
+    }
+    mirrors_.push_back(m);
   }
   mirrors_.insert(mirrors_.end(), cloud_.mirrors.begin(), cloud_.mirrors.end());
   mirrored_.assign(cloud_.size(), 0);
@@ -279,7 +285,7 @@ void ExplicitDynamics<Dim>::update_accelerations() {
   Vec<Dim> gravity;
   for (int a = 0; a < Dim; ++a) gravity[a] = case_.gravity[a];
   for (Index i = 0; i < n; ++i) {
-    state_.external_force[i] = state_.mass[i] * gravity;
+    state_.external_force[i] = (state_.mass[i] / mass_scale_) * gravity;  // the real weight (quasi-static: masses scaled)
     state_.external_moment[i].setZero();
   }
   loads_.add_tractions(time_, state_.external_force);
@@ -434,12 +440,10 @@ void ExplicitDynamics<Dim>::account_work(double dt) {
   // mirror points at R u_image + 2 u_b n, dE/du_b = -sum_m f_m . n over its layer's points (f_m
   // their internal forces), so it puts in -sum_m f_m . n du_b over the step.
   double plane = 0.0;
-  for (const auto& m : mirrors_) {
-    if (!m.plane) continue;
-    int axis = 0;
-    while (!((m.axes >> axis) & 1u)) ++axis;
-    plane -= 0.5 * (previous_force_[m.point][axis] + s.force[m.point][axis]) * (m.plane->value(plane_to_) - m.plane->value(plane_from_));
-  }
+  for (const auto& m : mirrors_)
+    for (int a = 0; a < Dim; ++a)
+      if (m.plane[a])
+        plane -= 0.5 * (previous_force_[m.point][a] + s.force[m.point][a]) * (m.plane[a]->value(plane_to_) - m.plane[a]->value(plane_from_));
   external_work_ += work[0] + plane;
   load_work_ += work[1] + plane;
   pore_work_ += work[2];

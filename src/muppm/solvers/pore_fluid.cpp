@@ -52,7 +52,7 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
     if (cloud.layer[i] < 0) continue;
     const BoundarySpec& b = c.boundaries[cloud.layer[i]];
     if (b.pressure) {
-      pressure_loads_.push_back({i, b.pressure.get(), b.reflected ? image_of(i, b) : Index{-1}, 1u << b.face.axis,
+      pressure_loads_.push_back({i, b.pressure.get(), b.reflected ? image_of(i, b) : Index{-1}, cloud.face_axes[i],
                                  b.reflects_displacement()});
       state_.prescribed[i] = 1;
       state_.pressure_image[i] = pressure_loads_.back().image;
@@ -60,7 +60,7 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
     }
     if (b.flux) flux_loads_.push_back({i, b.flux.get(), -1, 0u, false});
     if (!b.permeable && !b.symmetry) {  // a reflected roller's layer mirrors the water as a symmetry plane does
-      mirrors_.push_back({i, image_of(i, b), 1u << b.face.axis});
+      mirrors_.push_back({i, image_of(i, b), cloud.face_axes[i], {}});
       state_.prescribed[i] = 1;
       state_.dry[i] = b.reflects_displacement() ? 0 : 1;
     }
