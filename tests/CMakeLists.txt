@@ -57,6 +57,14 @@ add_test(NAME regression.ex1_low_smoke
 add_test(NAME regression.ex1_high_smoke
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regression/crack_smoke.sh ${MUPPM_BIN} ${PY} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/ex1-high-smoke ex1-high-smoke sneddon_length)
 
+# V8 loaded through an impermeable plate on top and drained through a reflected roller base: within
+# 2 % of the series at T_v = 0.05, 0.2, 0.5 (60 rows; the faces act where they are, formulation.md §7).
+add_test(NAME verification.V8_impermeable_load
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/terzaghi_matrix.sh ${MUPPM_BIN} ${PY}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/v8-impermeable-load
+                 3 60 solid_first explicit symmetry base "0.05 0.2 0.5" 0.02)
+set_tests_properties(verification.V8_impermeable_load PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+
 # V8's neighbours (docs/validation.md, "V8 matrix"): widths 3, 6, 12 x both orders x both bulk
 # solvers x symmetry or free sides x drained top or both, short runs (20 rows, checked at T_v =
 # 0.2, one thread each); scripts/validate-v8-matrix.sh runs them on 60 rows at T_v = 0.05, 0.2, 0.5.
