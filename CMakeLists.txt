@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.24)
-project(muppm VERSION 0.1.0 LANGUAGES CXX)
+project(muppm VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -21,11 +21,15 @@ option(MUPPM_NATIVE "Compile with -march=native" ON)
 option(MUPPM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # The case reader's libFuzzer target (needs clang: CMAKE_CXX_COMPILER=clang++; make validate runs it).
 option(MUPPM_FUZZ "Build the case reader's fuzz target (clang, libFuzzer)" OFF)
+# OpenMP threads in the loops over points (off: one thread; Spack's ~openmp).
+option(MUPPM_OPENMP "Use OpenMP threads" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
-find_package(OpenMP REQUIRED)
+if(MUPPM_OPENMP)
+  find_package(OpenMP REQUIRED)
+endif()
 find_package(CLI11 CONFIG QUIET)
 
 add_compile_options(-Wall -Wextra)
@@ -64,3 +68,5 @@ if(MUPPM_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+include(cmake/install.cmake)

@@ -4,7 +4,7 @@ JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 PY := /usr/bin/python3
 
-.PHONY: all deps build demo test bench bench-cases validate sanitize fuzz clean
+.PHONY: all deps build demo test bench bench-cases validate sanitize fuzz package format clean
 
 all: build
 
@@ -34,6 +34,14 @@ validate: build
 	bash scripts/fuzz-case-reader.sh
 	bash scripts/validate-v8-matrix.sh $(BUILD)/bin/muppm
 	bash scripts/validate-examples.sh $(BUILD)/bin/muppm
+
+# A Debian package of the install tree (CPack): $(BUILD)/muppm_<version>_<arch>.deb.
+package: build
+	cd $(BUILD) && cpack -G DEB
+
+# Formats every C++ file in place (CI fails on unformatted ones: scripts/check-format.sh).
+format:
+	bash scripts/check-format.sh --fix
 
 # The unit and verification tests under AddressSanitizer + UBSan (build-asan/; CI runs it).
 sanitize: deps

@@ -24,6 +24,12 @@ add_test(NAME cli.check_good_cases
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_good_cases.sh ${MUPPM_BIN} ${PROJECT_SOURCE_DIR}/cases)
 add_test(NAME cli.unstable_run_stops
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/unstable_run_stops.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_BINARY_DIR}/cli-unstable)
+add_test(NAME packaging.install_and_use
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_and_use.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/install-and-use ${PROJECT_VERSION})
+set_tests_properties(packaging.install_and_use PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
+add_test(NAME packaging.citation
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_citation.py ${PROJECT_SOURCE_DIR}/CITATION.cff ${PROJECT_VERSION})
 add_test(NAME cli.run_log_fluid_steps
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_log_fluid_steps.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_BINARY_DIR}/cli-run-log)
 add_test(NAME cli.interrupt_stops

@@ -9,13 +9,40 @@ file(GLOB_RECURSE MUPPM_LIB_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
 
-add_library(muppm_lib STATIC ${MUPPM_LIB_SOURCES})
-target_include_directories(muppm_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(muppm_lib PUBLIC Eigen3::Eigen yaml-cpp fmt::fmt OpenMP::OpenMP_CXX)
-target_compile_definitions(muppm_lib PUBLIC MUPPM_VERSION="${PROJECT_VERSION}")
-# Registration objects (models, time functions) live in the static library; keep them linked.
-set_target_properties(muppm_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The sources compile once: a static library for the executable, the tests and the benchmarks,
+# and a shared one (libmuppm) that `cmake --install` puts in the prefix for other programs, whose
+# models and time functions register themselves when it loads.
+function(muppm_usage target scope)
+  target_include_directories(${target} ${scope} $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include>)
+  target_link_libraries(${target} ${scope} Eigen3::Eigen yaml-cpp fmt::fmt)
+  if(MUPPM_OPENMP)
+    target_link_libraries(${target} ${scope} OpenMP::OpenMP_CXX)
+  else()
+    target_compile_options(${target} ${scope} -Wno-unknown-pragmas)  # the loops' pragmas, unused
+  endif()
+  target_compile_definitions(${target} ${scope} MUPPM_VERSION="${PROJECT_VERSION}")
+endfunction()
+
+add_library(muppm_objects OBJECT ${MUPPM_LIB_SOURCES})
+set_target_properties(muppm_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+muppm_usage(muppm_objects PUBLIC)
+
+add_library(muppm_lib STATIC $<TARGET_OBJECTS:muppm_objects>)
+muppm_usage(muppm_lib PUBLIC)
+
+add_library(muppm_shared SHARED $<TARGET_OBJECTS:muppm_objects>)
+muppm_usage(muppm_shared PUBLIC)
+set_target_properties(muppm_shared PROPERTIES OUTPUT_NAME muppm EXPORT_NAME muppm VERSION ${PROJECT_VERSION}
+                                              SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+
+# The git commit the build is made from, for `muppm --version` (regenerated at every build).
+add_custom_target(muppm_git_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/muppm_git_version.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_version.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/muppm_git_version.hpp)
 
 add_executable(muppm app/main.cpp)
+add_dependencies(muppm muppm_git_version)
+target_include_directories(muppm PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(muppm PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,muppm_lib>")
 set_target_properties(muppm PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

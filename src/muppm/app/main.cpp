@@ -5,12 +5,13 @@
 #include <filesystem>
 
 #include "muppm/core/error.hpp"
+#include "muppm_git_version.hpp"
 #include "muppm/io/case.hpp"
 #include "muppm/solvers/run_case.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"muppm: coupled micro-periporomechanics (dynamic fracture of unsaturated porous media)"};
-  app.set_version_flag("--version", std::string("muppm ") + MUPPM_VERSION);
+  app.set_version_flag("--version", std::string("muppm ") + MUPPM_VERSION + " (git " + MUPPM_GIT_COMMIT + ")");
   app.require_subcommand(1);
 
   std::string run_file, out_dir, check_file;

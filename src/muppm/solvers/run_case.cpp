@@ -1,7 +1,9 @@
 #include "muppm/solvers/run_case.hpp"
 
 #include <fmt/format.h>
+#ifdef _OPENMP
 #include <omp.h>
+#endif
 #include <unistd.h>
 
 #include <algorithm>
@@ -24,6 +26,14 @@ namespace muppm {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+int max_threads() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
 
 // SIGINT / SIGTERM during a run: the handler only notes the signal; the time loop stops after
 // the step it is in, keeps what it has and says where it stopped (run.log, stderr).
@@ -254,7 +264,7 @@ class Runner {
     Index body = 0;
     for (Index i = 0; i < sim_.cloud().size(); ++i) body += sim_.cloud().in_body(i) ? 1 : 0;
     log_.push_back(fmt::format("muppm {} run of {}", MUPPM_VERSION, case_.file));
-    log_.push_back(fmt::format("dimension {}; threads {}", Dim, omp_get_max_threads()));
+    log_.push_back(fmt::format("dimension {}; threads {}", Dim, max_threads()));
     log_.push_back(fmt::format("points: {} ({} body, {} in boundary layers of {} rows)", sim_.cloud().size(), body,
                                sim_.cloud().size() - body, case_.layer_rows()));
     log_.push_back(fmt::format("spacing {:.6g} m; horizon {:.6g} m ({:.4g} spacings){}", case_.spacing, case_.horizon,
@@ -493,7 +503,9 @@ class Runner {
 }  // namespace
 
 RunSummary run_case(const Case& c, const RunOptions& options) {
+#ifdef _OPENMP
   if (options.threads > 0) omp_set_num_threads(options.threads);
+#endif
   if (c.dim == 2) return Runner<2>(c, options).run();
   return Runner<3>(c, options).run();
 }
