@@ -3,7 +3,6 @@
 // bonds processed per second. Scaling: the same kernels on 21^3, 31^3 and 41^3 blocks (the cost
 // per bond should stay flat as N grows). Run: build/bench/muppm_micro [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
-
 #include <fmt/format.h>
 
 #include <map>
@@ -28,11 +27,13 @@ horizon: {{factor: 3.015}}
 material: {{youngs_modulus: 5.0e9, poissons_ratio: 0.2, cosserat_shear_modulus: 1.0e9, solid_density: 2000, porosity: 0.2}}
 time: {{end: 1.0e-5, step: 1.0e-7}}
 output: {{every: 100000}}
-)", 0.005 * n);
+)",
+                                 0.005 * n);
   if (coupled)
-    text += "fluid: {water: {viscosity: 0.1}, hydraulic_conductivity: 1.0e-8, retention: {air_entry_pressure: 5.0e5, n: 1.8}}\n"
-            "fracture: {energy_release_rate: 2600.0}\n"
-            "initial: [{velocity: [0.1, 0.05, 0.02], angular_velocity: [1.0, 0.5, 0.2], pressure: -5.0e4}]\n";
+    text +=
+        "fluid: {water: {viscosity: 0.1}, hydraulic_conductivity: 1.0e-8, retention: {air_entry_pressure: 5.0e5, n: 1.8}}\n"
+        "fracture: {energy_release_rate: 2600.0}\n"
+        "initial: [{velocity: [0.1, 0.05, 0.02], angular_velocity: [1.0, 0.5, 0.2], pressure: -5.0e4}]\n";
   else
     text += "initial: [{velocity: [0.1, 0.05, 0.02], angular_velocity: [1.0, 0.5, 0.2]}]\n";
   return text;

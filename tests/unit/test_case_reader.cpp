@@ -80,14 +80,13 @@ TEST(CaseReader, ReportsEveryErrorWithLineAndKey) {
   auto issues = issues_of(yaml);
   EXPECT_TRUE(names(issues, "material.solid_density"));
   EXPECT_TRUE(names(issues, "horizon"));
-  EXPECT_TRUE(names(issues, "material.poisson_ratio"));        // unknown key (typo)
-  EXPECT_TRUE(names(issues, "boundaries[0].tracton"));          // unknown key (typo)
-  EXPECT_TRUE(names(issues, "material.poissons_ratio"));       // then missing
+  EXPECT_TRUE(names(issues, "material.poisson_ratio"));   // unknown key (typo)
+  EXPECT_TRUE(names(issues, "boundaries[0].tracton"));    // unknown key (typo)
+  EXPECT_TRUE(names(issues, "material.poissons_ratio"));  // then missing
   for (const auto& i : issues) EXPECT_GT(i.line, 0) << i.key;
   // The density error points at the density line.
   for (const auto& i : issues)
     if (i.key == "material.solid_density") {
-
       EXPECT_EQ(i.line, 12);
     }
 }

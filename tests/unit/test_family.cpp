@@ -33,8 +33,9 @@ TEST(Family, CellListMatchesBruteForce2D) {
   b.nx = 17;
   b.ny = 9;
   b.factor = 3.0;
-  b.extra = "regions:\n  notch: {box: {min: [0.0, 0.02], max: [0.04, 0.025]}, remove: true}\n"
-            "boundaries:\n  - face: right\n    traction: {x: 1}\n";
+  b.extra =
+      "regions:\n  notch: {box: {min: [0.0, 0.02], max: [0.04, 0.025]}, remove: true}\n"
+      "boundaries:\n  - face: right\n    traction: {x: 1}\n";
   Case c = test::block_case(b);
   auto cloud = generate_points<2>(c);
   auto fam = build_family<2>(cloud, c.horizon);

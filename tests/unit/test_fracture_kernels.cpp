@@ -13,9 +13,9 @@ TEST(Precrack, SegmentCrossing2D) {
   c.origin = {0.0, 0.5, 0};
   c.edge_a = {1.0, 0.0, 0};
   EXPECT_TRUE(crosses<2>(Vec<2>(0.3, 0.4), Vec<2>(0.4, 0.6), c));
-  EXPECT_FALSE(crosses<2>(Vec<2>(0.3, 0.6), Vec<2>(0.4, 0.7), c));   // same side
-  EXPECT_FALSE(crosses<2>(Vec<2>(1.2, 0.4), Vec<2>(1.3, 0.6), c));   // beyond the crack's end
-  EXPECT_FALSE(crosses<2>(Vec<2>(0.1, 0.5), Vec<2>(0.4, 0.5), c));   // parallel
+  EXPECT_FALSE(crosses<2>(Vec<2>(0.3, 0.6), Vec<2>(0.4, 0.7), c));  // same side
+  EXPECT_FALSE(crosses<2>(Vec<2>(1.2, 0.4), Vec<2>(1.3, 0.6), c));  // beyond the crack's end
+  EXPECT_FALSE(crosses<2>(Vec<2>(0.1, 0.5), Vec<2>(0.4, 0.5), c));  // parallel
 }
 
 TEST(Precrack, ParallelogramCrossing3D) {
@@ -61,8 +61,7 @@ TEST(Precrack, BreaksExactlyTheBondsCrossingIt) {
   EXPECT_EQ(sim.broken_bonds(), broken);
   // A pre-crack's points are fractured by the damage rule (>= D_cr): the two rows that border it
   // along its length, not every point whose family it cuts.
-  for (Index i = 0; i < sim.cloud().size(); ++i)
-    EXPECT_EQ(sim.state().fractured[i], sim.state().damage[i] >= 0.35 ? 1 : 0) << i;
+  for (Index i = 0; i < sim.cloud().size(); ++i) EXPECT_EQ(sim.state().fractured[i], sim.state().damage[i] >= 0.35 ? 1 : 0) << i;
   EXPECT_TRUE(sim.state().fractured[test::nearest_point(sim, Vec<2>(0.0225, 0.0275))]);
   EXPECT_TRUE(sim.state().fractured[test::nearest_point(sim, Vec<2>(0.0225, 0.0325))]);
   EXPECT_FALSE(sim.state().fractured[test::nearest_point(sim, Vec<2>(0.0225, 0.0375))]);

@@ -63,7 +63,7 @@ TEST(Kgd, ToughnessVertexIsAGriffithCrackAtItsToughness) {
 TEST(Kgd, PowerLawsInTime) {
   const KgdInput in = example1();
   const KgdFracture k1 = kgd_toughness_vertex(in, 100.0), k8 = kgd_toughness_vertex(in, 800.0);
-  EXPECT_NEAR(k8.half_length / k1.half_length, 4.0, 1e-9);       // t^2/3
+  EXPECT_NEAR(k8.half_length / k1.half_length, 4.0, 1e-9);        // t^2/3
   EXPECT_NEAR(k8.wellbore_width / k1.wellbore_width, 2.0, 1e-9);  // t^1/3
   EXPECT_NEAR(k8.net_pressure / k1.net_pressure, 0.5, 1e-9);      // t^-1/3
   const KgdFracture m1 = kgd_viscosity_vertex(in, 100.0), m8 = kgd_viscosity_vertex(in, 800.0);

@@ -11,7 +11,7 @@ namespace {
 
 template <int Dim>
 struct Linear {
-  Mat<Dim> H;       // u = H X + c
+  Mat<Dim> H;  // u = H X + c
   Vec<Dim> c;
   Rot<Dim> theta0;  // theta = theta0 + g X
   RotMat<Dim> g;
@@ -72,7 +72,8 @@ void patch_test(double mu_c) {
     EXPECT_LT((s.wryness[i] - f.g).norm(), 1e-10 * f.g.norm()) << i;
     // Net force = V div(sigma); the only varying part is -2 mu_c W(theta(X)): div_a = 2 mu_c e_abk g_kb.
     Vec<Dim> div = Vec<Dim>::Zero();
-    if constexpr (Dim == 2) div = 2.0 * mu_c * Vec<2>(f.g(0, 1), -f.g(0, 0));
+    if constexpr (Dim == 2)
+      div = 2.0 * mu_c * Vec<2>(f.g(0, 1), -f.g(0, 0));
     else
       for (int a = 0; a < 3; ++a)
         for (int b = 0; b < 3; ++b)
@@ -108,7 +109,6 @@ TEST(V1PatchTest, NonSymmetricGradientWithMatchingRotation) {
     const auto& e = sim.state().strain[i];
     EXPECT_LT(std::abs(e(0, 1) - e(1, 0)), 1e-12);  // matching theta: symmetric strain
     if (test::interior(sim, i, 2.0)) {
-
       EXPECT_LT(sim.state().force[i].norm(), 1e-10 * force_scale(sim, i));
     }
   }
@@ -158,8 +158,10 @@ CheckerboardResult checkerboard(double G, double mu_c, bool rotation) {
   ExplicitDynamics<Dim> sim(test::block_case(b));
   auto& s = sim.state();
   for (Index i = 0; i < sim.cloud().size(); ++i) {
-    if (rotation) s.micro_rotation[i].setConstant(1e-3 * parity(sim, i));
-    else s.displacement[i].setConstant(1e-6 * parity(sim, i));
+    if (rotation)
+      s.micro_rotation[i].setConstant(1e-3 * parity(sim, i));
+    else
+      s.displacement[i].setConstant(1e-6 * parity(sim, i));
   }
   sim.refresh(true);
   CheckerboardResult r;

@@ -48,8 +48,7 @@ TEST(TimeFunction, TableInterpolatesAndHoldsEnds) {
 TEST(TimeFunction, HalfSineRateIsDerivative) {
   auto f = read("{function: half_sine, amplitude: 2, duration: 1}");
   const double h = 1e-6;
-  for (double t : {0.1, 0.4, 0.8})
-    EXPECT_NEAR(f->rate(t), (f->value(t + h) - f->value(t - h)) / (2 * h), 1e-6);
+  for (double t : {0.1, 0.4, 0.8}) EXPECT_NEAR(f->rate(t), (f->value(t + h) - f->value(t - h)) / (2 * h), 1e-6);
   EXPECT_DOUBLE_EQ(f->value(1.5), 0.0);
 }
 

@@ -23,7 +23,7 @@ struct Patch {
   int width = 6, height = 8;
   std::string order = "solid_first", bulk = "explicit";
   bool symmetry_sides = true;
-  double step_factor = 0.0;  // > 0: time.step = factor x the stable limit (override); else automatic
+  double step_factor = 0.0;                      // > 0: time.step = factor x the stable limit (override); else automatic
   std::string top = "{face: top, pressure: 0}";  // the drained top face (formulation.md §7)
   std::string water = "bulk_modulus: 2.2e9";
   std::string permeability = "2.7e-13";
@@ -35,9 +35,13 @@ test::Block patch_block(const Patch& p) {
   b.ny = p.height;
   b.dx = 0.05 / 6;
   b.mu_c = 0.0;
-  b.extra = "fluid:\n  water: {density: 1000, viscosity: 1.0e-3, " + p.water + "}\n  permeability: " + p.permeability + "\n"
-            "  retention: {model: saturated}\n  order: " + p.order + "\n  bulk_flow: " + p.bulk + "\n"
-            "boundaries:\n  - {face: bottom, symmetry: true}\n  - " + p.top + "\n";
+  b.extra = "fluid:\n  water: {density: 1000, viscosity: 1.0e-3, " + p.water + "}\n  permeability: " + p.permeability +
+            "\n"
+            "  retention: {model: saturated}\n  order: " +
+            p.order + "\n  bulk_flow: " + p.bulk +
+            "\n"
+            "boundaries:\n  - {face: bottom, symmetry: true}\n  - " +
+            p.top + "\n";
   if (p.symmetry_sides) b.extra += "  - {face: left, symmetry: true}\n  - {face: right, symmetry: true}\n";
   return b;
 }
@@ -113,7 +117,7 @@ class StepMap {
     mirror_layers<2>(mirrors, s.displacement, s.micro_rotation);
     mirror_layers<2>(mirrors, s.velocity, s.angular_velocity);
     sim_.fluid()->apply_images(sim_.time());  // every layer's pressure from the body's
-    sim_.refresh(false);  // the accelerations of this state, as the last step left them
+    sim_.refresh(false);                      // the accelerations of this state, as the last step left them
   }
   Eigen::VectorXd read() const {
     const auto& s = sim_.state();
@@ -202,14 +206,14 @@ TEST(CoupledStability, AutomaticStepIsBelowTheTrueLimit) {
 // drained and loaded (a skeleton layer whose pore force is the face's value), impermeable and
 // loaded (its layer mirrors the water and has no pore force), a drained reflected roller (a
 // moving mirror for the skeleton, the pressure reflected odd), an impermeable reflected roller (a
-// mirror for skeleton and water), and the layer method for the drained faces. A pore force that followed the reflected pressure of a loaded
-// drained face made V8 blow up at 0.04 s; a drained reflected roller whose layer pushed with the
-// face's pressure while its skeleton mirrored the body's, 1 + 9e-6 (it pushes with its image's).
+// mirror for skeleton and water), and the layer method for the drained faces. A pore force that followed the reflected pressure
+// of a loaded drained face made V8 blow up at 0.04 s; a drained reflected roller whose layer pushed with the face's pressure
+// while its skeleton mirrored the body's, 1 + 9e-6 (it pushes with its image's).
 TEST(CoupledStability, EveryFaceKindIsStable) {
-  for (const char* top : {"{face: top, pressure: 0}", "{face: top, traction: {y: 0}, pressure: 0}",
-                          "{face: top, traction: {y: 0}}", "{face: top, displacement: {y: 0}, pressure: 0}",
-                          "{face: top, displacement: {y: 0}}",
-                          "{face: top, pressure: 0, method: layer}", "{face: top, traction: {y: 0}, pressure: 0, method: layer}"})
+  for (const char* top :
+       {"{face: top, pressure: 0}", "{face: top, traction: {y: 0}, pressure: 0}", "{face: top, traction: {y: 0}}",
+        "{face: top, displacement: {y: 0}, pressure: 0}", "{face: top, displacement: {y: 0}}",
+        "{face: top, pressure: 0, method: layer}", "{face: top, traction: {y: 0}, pressure: 0, method: layer}"})
     for (const char* order : {"solid_first", "fluid_first"})
       for (const char* bulk : {"explicit", "implicit"}) {
         Patch p{6, 8, order, bulk, true};

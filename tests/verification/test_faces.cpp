@@ -40,12 +40,15 @@ double largest_error(const ExplicitDynamics<2>& sim, Value&& value, const std::f
 double steady_pressure_error(int rows, const std::string& method, const std::string& retention, double p_bottom, double p_top,
                              const std::function<double(double)>& exact) {
   test::Block b = column(rows);
-  b.extra = "fluid:\n  water: {density: 1000, viscosity: 1.0e-3, bulk_modulus: 2.2e9}\n  hydraulic_conductivity: 1.0e-6\n"
-            "  retention: " + retention + "\n  bulk_flow: implicit\n"
-            "boundaries:\n  - {face: left, symmetry: true}\n  - {face: right, symmetry: true}\n" +
-            fmt::format("  - {{face: bottom, pressure: {}, method: {}}}\n  - {{face: top, pressure: {}, method: {}}}\n", p_bottom,
-                        method, p_top, method) +
-            fmt::format("initial:\n  - {{pressure: {}}}\n", 0.5 * (p_bottom + p_top));
+  b.extra =
+      "fluid:\n  water: {density: 1000, viscosity: 1.0e-3, bulk_modulus: 2.2e9}\n  hydraulic_conductivity: 1.0e-6\n"
+      "  retention: " +
+      retention +
+      "\n  bulk_flow: implicit\n"
+      "boundaries:\n  - {face: left, symmetry: true}\n  - {face: right, symmetry: true}\n" +
+      fmt::format("  - {{face: bottom, pressure: {}, method: {}}}\n  - {{face: top, pressure: {}, method: {}}}\n", p_bottom,
+                  method, p_top, method) +
+      fmt::format("initial:\n  - {{pressure: {}}}\n", 0.5 * (p_bottom + p_top));
   ExplicitDynamics<2> sim(test::block_case(b));
   auto& fluid = *sim.fluid();
   const auto& p = fluid.state().pressure;
@@ -56,7 +59,8 @@ double steady_pressure_error(int rows, const std::string& method, const std::str
     for (std::size_t i = 0; i < p.size(); ++i) change = std::max(change, std::abs(p[i] - before[i]));
     if (change < 1e-9 * std::abs(p_top - p_bottom)) break;
   }
-  return largest_error(sim, [&](Index i) { return p[i]; }, exact, std::abs(p_top - p_bottom));
+  return largest_error(
+      sim, [&](Index i) { return p[i]; }, exact, std::abs(p_top - p_bottom));
 }
 
 void print_orders(const char* what, const std::vector<double>& errors) {
@@ -82,7 +86,7 @@ TEST(Faces, ReflectedPressureHoldsASaturatedProfileExactly) {
   print_orders("saturated steady column, reflection", reflected);
   print_orders("saturated steady column, layer method", layer);
   for (double e : reflected) EXPECT_LT(e, 1e-8);  // a linear profile is the odd reflection's own
-  EXPECT_GT(layer.back(), 1e-3);                   // the layer's value acts outside the face
+  EXPECT_GT(layer.back(), 1e-3);                  // the layer's value acts outside the face
   EXPECT_GT(order(layer), 0.8);
 }
 
@@ -132,15 +136,18 @@ double gravity_column_error(int rows, const std::string& method) {
   b.porosity = 0.0;
   b.end = 0.1 * rows;  // the relaxation takes longer on a finer grid (500 steps per 10 rows)
   b.time_extra = ", step: 2.0e-3, quasi_static: {}";
-  b.extra = "gravity: [0, -1000.0]\nboundaries:\n  - {face: left, symmetry: true}\n  - {face: right, symmetry: true}\n" +
-            fmt::format("  - {{face: bottom, displacement: {{y: 0}}, method: {0}}}\n  - {{face: top, displacement: {{y: 0}}, method: {0}}}\n",
-                        method);
+  b.extra =
+      "gravity: [0, -1000.0]\nboundaries:\n  - {face: left, symmetry: true}\n  - {face: right, symmetry: true}\n" +
+      fmt::format(
+          "  - {{face: bottom, displacement: {{y: 0}}, method: {0}}}\n  - {{face: top, displacement: {{y: 0}}, method: {0}}}\n",
+          method);
   ExplicitDynamics<2> sim(test::block_case(b));
   for (long k = 0; k < sim.total_steps(); ++k) sim.step(false);
   const auto& m = sim.spec().material;
   const double rho = m.dry_density(), modulus = m.lambda + 2.0 * m.shear;
   auto exact = [&](double y) { return 1000.0 * rho / (2.0 * modulus) * (y * y - y); };  // M u'' = -rho g_y
-  return largest_error(sim, [&](Index i) { return sim.state().displacement[i][1]; }, exact, std::abs(exact(0.5)));
+  return largest_error(
+      sim, [&](Index i) { return sim.state().displacement[i][1]; }, exact, std::abs(exact(0.5)));
 }
 
 }  // namespace
@@ -169,11 +176,12 @@ TEST(Faces, BlockCompressedThroughItsFacesCarriesAUniformTotalStress) {
   b.dx = 0.01;
   b.end = 1.0;
   b.time_extra = ", step: 1.0e-3, quasi_static: {}";
-  b.extra = "fluid:\n  water: {density: 1000, viscosity: 1.0e-3, bulk_modulus: 2.2e9}\n  permeability: 1.0e-18\n"
-            "  retention: {model: saturated}\n"
-            "boundaries:\n  - {face: left, symmetry: true}\n  - {face: bottom, symmetry: true}\n"
-            "  - {face: right, displacement: {x: 0}}\n"
-            "  - {face: top, displacement: {y: {function: ramp_hold, value: -2.0e-5, ramp_time: 0.3}}}\n";
+  b.extra =
+      "fluid:\n  water: {density: 1000, viscosity: 1.0e-3, bulk_modulus: 2.2e9}\n  permeability: 1.0e-18\n"
+      "  retention: {model: saturated}\n"
+      "boundaries:\n  - {face: left, symmetry: true}\n  - {face: bottom, symmetry: true}\n"
+      "  - {face: right, displacement: {x: 0}}\n"
+      "  - {face: top, displacement: {y: {function: ramp_hold, value: -2.0e-5, ramp_time: 0.3}}}\n";
   ExplicitDynamics<2> sim(test::block_case(b));
   for (long k = 0; k < sim.total_steps(); ++k) sim.step(false);
   sim.refresh(false);

@@ -60,8 +60,7 @@ fracture:
   - face: right
     velocity: {{x: {{function: ramp_hold, value: 0.1, ramp_time: 2.0e-4}}}}
 )",
-                        Dim == 3 ? ", -1" : "", x_mid - band - 1e-9, Dim == 3 ? ", 1" : "", x_mid + band + 1e-9, g_cr,
-                        cracks);
+                        Dim == 3 ? ", -1" : "", x_mid - band - 1e-9, Dim == 3 ? ", 1" : "", x_mid + band + 1e-9, g_cr, cracks);
   ExplicitDynamics<Dim> sim(test::block_case(b));
   const long precut = sim.broken_bonds();
   EXPECT_GT(precut, 0);
@@ -72,8 +71,8 @@ fracture:
   const Energies e = sim.energies();
   const double lost = e.external_work - e.kinetic - e.strain;
   const double area = (height - 2 * notch) * (Dim == 2 ? 1.0 : height - 2 * notch);
-  std::printf("%d-D: separated at t = %.3e s; energy lost %.4g J, G_cr x area %.4g J (%+.1f %%); bond-work sum %.4g J\n",
-              Dim, sim.time(), lost, g_cr * area, 100 * (lost / (g_cr * area) - 1), e.dissipated);
+  std::printf("%d-D: separated at t = %.3e s; energy lost %.4g J, G_cr x area %.4g J (%+.1f %%); bond-work sum %.4g J\n", Dim,
+              sim.time(), lost, g_cr * area, 100 * (lost / (g_cr * area) - 1), e.dissipated);
   EXPECT_NEAR(lost / (g_cr * area), 1.0, 0.10);
 }
 

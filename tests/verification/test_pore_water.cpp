@@ -41,7 +41,8 @@ struct FluidRig {
   FlowStabilization stab;
 
   explicit FluidRig(const test::Block& b)
-      : sim(test::block_case(b)), fluid(sim.spec(), sim.mesh()),
+      : sim(test::block_case(b)),
+        fluid(sim.spec(), sim.mesh()),
         ctx{Vec<2>::Zero(), sim.spec().spacing, sim.spec().material.porosity},
         stab(flow_stabilization(2, sim.spec().fluid.stabilization, sim.spec().horizon, 1.0)) {
     fluid.start(sim.mesh(), sim.state());
@@ -303,10 +304,12 @@ double band_flux_ratio(const std::string& mode) {
   test::Block b;
   b.nx = 36;
   b.ny = 8;
-  b.extra = "fluid:\n  water: {viscosity: 1.0e-3}\n  hydraulic_conductivity: 1.0e-20\n  retention: {model: saturated}\n"
-            "  residual_aperture: 1.0e-4\n  fracture_flow: " + mode + "\n" +
-            "fracture:\n  energy_release_rate: 1.0e6\n  precracks:\n    - {from: [-0.03, 0.02], to: [0.21, 0.02]}\n"
-            "boundaries:\n  - {face: left, pressure: 1.0e5}\n  - {face: right, pressure: 0}\n";
+  b.extra =
+      "fluid:\n  water: {viscosity: 1.0e-3}\n  hydraulic_conductivity: 1.0e-20\n  retention: {model: saturated}\n"
+      "  residual_aperture: 1.0e-4\n  fracture_flow: " +
+      mode + "\n" +
+      "fracture:\n  energy_release_rate: 1.0e6\n  precracks:\n    - {from: [-0.03, 0.02], to: [0.21, 0.02]}\n"
+      "boundaries:\n  - {face: left, pressure: 1.0e5}\n  - {face: right, pressure: 0}\n";
   FluidRig rig(b);
   // The skeleton stays at rest (the crack width is 0, so the aperture is a_min = a everywhere).
   // Steady after a few L^2 / D (D = a^2 K_w / (12 mu) = 1.8e3 m^2/s): 1.8e-5 s.
@@ -333,7 +336,6 @@ TEST(FractureFlow, V10UniformApertureBandCarriesTheCubicLawFlux) {
     RecordProperty(std::string("cubic_law_flux_ratio_") + mode, std::to_string(ratio));
   }
 }
-
 
 TEST(FractureFlow, BulkAndFractureExchangeConservesWater) {
   // A closed block (no pressure faces): a pre-crack whose fracture space starts at a deeper
@@ -415,9 +417,11 @@ TEST(ImplicitBulk, AssembledOperatorIsTheExplicitDivergence) {
   // divergence compute_bulk_rates computes, at every unknown point.
   test::Block b = fluid_block(
       "fluid:\n  water: {density: 1000, viscosity: 1.0e-3, bulk_modulus: 2.2e9}\n"
-      "  hydraulic_conductivity: 1.0e-7\n  retention: {air_entry_pressure: 5.0e4, n: 1.8}\n", 14);
-  b.extra += "boundaries:\n  - {face: left, symmetry: true}\n  - {face: bottom, symmetry: true}\n"
-             "  - {face: top, pressure: -2.0e4}\n";
+      "  hydraulic_conductivity: 1.0e-7\n  retention: {air_entry_pressure: 5.0e4, n: 1.8}\n",
+      14);
+  b.extra +=
+      "boundaries:\n  - {face: left, symmetry: true}\n  - {face: bottom, symmetry: true}\n"
+      "  - {face: top, pressure: -2.0e4}\n";
   FluidRig rig(b);
   rig.ctx.water_weight = Vec<2>(0.0, -9810.0);
   ASSERT_FALSE(rig.sim.cloud().mirrors.empty());
@@ -473,10 +477,11 @@ TEST(ImplicitBulk, AssembledOperatorIsTheExplicitDivergence3D) {
   test::Block b;
   b.dim = 3;
   b.nx = b.ny = b.nz = 7;
-  b.extra = "fluid:\n  water: {density: 1000, viscosity: 1.0e-3, bulk_modulus: 2.2e9}\n"
-            "  hydraulic_conductivity: 1.0e-7\n  retention: {air_entry_pressure: 5.0e4, n: 1.8}\n"
-            "boundaries:\n  - {face: left, symmetry: true}\n  - {face: front, symmetry: true}\n"
-            "  - {face: top, pressure: -2.0e4}\n";
+  b.extra =
+      "fluid:\n  water: {density: 1000, viscosity: 1.0e-3, bulk_modulus: 2.2e9}\n"
+      "  hydraulic_conductivity: 1.0e-7\n  retention: {air_entry_pressure: 5.0e4, n: 1.8}\n"
+      "boundaries:\n  - {face: left, symmetry: true}\n  - {face: front, symmetry: true}\n"
+      "  - {face: top, pressure: -2.0e4}\n";
   ExplicitDynamics<3> sim(test::block_case(b));
   PoreFluid<3> fluid(sim.spec(), sim.mesh());
   FluidContext<3> ctx{Vec<3>(0.0, -9810.0, 0.0), sim.spec().spacing, sim.spec().material.porosity};

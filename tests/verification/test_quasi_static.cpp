@@ -24,8 +24,9 @@ test::Block loaded_plate() {
   b.porosity = 0.0;
   b.end = 0.4;
   b.time_extra = ", step: 1.0e-3, quasi_static: {}";
-  b.extra = "boundaries:\n  - {face: left, symmetry: true}\n  - {face: bottom, symmetry: true}\n"
-            "  - {face: right, traction: {x: 1.0e6}}\n";
+  b.extra =
+      "boundaries:\n  - {face: left, symmetry: true}\n  - {face: bottom, symmetry: true}\n"
+      "  - {face: right, traction: {x: 1.0e6}}\n";
   return b;
 }
 

@@ -17,8 +17,10 @@ constexpr int dofs_per_point = Dim + DimTraits<Dim>::rot;
 
 template <int Dim>
 void set_dof(SolidState<Dim>& s, Index i, int d, double value) {
-  if (d < Dim) s.displacement[i][d] = value;
-  else s.micro_rotation[i][d - Dim] = value;
+  if (d < Dim)
+    s.displacement[i][d] = value;
+  else
+    s.micro_rotation[i][d - Dim] = value;
 }
 
 template <int Dim>
@@ -107,7 +109,6 @@ void stable_step_is_conservative(double G, double mu_c, int n) {
   EXPECT_GE(dt_bound, 0.3 * dt_true) << "the bound is needlessly small";
   std::printf("dim %d G %.2f mu_c %.2g: dt_bound / dt_true = %.3f\n", Dim, G, mu_c, dt_bound / dt_true);
 }
-
 
 // Rigid modes: two translations + a rigid rotation with matching theta (2-D); 3 + 3 in 3-D.
 // Without stabilization the checkerboard family of modes is nearly free (only the patch's

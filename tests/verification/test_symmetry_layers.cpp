@@ -15,8 +15,10 @@ using namespace muppm;
 namespace {
 
 void set_dof(SolidState<2>& s, Index i, int d, double value) {
-  if (d < 2) s.displacement[i][d] = value;
-  else s.micro_rotation[i][0] = value;
+  if (d < 2)
+    s.displacement[i][d] = value;
+  else
+    s.micro_rotation[i][0] = value;
 }
 
 // -dF/dq over the body points' degrees of freedom, the layer points slaved to their images.
@@ -54,8 +56,9 @@ TEST(SymmetryLayers, StiffnessStaysSymmetricAndPositive) {
   b.nx = 3;
   b.ny = 8;
   b.dx = 1.0 / 60;  // not a binary fraction: bonds exactly a horizon long must still be found
-  b.extra = "boundaries:\n  - {face: left, symmetry: true}\n  - {face: right, symmetry: true}\n"
-            "  - {face: bottom, symmetry: true}\n  - {face: top, traction: {y: 0}}\n";
+  b.extra =
+      "boundaries:\n  - {face: left, symmetry: true}\n  - {face: right, symmetry: true}\n"
+      "  - {face: bottom, symmetry: true}\n  - {face: top, traction: {y: 0}}\n";
   ExplicitDynamics<2> sim(test::block_case(b));
   EXPECT_GT(sim.cloud().mirrors.size(), 0u);
   std::vector<Index> body;

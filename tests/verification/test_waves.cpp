@@ -29,8 +29,8 @@ double pulse_speed(int polarization, const WaveSetup& w) {
   for (int a = 0; a < Dim; ++a)
     if (a != polarization) holds += fmt::format("{}{}: 0", holds.empty() ? "" : ", ", "xyz"[a]);
   b.extra = "boundaries:\n";
-  for (std::string face : Dim == 2 ? std::vector<std::string>{"bottom", "top"}
-                                   : std::vector<std::string>{"bottom", "top", "back", "front"})
+  for (std::string face :
+       Dim == 2 ? std::vector<std::string>{"bottom", "top"} : std::vector<std::string>{"bottom", "top", "back", "front"})
     b.extra += fmt::format("  - face: {}\n    displacement: {{{}}}\n", face, holds);
   ExplicitDynamics<Dim> sim(test::block_case(b));
   for (Index i = 0; i < sim.cloud().size(); ++i) {
@@ -128,7 +128,7 @@ TEST(BoundaryLayers, VelocityLayerLaunchesTheImpedanceStress) {
   const double expected = m.dry_density() * std::sqrt(m.p_wave_modulus() / m.dry_density()) * v0;
   const double measured = stress_behind_front(
       "  - face: bottom\n    velocity: {y: {function: ramp_hold, value: -0.1, ramp_time: 3.0e-5}}\n", 0.03, 0.11);
-  std::printf("bottom pulled at 0.1 m/s: stress behind the front %.4g Pa, rho c_p v0 = %.4g Pa (%+.2f %%)\n", measured,
-              expected, 100 * (measured / expected - 1));
+  std::printf("bottom pulled at 0.1 m/s: stress behind the front %.4g Pa, rho c_p v0 = %.4g Pa (%+.2f %%)\n", measured, expected,
+              100 * (measured / expected - 1));
   EXPECT_NEAR(measured / expected, 1.0, 0.03);
 }

@@ -37,8 +37,10 @@ CrackMetrics measure_cracks(const Case& c, const PointCloud<Dim>& cloud, const S
     for (long row = 0; row < ny; ++row) {
       if (!grid[row * nx + col]) continue;
       auto& list = bands[col];
-      if (!list.empty() && row - list.back().hi - 1 < min_gap) list.back().hi = static_cast<int>(row);
-      else list.push_back({static_cast<int>(row), static_cast<int>(row)});
+      if (!list.empty() && row - list.back().hi - 1 < min_gap)
+        list.back().hi = static_cast<int>(row);
+      else
+        list.push_back({static_cast<int>(row), static_cast<int>(row)});
     }
   CrackMetrics m;
   for (long col = 0; col + 1 < nx; ++col)

@@ -20,10 +20,10 @@ struct CrackTip {
 };
 
 struct CrackMetrics {
-  int branch_count = 0;        // most separate damaged bands met by one vertical line
-  double length = 0.0;         // total length of the crack paths (sum over linked band centres)
-  std::vector<CrackTip> tips;  // free ends of crack paths inside the body
-  double lead_x = 0.0, lead_y = 0.0;  // the tip furthest along +x (or the rightmost band)
+  int branch_count = 0;                         // most separate damaged bands met by one vertical line
+  double length = 0.0;                          // total length of the crack paths (sum over linked band centres)
+  std::vector<CrackTip> tips;                   // free ends of crack paths inside the body
+  double lead_x = 0.0, lead_y = 0.0;            // the tip furthest along +x (or the rightmost band)
   std::vector<std::pair<double, int>> profile;  // (x of the vertical line, bands met)
   bool any = false;
 };

@@ -65,8 +65,7 @@ double median(std::vector<double>& values) {
 
 template <int Dim>
 CrackPressures measure_crack_pressures(const PointCloud<Dim>& cloud, const std::vector<unsigned char>& fractured,
-                                       const std::vector<double>& pressure, const std::vector<CrackTip>& tips,
-                                       double horizon) {
+                                       const std::vector<double>& pressure, const std::vector<CrackTip>& tips, double horizon) {
   CrackPressures out;
   std::vector<double> at_tips, on_path, far_away;
   const FracturedBuckets<Dim> buckets(cloud, fractured, 5.0 * horizon);

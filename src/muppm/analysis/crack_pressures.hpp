@@ -19,7 +19,6 @@ struct CrackPressures {
 
 template <int Dim>
 CrackPressures measure_crack_pressures(const PointCloud<Dim>& cloud, const std::vector<unsigned char>& fractured,
-                                       const std::vector<double>& pressure, const std::vector<CrackTip>& tips,
-                                       double horizon);
+                                       const std::vector<double>& pressure, const std::vector<CrackTip>& tips, double horizon);
 
 }  // namespace muppm

@@ -69,8 +69,8 @@ KgdFracture kgd_geertsma_de_klerk(const KgdInput& in, double t) {
   check_time(t);
   const KgdScales s = kgd_scales(in);
   const double e = s.plane_strain_modulus, mu = in.viscosity, q3 = std::pow(0.5 * in.total_rate, 3);
-  return {0.539 * std::pow(q3 * e / mu, 1.0 / 6.0) * std::pow(t, 2.0 / 3.0), 2.36 * std::pow(q3 * mu / e, 1.0 / 6.0) * std::cbrt(t),
-          1.09 * std::cbrt(e * e * mu / t)};
+  return {0.539 * std::pow(q3 * e / mu, 1.0 / 6.0) * std::pow(t, 2.0 / 3.0),
+          2.36 * std::pow(q3 * mu / e, 1.0 / 6.0) * std::cbrt(t), 1.09 * std::cbrt(e * e * mu / t)};
 }
 
 double kgd_toughness_vertex_opening(const KgdInput& in, double t, double x) {

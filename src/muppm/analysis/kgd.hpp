@@ -10,11 +10,11 @@
 namespace muppm {
 
 struct KgdInput {
-  double youngs_modulus = 0.0;    // E (Pa)
-  double poissons_ratio = 0.0;    // nu
-  double viscosity = 0.0;         // mu of the injected fluid (Pa s)
-  double fracture_energy = 0.0;   // G_cr (J/m^2)
-  double total_rate = 0.0;        // Q0, both wings (m^2/s)
+  double youngs_modulus = 0.0;   // E (Pa)
+  double poissons_ratio = 0.0;   // nu
+  double viscosity = 0.0;        // mu of the injected fluid (Pa s)
+  double fracture_energy = 0.0;  // G_cr (J/m^2)
+  double total_rate = 0.0;       // Q0, both wings (m^2/s)
 };
 
 struct KgdScales {

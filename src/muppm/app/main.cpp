@@ -1,13 +1,13 @@
 // The muppm command line: run a case, check a case (every error at once), version, help.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 
 #include "muppm/core/error.hpp"
-#include "muppm_git_version.hpp"
 #include "muppm/io/case.hpp"
 #include "muppm/solvers/run_case.hpp"
+#include "muppm_git_version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"muppm: coupled micro-periporomechanics (dynamic fracture of unsaturated porous media)"};
@@ -35,8 +35,8 @@ int main(int argc, char** argv) {
       options.threads = threads;
       options.progress = !quiet;
       auto summary = muppm::run_case(c, options);
-      fmt::print("muppm: {} steps in {:.2f} s, {:.3e} bond-steps/s; results in {}\n", summary.steps,
-                 summary.loop_seconds, summary.bond_steps_per_second, options.out_dir);
+      fmt::print("muppm: {} steps in {:.2f} s, {:.3e} bond-steps/s; results in {}\n", summary.steps, summary.loop_seconds,
+                 summary.bond_steps_per_second, options.out_dir);
     } else if (*check) {
       muppm::Case c = muppm::read_case_file(check_file);
       muppm::check_case(c);

@@ -16,13 +16,18 @@ struct DimTraits {
   static constexpr int rot = (Dim == 2) ? 1 : 3;  // components of a micro-rotation
 };
 
-template <int Dim> using Vec = Eigen::Matrix<double, Dim, 1>;
-template <int Dim> using Mat = Eigen::Matrix<double, Dim, Dim>;
-template <int Dim> using Rot = Eigen::Matrix<double, DimTraits<Dim>::rot, 1>;
+template <int Dim>
+using Vec = Eigen::Matrix<double, Dim, 1>;
+template <int Dim>
+using Mat = Eigen::Matrix<double, Dim, Dim>;
+template <int Dim>
+using Rot = Eigen::Matrix<double, DimTraits<Dim>::rot, 1>;
 // Wryness and couple stress: rotation components x space directions (2-D: 1 x 2).
-template <int Dim> using RotMat = Eigen::Matrix<double, DimTraits<Dim>::rot, Dim>;
+template <int Dim>
+using RotMat = Eigen::Matrix<double, DimTraits<Dim>::rot, Dim>;
 
-template <class T> using Array = std::vector<T, Eigen::aligned_allocator<T>>;
+template <class T>
+using Array = std::vector<T, Eigen::aligned_allocator<T>>;
 
 // theta x xi. 2-D: theta is the out-of-plane component, theta x xi = theta (-xi_y, xi_x)
 // (formulation.md §1).
@@ -46,8 +51,6 @@ inline Mat<3> skew(const Rot<3>& t) {
 
 // Axial vector of the antisymmetric part of a tensor, "e_kab s_ba" (the moment of a stress).
 inline Rot<2> axial_moment(const Mat<2>& s) { return Rot<2>(s(1, 0) - s(0, 1)); }
-inline Rot<3> axial_moment(const Mat<3>& s) {
-  return Rot<3>(s(2, 1) - s(1, 2), s(0, 2) - s(2, 0), s(1, 0) - s(0, 1));
-}
+inline Rot<3> axial_moment(const Mat<3>& s) { return Rot<3>(s(2, 1) - s(1, 2), s(0, 2) - s(2, 0), s(1, 0) - s(0, 1)); }
 
 }  // namespace muppm

@@ -96,11 +96,13 @@ PointCloud<Dim> generate_points(const Case& c) {
       axes |= 1u << a;
     }
     const auto found = index_of.find(key(image));
-    const bool image_ok = found != index_of.end() &&
-                          (cloud.layer[found->second] < 0 || !c.boundaries[cloud.layer[found->second]].symmetry);
+    const bool image_ok =
+        found != index_of.end() && (cloud.layer[found->second] < 0 || !c.boundaries[cloud.layer[found->second]].symmetry);
     if (!image_ok)
-      throw Error(fmt::format("the symmetry face '{}' mirrors a point that is not generated (a removed region "
-                              "within one horizon of the face?)", c.boundaries[layer].face.name));
+      throw Error(
+          fmt::format("the symmetry face '{}' mirrors a point that is not generated (a removed region "
+                      "within one horizon of the face?)",
+                      c.boundaries[layer].face.name));
     cloud.mirrors.push_back({i, found->second, axes, {}});
   }
   // Other layers: the image of each point across its own face (a body point, when the body is at

@@ -13,8 +13,8 @@ namespace muppm {
 
 // A point of a symmetry layer and its mirror image in the body (formulation.md §7).
 struct MirrorPair {
-  Index point;  // the layer point
-  Index image;   // the point reflected across the face(s): a body point or another layer's
+  Index point;    // the layer point
+  Index image;    // the point reflected across the face(s): a body point or another layer's
   unsigned axes;  // bit a set: reflected across the face normal to axis a
   // A reflected roller's (formulation.md §7): per axis, the plane's normal displacement u_b(t),
   // so that the layer's u = R u_image + 2 u_b n (two at a corner between rollers); null: fixed.
@@ -28,7 +28,7 @@ struct PointCloud {
   // -1 for body points; otherwise the index into Case::boundaries of the layer the point belongs to.
   std::vector<int> layer;
   double spacing = 0.0;
-  double thickness = 1.0;  // 2-D out-of-plane thickness (1 in 3-D)
+  double thickness = 1.0;           // 2-D out-of-plane thickness (1 in 3-D)
   std::vector<MirrorPair> mirrors;  // the points of symmetry layers, each with its image
   // A point of another face's layer: the body point it reflects across that face (its face's
   // axis is the reflected one), -1 where there is none (body points, symmetry layers, or a body

@@ -18,9 +18,9 @@ struct FluidState {
   std::vector<unsigned char> has_fracture;  // the point is fractured and carries p_f (sticky)
 
   // Constitutive values at the current pressures (§3, §5).
-  std::vector<double> saturation, storage, mobility;                 // S_r, C, k_r k / mu_w
+  std::vector<double> saturation, storage, mobility;                             // S_r, C, k_r k / mu_w
   std::vector<double> fracture_saturation, fracture_storage, fracture_mobility;  // S_rf, A (dS/dp + S/K_w), M_f
-  std::vector<double> fracture_fraction;      // A_i: fracture volume per point volume, now
+  std::vector<double> fracture_fraction;                                         // A_i: fracture volume per point volume, now
   std::vector<double> fracture_fraction_old;  // A_i at the last opening update (the opening storage)
   // With the crack-compliance coupling (fluid.crack_compliance): the water held in the fracture
   // space per point volume, a state of its own (the skeleton's opening lags it), and the
@@ -61,13 +61,33 @@ struct FluidState {
   // At prescribed points, the water flowing in from the body per unit volume (1/s): summed
   // over the layers it is the outflow through the boundary.
   std::vector<double> boundary_inflow, fracture_boundary_inflow;  // bulk, fracture space
-  std::vector<double> exchange_integral;  // the exchange over the fracture sub-steps (per volume)
+  std::vector<double> exchange_integral;                          // the exchange over the fracture sub-steps (per volume)
 
   void resize(Index n) {
-    for (auto* a : {&pressure, &fracture_pressure, &saturation, &storage, &mobility, &fracture_saturation,
-                    &fracture_storage, &fracture_mobility, &fracture_fraction, &fracture_fraction_old, &fracture_content, &fracture_compliance,
-                    &inverse_length_sum, &fracture_norm, &volumetric_strain, &volumetric_rate, &rate,
-                    &fracture_rate, &exchange, &source, &fracture_source, &boundary_inflow, &fracture_boundary_inflow, &exchange_integral,
+    for (auto* a : {&pressure,
+                    &fracture_pressure,
+                    &saturation,
+                    &storage,
+                    &mobility,
+                    &fracture_saturation,
+                    &fracture_storage,
+                    &fracture_mobility,
+                    &fracture_fraction,
+                    &fracture_fraction_old,
+                    &fracture_content,
+                    &fracture_compliance,
+                    &inverse_length_sum,
+                    &fracture_norm,
+                    &volumetric_strain,
+                    &volumetric_rate,
+                    &rate,
+                    &fracture_rate,
+                    &exchange,
+                    &source,
+                    &fracture_source,
+                    &boundary_inflow,
+                    &fracture_boundary_inflow,
+                    &exchange_integral,
                     &boundary_value})
       a->assign(n, 0.0);
     has_fracture.assign(n, 0);

@@ -20,22 +20,22 @@ struct SolidState {
 
   // Kinematics (formulation.md §2): inverse solid shape tensor, strain (17), wryness (18).
   Array<M> shape_inv;
-  Array<M> shape_weighted;  // K'_i = sum rho w xi(x)xi / |xi| V_j, the stabilization's shape tensor
-  std::vector<unsigned char> shape_ok;  // 0: too few intact bonds, no correspondence stress
+  Array<M> shape_weighted;                // K'_i = sum rho w xi(x)xi / |xi| V_j, the stabilization's shape tensor
+  std::vector<unsigned char> shape_ok;    // 0: too few intact bonds, no correspondence stress
   std::vector<double> shape_min_initial;  // lambda_min(K_i) with every bond intact (0: not yet set)
   Array<M> strain;
   Array<RM> wryness;
 
   // Constitutive results (§3) and the per-point factors of the force states (29)-(30).
-  Array<M> initial_stress;            // sigma_bar_0
+  Array<M> initial_stress;                // sigma_bar_0
   std::vector<double> initial_stress_zz;  // 2-D out-of-plane part of sigma_bar_0 (output only)
-  Array<M> stress;                    // sigma_bar
-  Array<RM> couple_stress;            // m
+  Array<M> stress;                        // sigma_bar
+  Array<RM> couple_stress;                // m
   // Consistency stresses of the stabilization, Z_i (formulation.md §4): zero on affine fields.
   Array<M> stab_stress;
   Array<RM> stab_couple;
-  Array<M> stress_shape;              // (sigma_bar - Z) K^-1
-  Array<RM> couple_shape;             // (m - Z_theta) K^-1
+  Array<M> stress_shape;   // (sigma_bar - Z) K^-1
+  Array<RM> couple_shape;  // (m - Z_theta) K^-1
 
   // Internal and external force and moment per point (not per volume).
   Array<V> force, external_force;
@@ -55,7 +55,8 @@ struct SolidState {
     for (auto* a : {&displacement, &velocity, &acceleration, &force, &external_force, &pore_force}) a->assign(n, V::Zero());
     for (auto* a : {&micro_rotation, &angular_velocity, &angular_acceleration, &moment, &external_moment, &pore_moment})
       a->assign(n, R::Zero());
-    for (auto* a : {&shape_inv, &shape_weighted, &strain, &initial_stress, &stress, &stab_stress, &stress_shape}) a->assign(n, M::Zero());
+    for (auto* a : {&shape_inv, &shape_weighted, &strain, &initial_stress, &stress, &stab_stress, &stress_shape})
+      a->assign(n, M::Zero());
     for (auto* a : {&wryness, &couple_stress, &stab_couple, &couple_shape}) a->assign(n, RM::Zero());
     mass.assign(n, 0.0);
     inertia.assign(n, 0.0);

@@ -80,8 +80,7 @@ struct BoundarySpec {
   // Whether the layer mirrors the body about the face moved by its prescribed normal
   // displacement (a reflected roller: only the normal component prescribed; formulation.md §7).
   bool reflects_displacement() const {
-    return reflected && loads.size() == 1 && loads[0].kind == LoadKind::displacement &&
-           loads[0].component == face.axis;
+    return reflected && loads.size() == 1 && loads[0].kind == LoadKind::displacement && loads[0].component == face.axis;
   }
 };
 
@@ -89,8 +88,8 @@ struct InitialSpec {
   std::string region = "all";
   std::optional<Triple> displacement, velocity, micro_rotation, angular_velocity;
   std::optional<std::array<double, 9>> effective_stress;  // row-major 3x3
-  bool effective_stress_balances_pressure = false;  // sigma_bar_0 = S_r(p0) p0 1: zero total stress
-  std::optional<double> pressure, fracture_pressure;    // initial p and p_f (Pa)
+  bool effective_stress_balances_pressure = false;        // sigma_bar_0 = S_r(p0) p0 1: zero total stress
+  std::optional<double> pressure, fracture_pressure;      // initial p and p_f (Pa)
 };
 
 // Water injected into the fracture spaces (hydraulic fracture): the rate (m^2/s per unit thickness
@@ -128,10 +127,10 @@ struct PlotSpec {
 };
 
 struct OutputSpec {
-  long every = 0;                 // snapshot every N steps (0: only at `times`, first and last)
-  std::vector<double> times;      // snapshot at the first step reaching each time
+  long every = 0;             // snapshot every N steps (0: only at `times`, first and last)
+  std::vector<double> times;  // snapshot at the first step reaching each time
   std::vector<std::string> fields;
-  long series_every = 10;         // series.csv row every N steps
+  long series_every = 10;  // series.csv row every N steps
   std::vector<Probe> probes;
   PlotSpec plot;
 };

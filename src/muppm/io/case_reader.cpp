@@ -14,13 +14,13 @@
 namespace muppm {
 
 const std::vector<std::string> known_output_fields = {
-    "displacement", "velocity", "micro_rotation", "angular_velocity", "stress", "couple_stress",
-    "strain", "strain_energy_density", "volume", "boundary_layer", "damage", "fractured", "crack_width", "bond_work_ratio",
-    "pore_pressure", "fracture_pressure", "saturation"};
+    "displacement", "velocity",        "micro_rotation", "angular_velocity",
+    "stress",       "couple_stress",   "strain",         "strain_energy_density",
+    "volume",       "boundary_layer",  "damage",         "fractured",
+    "crack_width",  "bond_work_ratio", "pore_pressure",  "fracture_pressure",
+    "saturation"};
 
-long Case::layer_rows() const {
-  return std::max<long>(1, static_cast<long>(std::ceil(horizon / spacing - 1e-6)));
-}
+long Case::layer_rows() const { return std::max<long>(1, static_cast<long>(std::ceil(horizon / spacing - 1e-6))); }
 
 namespace {
 
@@ -34,10 +34,9 @@ std::optional<int> component_index(const std::string& name, int dim) {
 
 std::optional<Face> face_from_name(const std::string& name, int dim) {
   static const std::vector<std::pair<std::string, Face>> faces = {
-      {"left", {0, -1, "left"}},   {"right", {0, +1, "right"}}, {"bottom", {1, -1, "bottom"}},
-      {"top", {1, +1, "top"}},     {"back", {2, -1, "back"}},   {"front", {2, +1, "front"}},
-      {"-x", {0, -1, "left"}},     {"+x", {0, +1, "right"}},    {"-y", {1, -1, "bottom"}},
-      {"+y", {1, +1, "top"}},      {"-z", {2, -1, "back"}},     {"+z", {2, +1, "front"}}};
+      {"left", {0, -1, "left"}}, {"right", {0, +1, "right"}}, {"bottom", {1, -1, "bottom"}}, {"top", {1, +1, "top"}},
+      {"back", {2, -1, "back"}}, {"front", {2, +1, "front"}}, {"-x", {0, -1, "left"}},       {"+x", {0, +1, "right"}},
+      {"-y", {1, -1, "bottom"}}, {"+y", {1, +1, "top"}},      {"-z", {2, -1, "back"}},       {"+z", {2, +1, "front"}}};
   for (const auto& [n, f] : faces)
     if (n == name && f.axis < dim) return f;
   return std::nullopt;
@@ -148,8 +147,10 @@ class CaseReader {
       r.error("thickness", "only 2-D cases have a thickness");
     }
     if (spacing.has_value() == points.has_value()) {
-      if (!r.has("spacing") && !r.has("points")) r.error("spacing", "give either spacing or points");
-      else if (spacing && points) r.error("points", "give either spacing or points, not both");
+      if (!r.has("spacing") && !r.has("points"))
+        r.error("spacing", "give either spacing or points");
+      else if (spacing && points)
+        r.error("points", "give either spacing or points, not both");
     }
     r.finish();
     if (!box) return;
@@ -181,8 +182,8 @@ class CaseReader {
       for (int a = 1; a < dim(); ++a) {
         double s = (box->max[a] - box->min[a]) / c_.points[a];
         if (std::abs(s - c_.spacing) > 1e-9 * c_.spacing) {
-          r.error("points", fmt::format("the grid must be uniform: spacing {} along x but {} along {}",
-                                        c_.spacing, s, axis_names[a]));
+          r.error("points",
+                  fmt::format("the grid must be uniform: spacing {} along x but {} along {}", c_.spacing, s, axis_names[a]));
           return;
         }
       }
@@ -270,7 +271,8 @@ class CaseReader {
         m.lambda = *K - 2.0 * *G / 3.0;
       }
     } else {
-      r.error("youngs_modulus", "missing elastic moduli: give youngs_modulus and poissons_ratio, or bulk_modulus and shear_modulus");
+      r.error("youngs_modulus",
+              "missing elastic moduli: give youngs_modulus and poissons_ratio, or bulk_modulus and shear_modulus");
     }
     m.cosserat_shear = r.number("cosserat_shear_modulus", 0.0);
     r.require_non_negative("cosserat_shear_modulus", m.cosserat_shear);
@@ -344,8 +346,8 @@ class CaseReader {
       std::string face_name = r.string("face", "");
       auto face = face_from_name(face_name, dim());
       if (!face) {
-        r.error("face", fmt::format("unknown face '{}' (left, right, bottom, top{})", face_name,
-                                    dim() == 3 ? ", back, front" : ""));
+        r.error("face",
+                fmt::format("unknown face '{}' (left, right, bottom, top{})", face_name, dim() == 3 ? ", back, front" : ""));
       } else {
         b.face = *face;
         for (const auto& other : c_.boundaries)
@@ -383,11 +385,13 @@ class CaseReader {
       const std::string method = r.string("method", "reflection");
       if (method != "reflection" && method != "layer")
         r.error("method", fmt::format("unknown method '{}' (reflection: the body's values reflected about the face, second "
-                                      "order; layer: the value prescribed on the layer's points)", method));
+                                      "order; layer: the value prescribed on the layer's points)",
+                                      method));
       b.reflected = method == "reflection";
       if (given && b.reflected && has_displacement && !b.pressure && !b.reflects_displacement())
-        r.error("method", "a displacement is reflected only on a roller (the face's normal component its only load): this "
-                          "face's layer holds its displacement on its points (use method: layer)");
+        r.error("method",
+                "a displacement is reflected only on a roller (the face's normal component its only load): this "
+                "face's layer holds its displacement on its points (use method: layer)");
     } else if (r.has("method")) {
       r.mark_known("method");
       r.error("method", "method applies to a face with a prescribed pressure or displacement");
@@ -409,8 +413,9 @@ class CaseReader {
     if (b.traction_free && !b.loads.empty())
       r.error("traction_free", "a face with a traction, displacement or velocity carries load (traction_free: false)");
     if (b.traction_free && !water)
-      r.error("traction_free", "a traction-free face without a pressure or flux would carry nothing: give it a pressure or "
-                               "leave it out (a face without a boundary entry is free)");
+      r.error("traction_free",
+              "a traction-free face without a pressure or flux would carry nothing: give it a pressure or "
+              "leave it out (a face without a boundary entry is free)");
   }
 
   void read_initial() {
@@ -681,7 +686,8 @@ class CaseReader {
       char* end = nullptr;
       const double factor = word.empty() ? 0.0 : std::strtod(word.c_str(), &end);
       if (word.empty() || *end != '\0' || !(factor > 0.0) || !std::isfinite(factor))
-        r.error("crack_compliance", fmt::format("got '{}': give off, auto or a factor > 0 on the estimated crack compliance", word));
+        r.error("crack_compliance",
+                fmt::format("got '{}': give off, auto or a factor > 0 on the estimated crack compliance", word));
       else
         f.crack_compliance = factor;
     }
@@ -701,8 +707,10 @@ class CaseReader {
       inj.at = *x;
       if (!c_.box.contains(inj.at.data(), dim(), 1e-9)) r.error("at", "the injection point lies outside domain.box");
     }
-    if (!r.has("rate")) r.error("rate", "required key is missing (m^2/s per unit thickness in 2-D, m^3/s in 3-D)");
-    else inj.rate = read_time_function(r, "rate");
+    if (!r.has("rate"))
+      r.error("rate", "required key is missing (m^2/s per unit thickness in 2-D, m^3/s in 3-D)");
+    else
+      inj.rate = read_time_function(r, "rate");
     inj.radius = positive_length(r, "radius", c_.horizon);
     r.finish();
     c_.injection = std::move(inj);
@@ -723,8 +731,10 @@ class CaseReader {
     ret.air_entry_pressure = r.required_number("air_entry_pressure");
     r.require_positive("air_entry_pressure", ret.air_entry_pressure);
     ret.n = r.required_number("n");
-    if (r.require_range("n", ret.n, 1.0, 1e9, true) && ret.n > 1.0) ret.m = r.number("m", 1.0 - 1.0 / ret.n);
-    else ret.m = r.number("m", 0.5);
+    if (r.require_range("n", ret.n, 1.0, 1e9, true) && ret.n > 1.0)
+      ret.m = r.number("m", 1.0 - 1.0 / ret.n);
+    else
+      ret.m = r.number("m", 0.5);
     r.require_range("m", ret.m, 1e-9, 1.0);
     if (ret.n <= 1.0) r.error("n", "van Genuchten n must exceed 1");
     r.finish();
@@ -733,18 +743,22 @@ class CaseReader {
   // Incompressible water needs S_r < 1 at every initial pressure (formulation.md §5).
   void check_fluid_keys() {
     if (c_.injection && !c_.fracture.enabled)
-      root_.child("fluid").error("injection", "injection feeds fracture spaces: it needs the 'fracture' section (and a pre-crack at the injection point)");
+      root_.child("fluid").error(
+          "injection",
+          "injection feeds fracture spaces: it needs the 'fracture' section (and a pre-crack at the injection point)");
     if (c_.injection && !c_.time.quasi_static)
-      root_.child("fluid").error("injection", "a fluid-driven crack needs the quasi-static solid (time.quasi_static, with a given "
-                                               "time.step): with the dynamic skeleton a pressurised crack gains energy the injection "
-                                               "never put in and the run goes unstable (docs/hydraulic-fracture.md)");
+      root_.child("fluid").error("injection",
+                                 "a fluid-driven crack needs the quasi-static solid (time.quasi_static, with a given "
+                                 "time.step): with the dynamic skeleton a pressurised crack gains energy the injection "
+                                 "never put in and the run goes unstable (docs/hydraulic-fracture.md)");
     if (!c_.fluid.enabled || !std::isinf(c_.fluid.water.bulk_modulus)) return;
     bool saturated = c_.fluid.retention.saturated();
     for (const auto& init : c_.initial)
-      if ((init.pressure && *init.pressure >= 0.0) || (init.fracture_pressure && *init.fracture_pressure >= 0.0)) saturated = true;
+      if ((init.pressure && *init.pressure >= 0.0) || (init.fracture_pressure && *init.fracture_pressure >= 0.0))
+        saturated = true;
     if (saturated)
-      root_.child("fluid").child("water").error("bulk_modulus",
-          "incompressible water (inf) leaves a saturated point without storage: give a finite bulk modulus");
+      root_.child("fluid").child("water").error(
+          "bulk_modulus", "incompressible water (inf) leaves a saturated point without storage: give a finite bulk modulus");
   }
 
   std::string file_;

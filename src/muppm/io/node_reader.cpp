@@ -11,8 +11,7 @@ namespace muppm {
 std::optional<double> parse_number(const YAML::Node& scalar) {
   if (!scalar.IsScalar()) return std::nullopt;
   std::string text = scalar.Scalar();
-  if (text == "inf" || text == ".inf" || text == "+inf" || text == "infinity")
-    return std::numeric_limits<double>::infinity();
+  if (text == "inf" || text == ".inf" || text == "+inf" || text == "infinity") return std::numeric_limits<double>::infinity();
   double value = 0.0;
   const char* begin = text.data();
   const char* end = text.data() + text.size();
@@ -31,7 +30,8 @@ std::string not_a_number(const YAML::Node& value) {
     YAML::Node top(text.substr(0, slash)), bottom(text.substr(slash + 1));
     const auto a = parse_number(top), b = parse_number(bottom);
     if (a && b && *b != 0.0)
-      return fmt::format("expected a number, got the fraction '{}': write it as a decimal, {:.10g} (YAML has no arithmetic)", text, *a / *b);
+      return fmt::format("expected a number, got the fraction '{}': write it as a decimal, {:.10g} (YAML has no arithmetic)",
+                         text, *a / *b);
   }
   return fmt::format("expected a number in SI units, got '{}' (write 5 GPa as 5.0e9)", text);
 }
@@ -49,9 +49,7 @@ int NodeReader::line_of(const std::string& key) const {
   return line();
 }
 
-std::string NodeReader::key_path(const std::string& key) const {
-  return path_.empty() ? key : path_ + "." + key;
-}
+std::string NodeReader::key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
 bool NodeReader::has(const std::string& key) const {
   const YAML::Node& c = node_;
@@ -79,7 +77,6 @@ std::optional<double> NodeReader::maybe_number(const std::string& key) {
   }
   return value;
 }
-
 
 double NodeReader::number(const std::string& key, double default_value) {
   bool present = has(key);
@@ -170,8 +167,7 @@ std::optional<std::vector<double>> NodeReader::maybe_numbers(const std::string& 
   return values;
 }
 
-std::vector<std::string> NodeReader::strings(const std::string& key,
-                                             const std::vector<std::string>& default_value) {
+std::vector<std::string> NodeReader::strings(const std::string& key, const std::vector<std::string>& default_value) {
   known_.insert(key);
   if (!has(key)) {
     if (node_.IsMap()) node_[key] = default_value;

@@ -16,9 +16,7 @@ namespace muppm {
 
 class CaseDiagnostics {
  public:
-  void add(const std::string& key, int line, const std::string& reason) {
-    issues_.push_back({key, line, reason});
-  }
+  void add(const std::string& key, int line, const std::string& reason) { issues_.push_back({key, line, reason}); }
   const std::vector<CaseIssue>& issues() const { return issues_; }
   bool ok() const { return issues_.empty(); }
 
@@ -54,7 +52,7 @@ class NodeReader {
   // Structure.
   bool is_map(const std::string& key) const;
   bool is_sequence(const std::string& key) const;
-  NodeReader child(const std::string& key);            // a map; error if present and not a map
+  NodeReader child(const std::string& key);                  // a map; error if present and not a map
   std::vector<NodeReader> sequence(const std::string& key);  // a list of maps
   void mark_known(const std::string& key) { known_.insert(key); }
 

@@ -59,14 +59,21 @@ std::string snapshot_vtu(const PointCloud<Dim>& cloud, const SolidState<Dim>& s,
   auto no_zz = [](Index) { return 0.0; };
 
   for (const auto& f : fields) {
-    if (f == "displacement") arrays.push_back(vector3<Dim>(f, n, [&](Index i) { return s.displacement[i]; }));
-    else if (f == "velocity") arrays.push_back(vector3<Dim>(f, n, [&](Index i) { return s.velocity[i]; }));
-    else if (f == "micro_rotation") arrays.push_back(rotation<Dim>(f, n, [&](Index i) { return s.micro_rotation[i]; }));
-    else if (f == "angular_velocity") arrays.push_back(rotation<Dim>(f, n, [&](Index i) { return s.angular_velocity[i]; }));
+    if (f == "displacement")
+      arrays.push_back(vector3<Dim>(f, n, [&](Index i) { return s.displacement[i]; }));
+    else if (f == "velocity")
+      arrays.push_back(vector3<Dim>(f, n, [&](Index i) { return s.velocity[i]; }));
+    else if (f == "micro_rotation")
+      arrays.push_back(rotation<Dim>(f, n, [&](Index i) { return s.micro_rotation[i]; }));
+    else if (f == "angular_velocity")
+      arrays.push_back(rotation<Dim>(f, n, [&](Index i) { return s.angular_velocity[i]; }));
     else if (f == "stress")
-      arrays.push_back(tensor9<Dim>(f, n, [&](Index i) { return s.stress[i]; },
-                                    [&](Index i) { return s.shape_ok[i] ? model.out_of_plane_stress(s.strain[i], s.initial_stress_zz[i]) : 0.0; }));
-    else if (f == "strain") arrays.push_back(tensor9<Dim>(f, n, [&](Index i) { return s.strain[i]; }, no_zz));
+      arrays.push_back(tensor9<Dim>(
+          f, n, [&](Index i) { return s.stress[i]; },
+          [&](Index i) { return s.shape_ok[i] ? model.out_of_plane_stress(s.strain[i], s.initial_stress_zz[i]) : 0.0; }));
+    else if (f == "strain")
+      arrays.push_back(tensor9<Dim>(
+          f, n, [&](Index i) { return s.strain[i]; }, no_zz));
     else if (f == "couple_stress") {
       constexpr int r = DimTraits<Dim>::rot;
       PointArray a{f, r * Dim, std::vector<double>(static_cast<std::size_t>(r * Dim) * n)};
@@ -74,20 +81,29 @@ std::string snapshot_vtu(const PointCloud<Dim>& cloud, const SolidState<Dim>& s,
         for (int p = 0; p < r; ++p)
           for (int q = 0; q < Dim; ++q) a.values[(r * Dim) * i + Dim * p + q] = s.couple_stress[i](p, q);
       arrays.push_back(std::move(a));
-    } else if (f == "strain_energy_density") arrays.push_back(PointArray{f, 1, std::vector<double>(s.energy_density)});
-    else if (f == "volume") arrays.push_back(PointArray{f, 1, std::vector<double>(cloud.volume)});
-    else if (f == "boundary_layer") ints.push_back(PointIntArray{f, cloud.layer});
-    else if (f == "damage") arrays.push_back(PointArray{f, 1, std::vector<double>(s.damage)});
-    else if (f == "crack_width") arrays.push_back(PointArray{f, 1, std::vector<double>(s.crack_width)});
-    else if (f == "bond_work_ratio") arrays.push_back(PointArray{f, 1, std::vector<double>(s.work_ratio)});
-    else if (fluid && f == "pore_pressure") arrays.push_back(PointArray{f, 1, std::vector<double>(fluid->pressure)});
-    else if (fluid && f == "saturation") arrays.push_back(PointArray{f, 1, std::vector<double>(fluid->saturation)});
+    } else if (f == "strain_energy_density")
+      arrays.push_back(PointArray{f, 1, std::vector<double>(s.energy_density)});
+    else if (f == "volume")
+      arrays.push_back(PointArray{f, 1, std::vector<double>(cloud.volume)});
+    else if (f == "boundary_layer")
+      ints.push_back(PointIntArray{f, cloud.layer});
+    else if (f == "damage")
+      arrays.push_back(PointArray{f, 1, std::vector<double>(s.damage)});
+    else if (f == "crack_width")
+      arrays.push_back(PointArray{f, 1, std::vector<double>(s.crack_width)});
+    else if (f == "bond_work_ratio")
+      arrays.push_back(PointArray{f, 1, std::vector<double>(s.work_ratio)});
+    else if (fluid && f == "pore_pressure")
+      arrays.push_back(PointArray{f, 1, std::vector<double>(fluid->pressure)});
+    else if (fluid && f == "saturation")
+      arrays.push_back(PointArray{f, 1, std::vector<double>(fluid->saturation)});
     else if (fluid && f == "fracture_pressure") {
       PointArray a{f, 1, std::vector<double>(n, std::numeric_limits<double>::quiet_NaN())};  // NaN: no fracture space
       for (Index i = 0; i < n; ++i)
         if (fluid->has_fracture[i]) a.values[i] = fluid->fracture_pressure[i];
       arrays.push_back(std::move(a));
-    } else if (f == "fractured") ints.push_back(PointIntArray{f, std::vector<int>(s.fractured.begin(), s.fractured.end())});
+    } else if (f == "fractured")
+      ints.push_back(PointIntArray{f, std::vector<int>(s.fractured.begin(), s.fractured.end())});
   }
   return vtu_document(positions, arrays, ints);
 }

@@ -63,8 +63,7 @@ std::string vtu_document(const std::vector<double>& positions, const std::vector
                      data.add(connectivity.data(), n));
   xml += fmt::format("<DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"{}\"/>\n",
                      data.add(offsets.data(), n));
-  xml += fmt::format("<DataArray type=\"UInt8\" Name=\"types\" format=\"appended\" offset=\"{}\"/>\n",
-                     data.add(types.data(), n));
+  xml += fmt::format("<DataArray type=\"UInt8\" Name=\"types\" format=\"appended\" offset=\"{}\"/>\n", data.add(types.data(), n));
   xml += "</Cells>\n</Piece>\n</UnstructuredGrid>\n";
   xml += "<AppendedData encoding=\"raw\">\n_";
   xml += data.bytes();
@@ -74,8 +73,7 @@ std::string vtu_document(const std::vector<double>& positions, const std::vector
 
 std::string pvd_document(const std::vector<std::pair<double, std::string>>& snapshots) {
   std::string xml = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
-  for (const auto& [t, file] : snapshots)
-    xml += fmt::format("<DataSet timestep=\"{:.17g}\" part=\"0\" file=\"{}\"/>\n", t, file);
+  for (const auto& [t, file] : snapshots) xml += fmt::format("<DataSet timestep=\"{:.17g}\" part=\"0\" file=\"{}\"/>\n", t, file);
   xml += "</Collection>\n</VTKFile>\n";
   return xml;
 }

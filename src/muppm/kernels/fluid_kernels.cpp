@@ -1,11 +1,11 @@
 #include "muppm/kernels/fluid_kernels.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
-
-#include <fmt/format.h>
 
 #include "muppm/core/error.hpp"
 #include "muppm/loads/symmetry.hpp"
@@ -43,7 +43,8 @@ void update_fracture_fractions(const FluidSpec& spec, const FluidContext<Dim>& c
                                FluidState<Dim>& f) {
   const Index n = static_cast<Index>(f.pressure.size());
   for (Index i = 0; i < n; ++i)
-    if (f.has_fracture[i]) f.fracture_fraction[i] = fracture_fraction(std::max(crack_width[i], spec.residual_aperture), ctx.spacing);
+    if (f.has_fracture[i])
+      f.fracture_fraction[i] = fracture_fraction(std::max(crack_width[i], spec.residual_aperture), ctx.spacing);
 }
 
 // The fracture space's saturation, storage and mobility at point i from its pressure and crack
@@ -52,10 +53,12 @@ template <int Dim>
 void update_fracture_point(const FluidSpec& spec, const FluidContext<Dim>& ctx, double crack_width, double beta, Index i,
                            FluidState<Dim>& f) {
   const double aperture = std::max(crack_width, spec.residual_aperture);
-  const RetentionSpec::State sf = spec.retention.for_aperture(aperture, spec.water.surface_tension).state(f.fracture_pressure[i]);  // (27)
+  const RetentionSpec::State sf =
+      spec.retention.for_aperture(aperture, spec.water.surface_tension).state(f.fracture_pressure[i]);  // (27)
   f.fracture_saturation[i] = sf.saturation;
   f.fracture_storage[i] = f.fracture_fraction[i] * (sf.slope + sf.saturation * beta);
-  f.fracture_mobility[i] = sf.relative_permeability * fracture_mobility(aperture, ctx.spacing, spec.water.viscosity);  // (25), (28)
+  f.fracture_mobility[i] =
+      sf.relative_permeability * fracture_mobility(aperture, ctx.spacing, spec.water.viscosity);  // (25), (28)
 }
 
 template <int Dim>
@@ -67,10 +70,10 @@ void update_fluid_constitutive(const FluidSpec& spec, const FluidContext<Dim>& c
   const Index n = static_cast<Index>(f.pressure.size());
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    const RetentionSpec::State st = r.state(f.pressure[i]);                              // (10), (26)
+    const RetentionSpec::State st = r.state(f.pressure[i]);  // (10), (26)
     f.saturation[i] = st.saturation;
-    f.storage[i] = storage_coefficient(ctx.porosity, st, spec.water);                    // §5
-    f.mobility[i] = st.relative_permeability * saturated_mobility;                       // (24)
+    f.storage[i] = storage_coefficient(ctx.porosity, st, spec.water);  // §5
+    f.mobility[i] = st.relative_permeability * saturated_mobility;     // (24)
     if (!f.has_fracture[i]) continue;
     f.fracture_fraction[i] = fracture_fraction(std::max(crack_width[i], spec.residual_aperture), ctx.spacing);
     update_fracture_point(spec, ctx, crack_width[i], beta, i, f);
@@ -130,7 +133,7 @@ void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<D
       const double dphi = (f.pressure[j] - f.pressure[i]) - ctx.water_weight.dot(xi);
       sum += (fam.influence[b] * V[j] * dphi) * xi;
     }
-    f.gradient[i] = f.shape_inv[i] * sum;    // (20)
+    f.gradient[i] = f.shape_inv[i] * sum;        // (20)
     f.flux[i] = -f.mobility[i] * f.gradient[i];  // (24)
   }
 }
@@ -174,7 +177,8 @@ void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
                            half_g * w / xi.norm() * (c_i * r_ij - c_j * r_ji);
       divergence += V[j] * q_net;
     }
-    f.rate[i] = f.prescribed[i] ? 0.0 : (-f.saturation[i] * f.volumetric_rate[i] - divergence + f.source[i]) / f.storage[i];  // (12)
+    f.rate[i] =
+        f.prescribed[i] ? 0.0 : (-f.saturation[i] * f.volumetric_rate[i] - divergence + f.source[i]) / f.storage[i];  // (12)
     f.boundary_inflow[i] = f.prescribed[i] ? -divergence : 0.0;
   }
 }
@@ -216,7 +220,7 @@ void compute_fracture_rates(const SolidMesh<Dim>& mesh, const FluidContext<Dim>&
       f.fracture_rate[i] = 0.0;
       f.fracture_boundary_inflow[i] = fracture_flow;
     } else {
-      f.exchange[i] = -exchange_factor * f.mobility[i] * (f.fracture_pressure[i] - f.pressure[i]);  // (14)
+      f.exchange[i] = -exchange_factor * f.mobility[i] * (f.fracture_pressure[i] - f.pressure[i]);          // (14)
       f.fracture_rate[i] = (fracture_flow + f.exchange[i] + f.fracture_source[i]) / f.fracture_storage[i];  // (13) + injection
     }
   }
@@ -308,7 +312,8 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
   for (std::size_t m = 0; m < points.size(); ++m) {
     const Index i = points[m];
     p_start[m] = f.fracture_pressure[i];
-    water_start[m] = compliant ? f.fracture_content[i] : fracture_water(spec, ctx.spacing, f.fracture_fraction[i], f.fracture_pressure[i]);
+    water_start[m] =
+        compliant ? f.fracture_content[i] : fracture_water(spec, ctx.spacing, f.fracture_fraction[i], f.fracture_pressure[i]);
     if (sys.unknown[i] >= 0) p[sys.unknown[i]] = f.fracture_pressure[i];
   }
   auto water = [&](std::size_t m, double q) {
@@ -327,7 +332,9 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
     if (predicted > floor_fraction) slope += f.fracture_compliance[i] * fracture_water(spec, ctx.spacing, fraction, q) / fraction;
     return slope;
   };
-  auto pressure_of = [&](const Eigen::VectorXd& q, Index j) { return unknown_of(j) >= 0 ? q[unknown_of(j)] : f.fracture_pressure[j]; };
+  auto pressure_of = [&](const Eigen::VectorXd& q, Index j) {
+    return unknown_of(j) >= 0 ? q[unknown_of(j)] : f.fracture_pressure[j];
+  };
   auto residual = [&](const Eigen::VectorXd& q, Eigen::VectorXd& r, double& water_scale) {
     water_scale = 0.0;
     for (std::size_t m = 0; m < points.size(); ++m) {
@@ -353,8 +360,7 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
     for (std::size_t m = 0; m < points.size(); ++m) {
       const Index i = points[m], row = sys.unknown[i];
       if (row < 0) continue;
-      double diagonal = V[i] * capacity(m, q[row]) / h +
-                        exchange_factor * f.mobility[i] * V[i];
+      double diagonal = V[i] * capacity(m, q[row]) / h + exchange_factor * f.mobility[i] * V[i];
       for (Index b = fam.begin(i); b < fam.end(i); ++b) {
         const Index j = fam.neighbor[b];
         if (!joins(j)) continue;
@@ -412,17 +418,19 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
     previous_norm = norm;
   }
   if (r.lpNorm<Eigen::Infinity>() > 1e-6 * water_scale)
-    throw InstabilityError(fmt::format("the implicit fracture-flow step did not converge in {} iterations (water content "
-                                       "residual {:.3g} of the fracture space)", max_iterations,
-                                       r.lpNorm<Eigen::Infinity>() / std::max(water_scale, 1e-300)));
+    throw InstabilityError(
+        fmt::format("the implicit fracture-flow step did not converge in {} iterations (water content "
+                    "residual {:.3g} of the fracture space)",
+                    max_iterations, r.lpNorm<Eigen::Infinity>() / std::max(water_scale, 1e-300)));
   sys.last_iterations = iteration;
   for (Index i : points)
     if (sys.unknown[i] >= 0) f.fracture_pressure[i] = p[sys.unknown[i]];
   if (compliant)
     for (std::size_t m = 0; m < points.size(); ++m) {
       const Index i = points[m];
-      f.fracture_content[i] = sys.unknown[i] >= 0 ? water(m, f.fracture_pressure[i])
-                                                  : fracture_water(spec, ctx.spacing, f.fracture_fraction[i], f.fracture_pressure[i]);
+      f.fracture_content[i] = sys.unknown[i] >= 0
+                                  ? water(m, f.fracture_pressure[i])
+                                  : fracture_water(spec, ctx.spacing, f.fracture_fraction[i], f.fracture_pressure[i]);
     }
   finish_fracture_step(mesh, ctx, points, f);
   for (const auto& m : mesh.cloud.mirrors) {  // a symmetry layer takes no water
@@ -571,7 +579,7 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
       sum += V[j] * p_net;
       couple += V[j] * (0.5 * cross(xi, p_net));
     }
-    force[i] = -V[i] * sum;     // (8)
+    force[i] = -V[i] * sum;      // (8)
     moment[i] = -V[i] * couple;  // (11), with xi as in the skeleton's moment
   }
 }
@@ -602,8 +610,10 @@ template void update_fracture_constitutive<3>(const FluidSpec&, const FluidConte
                                               const std::vector<Index>&, FluidState<3>&);
 template void open_fractures<2>(const FluidSpec&, double, FluidState<2>&);
 template void open_fractures<3>(const FluidSpec&, double, FluidState<3>&);
-template FluidStableSteps fluid_stable_steps<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, const FluidState<2>&);
-template FluidStableSteps fluid_stable_steps<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, const FluidState<3>&);
+template FluidStableSteps fluid_stable_steps<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&,
+                                                const FluidState<2>&);
+template FluidStableSteps fluid_stable_steps<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&,
+                                                const FluidState<3>&);
 template void compute_pore_forces<2>(const SolidMesh<2>&, const FluidState<2>&, const SolidState<2>&, std::vector<double>&,
                                      Array<Vec<2>>&, Array<Rot<2>>&);
 template void compute_pore_forces<3>(const SolidMesh<3>&, const FluidState<3>&, const SolidState<3>&, std::vector<double>&,

@@ -94,8 +94,8 @@ struct FractureSystem {
   std::vector<Index> image;    // symmetry-layer point -> the body point it stands for, else -1
   Eigen::SparseMatrix<double> matrix;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
-  int last_iterations = 0;      // Newton iterations of the last step
-  int last_factorizations = 0;  // of which refactorised the Jacobian
+  int last_iterations = 0;             // Newton iterations of the last step
+  int last_factorizations = 0;         // of which refactorised the Jacobian
   std::vector<Index> analysed_points;  // the points of the solver's symbolic analysis
 };
 template <int Dim>

@@ -70,8 +70,8 @@ bool crosses<3>(const Vec<3>& a, const Vec<3>& b, const Precrack& c) {
 }
 
 template <int Dim>
-std::vector<Index> apply_precracks(const PointCloud<Dim>& cloud, const Family& fam, BondState& bonds,
-                                   SolidState<Dim>&, const std::vector<Precrack>& cracks) {
+std::vector<Index> apply_precracks(const PointCloud<Dim>& cloud, const Family& fam, BondState& bonds, SolidState<Dim>&,
+                                   const std::vector<Precrack>& cracks) {
   std::vector<Index> touched;
   if (cracks.empty()) return touched;
   for (Index i = 0; i < cloud.size(); ++i) {
@@ -88,8 +88,7 @@ std::vector<Index> apply_precracks(const PointCloud<Dim>& cloud, const Family& f
 }
 
 template <int Dim>
-void update_damage(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const FractureParams& params,
-                   const std::vector<Index>* only) {
+void update_damage(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const FractureParams& params, const std::vector<Index>* only) {
   const Family& fam = mesh.family;
   const auto& V = mesh.cloud.volume;
   const Index n = only ? static_cast<Index>(only->size()) : mesh.cloud.size();
@@ -153,10 +152,10 @@ void update_crack_width(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, bool nor
   }
 }
 
-template void break_bonds<2>(const PointCloud<2>&, const Family&, BondState&, const SolidState<2>&,
-                             const FractureParams&, Breakage&);
-template void break_bonds<3>(const PointCloud<3>&, const Family&, BondState&, const SolidState<3>&,
-                             const FractureParams&, Breakage&);
+template void break_bonds<2>(const PointCloud<2>&, const Family&, BondState&, const SolidState<2>&, const FractureParams&,
+                             Breakage&);
+template void break_bonds<3>(const PointCloud<3>&, const Family&, BondState&, const SolidState<3>&, const FractureParams&,
+                             Breakage&);
 template <int Dim>
 void update_work_ratio(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, double critical_work) {
   const Family& fam = mesh.family;

@@ -33,8 +33,8 @@ void break_bonds(const PointCloud<Dim>& cloud, const Family& family, BondState& 
 // Breaks the bonds whose segment X_i X_j crosses a pre-crack; returns the points that lost bonds.
 // Which of them are fractured follows from their damage (update_damage, D_cr), as anywhere else.
 template <int Dim>
-std::vector<Index> apply_precracks(const PointCloud<Dim>& cloud, const Family& family, BondState& bonds,
-                                   SolidState<Dim>& s, const std::vector<Precrack>& cracks);
+std::vector<Index> apply_precracks(const PointCloud<Dim>& cloud, const Family& family, BondState& bonds, SolidState<Dim>& s,
+                                   const std::vector<Precrack>& cracks);
 
 // Damage (47) and the fractured flag (damage >= D_cr, never cleared) of every point or, with
 // `only`, of the listed points.

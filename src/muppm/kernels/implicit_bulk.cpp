@@ -57,13 +57,15 @@ void assemble_bulk_operator(const SolidMesh<Dim>& mesh, const FlowStabilization&
     Row& row = rows[unknown[i]];
     auto add_pressure = [&](Index k, double coef) {  // coef x p_k
       const Index o = own[k].point;
-      if (unknown[o] >= 0) row.terms.emplace_back(unknown[o], coef);
-      else row.constant += coef * f.pressure[o];
+      if (unknown[o] >= 0)
+        row.terms.emplace_back(unknown[o], coef);
+      else
+        row.constant += coef * f.pressure[o];
     };
     auto add_gradient = [&](Index k, const Vec<Dim>& u) {  // u . grad Phi_k, (20) expanded
       Index o = own[k].point;
       Vec<Dim> v = reflect<Dim>(u, own[k].axes);  // u . R g_o = (R u) . g_o
-      if (f.pressure_image[o] >= 0) {  // a reflected pressure face's point: g_o = -R (g_image + w) - w
+      if (f.pressure_image[o] >= 0) {             // a reflected pressure face's point: g_o = -R (g_image + w) - w
         const Vec<Dim> rv = reflect<Dim>(v, f.image_axes[o]);
         row.constant -= rv.dot(ctx.water_weight) + v.dot(ctx.water_weight);
         v = -rv;
@@ -88,7 +90,8 @@ void assemble_bulk_operator(const SolidMesh<Dim>& mesh, const FlowStabilization&
       const double w = fam.influence[b];
       const double c_j = stab.factor * f.mobility[j];
       const double spring = half_g * w / xi.norm();
-      const double flux_mobility_j = f.mobility[own[j].point];  // a mirror's flux is its image's, reflected (a reflected face's point's own)
+      const double flux_mobility_j =
+          f.mobility[own[j].point];  // a mirror's flux is its image's, reflected (a reflected face's point's own)
       add_gradient(i, V[j] * (-w * f.mobility[i] * (f.shape_inv[i] * xi) + spring * c_i * xi));
       add_gradient(j, V[j] * (-w * flux_mobility_j * (f.shape_inv[j] * xi) + spring * c_j * xi));
       const double potential = -V[j] * spring * (c_i + c_j);

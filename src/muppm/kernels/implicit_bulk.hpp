@@ -7,8 +7,8 @@
 #include <Eigen/Sparse>
 #include <vector>
 
-#include "muppm/fields/fluid_state.hpp"
 #include "muppm/discretization/point_cloud.hpp"
+#include "muppm/fields/fluid_state.hpp"
 #include "muppm/kernels/fluid_kernels.hpp"
 
 namespace muppm {
@@ -25,10 +25,10 @@ void assemble_bulk_operator(const SolidMesh<Dim>& mesh, const FlowStabilization&
 // The sparse system of the backward-Euler bulk step, kept between steps: with saturated water
 // (constant storage and mobility) it is factorised once per step length.
 struct BulkSystem {
-  std::vector<Index> unknown;           // unknown number of each point, -1 if known
-  std::vector<Index> points;            // the point of each unknown
-  Eigen::SparseMatrix<double> matrix;   // C/h + L
-  Eigen::VectorXd offset;               // d
+  std::vector<Index> unknown;          // unknown number of each point, -1 if known
+  std::vector<Index> points;           // the point of each unknown
+  Eigen::SparseMatrix<double> matrix;  // C/h + L
+  Eigen::VectorXd offset;              // d
   Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
   double factorised_step = 0.0;         // h of the factorisation (0: none)
   std::vector<double> condition_scale;  // a face's row: its scale (storage / h), else 0

@@ -55,9 +55,9 @@ void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, 
       const Index j = fam.neighbor[b];
       const Vec<Dim> xi = X[j] - X[i];
       const double wv = fam.influence[b] * V[j];
-      const Rot<Dim> mean_rot = 0.5 * (s.micro_rotation[i] + s.micro_rotation[j]);       // (6)
+      const Rot<Dim> mean_rot = 0.5 * (s.micro_rotation[i] + s.micro_rotation[j]);               // (6)
       const Vec<Dim> composite = (s.displacement[j] - s.displacement[i]) - cross(mean_rot, xi);  // (3), (5)
-      const Rot<Dim> rel_rot = s.micro_rotation[j] - s.micro_rotation[i];               // (4)
+      const Rot<Dim> rel_rot = s.micro_rotation[j] - s.micro_rotation[i];                        // (4)
       const Mat<Dim> du = wv * composite * xi.transpose();
       const RotMat<Dim> dw = wv * rel_rot * xi.transpose();
       const double inv_len = fam.inverse_length[b];
@@ -99,8 +99,8 @@ namespace {
 // the common one (no energy, no bond work) carries none of their code. Flattened: without it GCC
 // leaves Eigen's assignment of t_net out of line and the loop runs 1.9x slower.
 template <int Dim, bool with_energy, bool with_work>
-[[gnu::flatten]] void internal_forces_loop(const SolidMesh<Dim>& mesh, const Stabilization& stab,
-                                           SolidState<Dim>& s, const BondWorkStep<Dim>* work_step) {
+[[gnu::flatten]] void internal_forces_loop(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s,
+                                           const BondWorkStep<Dim>* work_step) {
   const auto& X = mesh.cloud.position;
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
@@ -126,17 +126,19 @@ template <int Dim, bool with_energy, bool with_work>
       const Rot<Dim> rel_rot = s.micro_rotation[j] - s.micro_rotation[i];
       // T_ij - T_ji from (29): w ((sigma-Z)_i K_i^-1 + (sigma-Z)_j K_j^-1) xi + stabilization.
       const double g_j = stab.factor(s.shape_ok[j]);
-      const Vec<Dim> t_net = w * ((s.stress_shape[i] + s.stress_shape[j]) * xi) +
-                             (half_cu * w * inv_len) * (g_i * (composite - s.strain[i] * xi) + g_j * (composite - s.strain[j] * xi));
+      const Vec<Dim> t_net =
+          w * ((s.stress_shape[i] + s.stress_shape[j]) * xi) +
+          (half_cu * w * inv_len) * (g_i * (composite - s.strain[i] * xi) + g_j * (composite - s.strain[j] * xi));
       // M_ij - M_ji from (30).
-      const Rot<Dim> m_net = w * ((s.couple_shape[i] + s.couple_shape[j]) * xi) +
-                             (half_ct * w * inv_len) * (g_i * (rel_rot - s.wryness[i] * xi) + g_j * (rel_rot - s.wryness[j] * xi));
+      const Rot<Dim> m_net =
+          w * ((s.couple_shape[i] + s.couple_shape[j]) * xi) +
+          (half_ct * w * inv_len) * (g_i * (rel_rot - s.wryness[i] * xi) + g_j * (rel_rot - s.wryness[j] * xi));
       // (11) with the reference bond xi in place of Y = xi + U: the states are small-deformation
       // ones, and only xi makes the moment the exact derivative of the stored energy
       // (docs/formulation.md §5; V5 fails with Y).
-      force += V[j] * t_net;                                // (8)
+      force += V[j] * t_net;                              // (8)
       moment += V[j] * (m_net + 0.5 * cross(xi, t_net));  // (11)
-      if (with_work && composite.dot(xi) > 0.0) {           // (44), only while the bond opens
+      if (with_work && composite.dot(xi) > 0.0) {         // (44), only while the bond opens
         const auto& vh = work_step->half_velocity;
         const auto& wh = work_step->half_angular_velocity;
         const Vec<Dim> d_composite = work_step->dt * ((vh[j] - vh[i]) - cross(Rot<Dim>(0.5 * (wh[i] + wh[j])), xi));
@@ -145,7 +147,7 @@ template <int Dim, bool with_energy, bool with_work>
       }
       if constexpr (with_energy) {
         const Vec<Dim> r1 = composite - s.strain[i] * xi;  // (32)
-        const Rot<Dim> r2 = rel_rot - s.wryness[i] * xi;    // (33)
+        const Rot<Dim> r2 = rel_rot - s.wryness[i] * xi;   // (33)
         stab_energy += 0.25 * g_i * w * inv_len * V[j] * (stab.c_u * r1.squaredNorm() + stab.c_theta * r2.squaredNorm());
       }
     }
@@ -158,8 +160,8 @@ template <int Dim, bool with_energy, bool with_work>
 }  // namespace
 
 template <int Dim>
-void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s,
-                             bool with_energy, const BondWorkStep<Dim>* work_step) {
+void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s, bool with_energy,
+                             const BondWorkStep<Dim>* work_step) {
   if (with_energy)
     work_step ? internal_forces_loop<Dim, true, true>(mesh, stab, s, work_step)
               : internal_forces_loop<Dim, true, false>(mesh, stab, s, work_step);
@@ -174,9 +176,7 @@ template void compute_deformation<2>(const SolidMesh<2>&, const Stabilization&, 
 template void compute_deformation<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&);
 template void compute_stresses<2>(const SolidModel<2>&, SolidState<2>&);
 template void compute_stresses<3>(const SolidModel<3>&, SolidState<3>&);
-template void compute_internal_forces<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&, bool,
-                                         const BondWorkStep<2>*);
-template void compute_internal_forces<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&, bool,
-                                         const BondWorkStep<3>*);
+template void compute_internal_forces<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&, bool, const BondWorkStep<2>*);
+template void compute_internal_forces<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&, bool, const BondWorkStep<3>*);
 
 }  // namespace muppm

@@ -54,7 +54,7 @@ struct BondWorkStep {
 // `with_energy`, also the stored energy density (local + stabilization) of each point; with
 // `work_step`, adds (T_ij - T_ji) . dU~ + (M_ij - M_ji) . dOmega to W_ij of every stretched bond (44).
 template <int Dim>
-void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s,
-                             bool with_energy, const BondWorkStep<Dim>* work_step = nullptr);
+void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s, bool with_energy,
+                             const BondWorkStep<Dim>* work_step = nullptr);
 
 }  // namespace muppm

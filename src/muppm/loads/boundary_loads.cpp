@@ -29,8 +29,10 @@ void BoundaryLoads<Dim>::prescribe_step_velocity(double t, double dt, const Arra
                                                  Array<Vec<Dim>>& velocity) const {
   for (const auto& p : prescribed_) {
     double& v = velocity[p.point][p.component];
-    if (p.kind == LoadKind::velocity) v = p.function->value(t + 0.5 * dt);
-    else v = (p.function->value(t + dt) - displacement[p.point][p.component]) / dt;
+    if (p.kind == LoadKind::velocity)
+      v = p.function->value(t + 0.5 * dt);
+    else
+      v = (p.function->value(t + dt) - displacement[p.point][p.component]) / dt;
   }
 }
 

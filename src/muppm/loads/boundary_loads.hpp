@@ -21,8 +21,7 @@ class BoundaryLoads {
 
   // Velocity over [t, t + dt] of every prescribed component, so that a displacement-prescribed
   // component lands exactly on its value at t + dt.
-  void prescribe_step_velocity(double t, double dt, const Array<Vec<Dim>>& displacement,
-                               Array<Vec<Dim>>& velocity) const;
+  void prescribe_step_velocity(double t, double dt, const Array<Vec<Dim>>& displacement, Array<Vec<Dim>>& velocity) const;
   // Velocity at time t of every prescribed component (the rate of a prescribed displacement).
   void prescribe_velocity(double t, Array<Vec<Dim>>& velocity) const;
   // Displacement of displacement-prescribed components at time t (the initial state).

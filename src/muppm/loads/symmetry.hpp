@@ -42,16 +42,20 @@ Mat<Dim> reflect(const Mat<Dim>& a, unsigned axes) {  // R A R
 template <int Dim>
 Rot<Dim> reflect_rotation(const Rot<Dim>& t, unsigned axes) {
   const double det = reflection_determinant(axes);
-  if constexpr (Dim == 3) return det * reflect<3>(t, axes);
-  else return det * t;
+  if constexpr (Dim == 3)
+    return det * reflect<3>(t, axes);
+  else
+    return det * t;
 }
 
 template <int Dim>
 RotMat<Dim> reflect_rotation(const RotMat<Dim>& a, unsigned axes) {
   const double det = reflection_determinant(axes);
   const Vec<Dim> s = reflection_signs<Dim>(axes);
-  if constexpr (Dim == 3) return det * (s.asDiagonal() * a * s.asDiagonal());
-  else return det * (a * s.asDiagonal());
+  if constexpr (Dim == 3)
+    return det * (s.asDiagonal() * a * s.asDiagonal());
+  else
+    return det * (a * s.asDiagonal());
 }
 
 // The layer points' displacement-like vector and rotation from their images, in order (a corner

@@ -57,9 +57,7 @@ class RampHold final : public TimeFunction {
 class HalfSine final : public TimeFunction {
  public:
   HalfSine(double a, double d) : a_(a), d_(d) {}
-  double value(double t) const override {
-    return (t >= 0.0 && t <= d_) ? a_ * std::sin(std::numbers::pi * t / d_) : 0.0;
-  }
+  double value(double t) const override { return (t >= 0.0 && t <= d_) ? a_ * std::sin(std::numbers::pi * t / d_) : 0.0; }
   double rate(double t) const override {
     return (t >= 0.0 && t <= d_) ? a_ * std::numbers::pi / d_ * std::cos(std::numbers::pi * t / d_) : 0.0;
   }
@@ -93,13 +91,11 @@ class Table final : public TimeFunction {
   std::vector<double> t_, v_;
 };
 
-const bool registered_constant = register_time_function("constant", [](NodeReader& r) -> TimeFunctionPtr {
-  return std::make_shared<Constant>(r.required_number("value"));
-});
+const bool registered_constant = register_time_function(
+    "constant", [](NodeReader& r) -> TimeFunctionPtr { return std::make_shared<Constant>(r.required_number("value")); });
 
-const bool registered_ramp = register_time_function("ramp", [](NodeReader& r) -> TimeFunctionPtr {
-  return std::make_shared<Ramp>(r.required_number("rate"));
-});
+const bool registered_ramp = register_time_function(
+    "ramp", [](NodeReader& r) -> TimeFunctionPtr { return std::make_shared<Ramp>(r.required_number("rate")); });
 
 const bool registered_ramp_hold = register_time_function("ramp_hold", [](NodeReader& r) -> TimeFunctionPtr {
   double value = r.required_number("value");

@@ -7,13 +7,13 @@ namespace muppm {
 
 struct MaterialSpec {
   std::string model = "micropolar_elastic";
-  double lambda = 0.0;           // Lame's first constant (Pa); plane strain uses the 3-D value
-  double shear = 0.0;            // mu (Pa)
-  double cosserat_shear = 0.0;   // mu_c (Pa)
-  double cosserat_length = 0.0;  // l (m)
-  double stabilization = 0.5;    // G, dimensionless (formulation.md §4)
-  double solid_density = 0.0;    // rho_s, intrinsic (kg/m^3)
-  double porosity = 0.0;         // phi
+  double lambda = 0.0;                // Lame's first constant (Pa); plane strain uses the 3-D value
+  double shear = 0.0;                 // mu (Pa)
+  double cosserat_shear = 0.0;        // mu_c (Pa)
+  double cosserat_length = 0.0;       // l (m)
+  double stabilization = 0.5;         // G, dimensionless (formulation.md §4)
+  double solid_density = 0.0;         // rho_s, intrinsic (kg/m^3)
+  double porosity = 0.0;              // phi
   double micro_inertia_length = 0.0;  // l_I (m), I = (1 - phi) rho_s l_I^2 (formulation.md §5)
 
   double bulk_3d() const { return lambda + 2.0 * shear / 3.0; }

@@ -9,8 +9,7 @@ namespace {
 template <int Dim>
 class MicropolarElasticModel final : public SolidModel<Dim> {
  public:
-  explicit MicropolarElasticModel(const MaterialSpec& s)
-      : law_{s.lambda, s.shear, s.cosserat_shear, s.cosserat_length} {}
+  explicit MicropolarElasticModel(const MaterialSpec& s) : law_{s.lambda, s.shear, s.cosserat_shear, s.cosserat_length} {}
 
   void stress(const Mat<Dim>& eps, const RotMat<Dim>& kappa, const Mat<Dim>& sigma0, Mat<Dim>& sigma,
               RotMat<Dim>& couple) const override {
@@ -29,11 +28,9 @@ class MicropolarElasticModel final : public SolidModel<Dim> {
 };
 
 const bool registered = register_solid_model(
-    "micropolar_elastic",
-    SolidModelEntry{
-        [](NodeReader&, MaterialSpec&) {},
-        [](const MaterialSpec& s) { return std::make_unique<MicropolarElasticModel<2>>(s); },
-        [](const MaterialSpec& s) { return std::make_unique<MicropolarElasticModel<3>>(s); }});
+    "micropolar_elastic", SolidModelEntry{[](NodeReader&, MaterialSpec&) {},
+                                          [](const MaterialSpec& s) { return std::make_unique<MicropolarElasticModel<2>>(s); },
+                                          [](const MaterialSpec& s) { return std::make_unique<MicropolarElasticModel<3>>(s); }});
 
 }  // namespace
 }  // namespace muppm

@@ -22,9 +22,8 @@ struct MicropolarElastic {
   template <int Dim>
   double energy(const Mat<Dim>& eps, const RotMat<Dim>& kappa, const Mat<Dim>& sigma0) const {
     const double tr = eps.trace();
-    return (sigma0.array() * eps.array()).sum() + 0.5 * lambda * tr * tr +
-           0.5 * (mu + mu_c) * eps.squaredNorm() + 0.5 * (mu - mu_c) * (eps.array() * eps.transpose().array()).sum() +
-           0.25 * mu * length * length * kappa.squaredNorm();
+    return (sigma0.array() * eps.array()).sum() + 0.5 * lambda * tr * tr + 0.5 * (mu + mu_c) * eps.squaredNorm() +
+           0.5 * (mu - mu_c) * (eps.array() * eps.transpose().array()).sum() + 0.25 * mu * length * length * kappa.squaredNorm();
   }
 };
 

@@ -13,9 +13,9 @@ namespace muppm {
 inline constexpr double standard_gravity = 9.80665;  // m/s^2, converts a hydraulic conductivity
 
 struct WaterSpec {
-  double density = 1000.0;      // rho_w (kg/m^3)
-  double viscosity = 1.0e-3;    // mu_w (Pa s)
-  double bulk_modulus = 2.2e9;  // K_w (Pa); inf: incompressible (allowed only while S_r < 1)
+  double density = 1000.0;          // rho_w (kg/m^3)
+  double viscosity = 1.0e-3;        // mu_w (Pa s)
+  double bulk_modulus = 2.2e9;      // K_w (Pa); inf: incompressible (allowed only while S_r < 1)
   double surface_tension = 0.0728;  // N/m: the capillary entry suction 2 sigma / a of a crack
 };
 
@@ -25,7 +25,7 @@ struct RetentionSpec {
   std::string model = "van_genuchten";  // or "saturated"
   double air_entry_pressure = 0.0;      // s_a (Pa)
   double n = 2.0;
-  double m = 0.5;                       // default 1 - 1/n
+  double m = 0.5;  // default 1 - 1/n
 
   bool saturated() const { return model == "saturated"; }
 
@@ -121,16 +121,16 @@ struct FluidSpec {
   WaterSpec water;
   RetentionSpec retention;
   PermeabilitySpec permeability;
-  double stabilization = 0.5;        // G of the flow states (38)-(39); default the material's
-  double residual_aperture = 1e-6;   // a_min (m) under the width used for fracture storage and flow
-  bool fluid_first = false;          // order of the fractional step (formulation.md §8)
-  bool fracture_implicit = true;     // backward Euler for the fracture spaces (else explicit, sub-cycled)
-  bool bulk_implicit = false;        // backward Euler for the bulk pressure (else explicit, sub-cycled)
+  double stabilization = 0.5;       // G of the flow states (38)-(39); default the material's
+  double residual_aperture = 1e-6;  // a_min (m) under the width used for fracture storage and flow
+  bool fluid_first = false;         // order of the fractional step (formulation.md §8)
+  bool fracture_implicit = true;    // backward Euler for the fracture spaces (else explicit, sub-cycled)
+  bool bulk_implicit = false;       // backward Euler for the bulk pressure (else explicit, sub-cycled)
   // Fracture-solid coupling (docs/hydraulic-fracture.md): 0 the sequential split; > 0 the
   // implicit fracture step also stores water in the crack's estimated compliance (this factor
   // times that of a straight, uniformly pressurised crack of the fracture spaces' length).
   double crack_compliance = 0.0;
-  double safety = 0.5;               // factor on the fluid's explicit stable step
+  double safety = 0.5;  // factor on the fluid's explicit stable step
 };
 
 // Water per unit point volume in a fracture space of fraction A at pressure p (its own

@@ -18,8 +18,10 @@ template <int Dim>
 std::unique_ptr<SolidModel<Dim>> make_solid_model(const MaterialSpec& spec) {
   auto it = solid_model_registry().find(spec.model);
   if (it == solid_model_registry().end()) throw Error("unknown material model '" + spec.model + "'");
-  if constexpr (Dim == 2) return it->second.make2(spec);
-  else return it->second.make3(spec);
+  if constexpr (Dim == 2)
+    return it->second.make2(spec);
+  else
+    return it->second.make3(spec);
 }
 
 template std::unique_ptr<SolidModel<2>> make_solid_model<2>(const MaterialSpec&);

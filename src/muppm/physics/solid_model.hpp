@@ -20,8 +20,8 @@ class SolidModel {
   virtual ~SolidModel() = default;
   // Effective stress sigma_bar and couple stress m from strain eps and wryness kappa, with the
   // initial effective stress sigma0 (formulation.md §3).
-  virtual void stress(const Mat<Dim>& eps, const RotMat<Dim>& kappa, const Mat<Dim>& sigma0,
-                      Mat<Dim>& sigma, RotMat<Dim>& couple) const = 0;
+  virtual void stress(const Mat<Dim>& eps, const RotMat<Dim>& kappa, const Mat<Dim>& sigma0, Mat<Dim>& sigma,
+                      RotMat<Dim>& couple) const = 0;
   // Stored energy per unit volume whose derivatives are the stresses above.
   virtual double energy_density(const Mat<Dim>& eps, const RotMat<Dim>& kappa, const Mat<Dim>& sigma0) const = 0;
   // Out-of-plane normal stress in plane strain (2-D output only).

@@ -74,12 +74,15 @@ void ExplicitDynamics<Dim>::set_up_mirrors() {
     const BoundarySpec& b = case_.boundaries[cloud_.layer[i]];
     if (!b.reflects_displacement()) continue;
     if (cloud_.face_image[i] < 0)
-      throw Error(fmt::format("face '{}': a reflected displacement needs a body at least a layer thick there (and no removed "
-                              "region within a layer of the face); use method: layer", b.face.name));
+      throw Error(
+          fmt::format("face '{}': a reflected displacement needs a body at least a layer thick there (and no removed "
+                      "region within a layer of the face); use method: layer",
+                      b.face.name));
     MirrorPair m{i, cloud_.face_image[i], cloud_.face_axes[i], {}};
     for (const auto& face : case_.boundaries) {  // the rollers the point lies outside of (a corner: two)
       const int a = face.face.axis;
-      const bool outside = face.face.side < 0 ? cloud_.position[i][a] < case_.box.min[a] : cloud_.position[i][a] > case_.box.max[a];
+      const bool outside =
+          face.face.side < 0 ? cloud_.position[i][a] < case_.box.min[a] : cloud_.position[i][a] > case_.box.max[a];
       if (face.reflects_displacement() && outside) m.plane[a] = face.loads[0].function.get();
     }
     mirrors_.push_back(m);
@@ -231,8 +234,8 @@ void ExplicitDynamics<Dim>::choose_time_step() {
     // Masses scaled so that the given step is `safety` of the stable one (the limit scales as
     // the square root of the mass), or by the given factor, which must make it stable.
     const double step = *case_.time.step;
-    mass_scale_ = case_.time.mass_scaling > 0.0 ? case_.time.mass_scaling
-                                                : std::max(1.0, std::pow(step / (case_.time.safety * limit), 2));
+    mass_scale_ =
+        case_.time.mass_scaling > 0.0 ? case_.time.mass_scaling : std::max(1.0, std::pow(step / (case_.time.safety * limit), 2));
     limit *= std::sqrt(mass_scale_);
     for (Index i = 0; i < cloud_.size(); ++i) {
       state_.mass[i] *= mass_scale_;
@@ -419,23 +422,30 @@ template <int Dim>
 void ExplicitDynamics<Dim>::account_work(double dt) {
   auto& s = state_;
   const bool with_fluid = fluid_ != nullptr;
-  const auto work = deterministic_sums<3>(cloud_.size(), [&](Index i) {
-    const Vec<Dim> impulse = s.mass[i] * (s.velocity[i] - previous_velocity_[i]) - 0.5 * dt * (previous_force_[i] + s.force[i]);
-    const Rot<Dim> angular_impulse = s.inertia[i] * (s.angular_velocity[i] - previous_angular_velocity_[i]) -
-                                     0.5 * dt * (previous_moment_[i] + s.moment[i]);
-    const Vec<Dim>& v = half_velocity_[i];
-    const Vec<Dim> applied = 0.5 * dt * (previous_external_force_[i] + s.external_force[i]);
-    double load = 0.0, pore = 0.0;
-    for (int a = 0; a < Dim; ++a) {
-      if (motion_kind_[i][a] == 0) load += applied[a] * v[a];
-      else if (motion_kind_[i][a] == 1) load += impulse[a] * v[a];
-    }
-    if (with_fluid && motion_kind_[i][0] != 2)
-      pore = 0.5 * dt * ((previous_pore_force_[i] + s.pore_force[i]).dot(v) +
-                         (previous_pore_moment_[i] + s.pore_moment[i]).dot(half_angular_velocity_[i]));
-    if (motion_kind_[i][0] == 2) return std::array<double, 3>{0.0, 0.0, 0.0};  // a mirror: the body's energy is the half's
-    return std::array<double, 3>{impulse.dot(v) + angular_impulse.dot(half_angular_velocity_[i]), load, pore};
-  }, work_blocks_);
+  const auto work = deterministic_sums<3>(
+      cloud_.size(),
+      [&](Index i) {
+        const Vec<Dim> impulse =
+            s.mass[i] * (s.velocity[i] - previous_velocity_[i]) - 0.5 * dt * (previous_force_[i] + s.force[i]);
+        const Rot<Dim> angular_impulse = s.inertia[i] * (s.angular_velocity[i] - previous_angular_velocity_[i]) -
+                                         0.5 * dt * (previous_moment_[i] + s.moment[i]);
+        const Vec<Dim>& v = half_velocity_[i];
+        const Vec<Dim> applied = 0.5 * dt * (previous_external_force_[i] + s.external_force[i]);
+        double load = 0.0, pore = 0.0;
+        for (int a = 0; a < Dim; ++a) {
+          if (motion_kind_[i][a] == 0)
+            load += applied[a] * v[a];
+          else if (motion_kind_[i][a] == 1)
+            load += impulse[a] * v[a];
+        }
+        if (with_fluid && motion_kind_[i][0] != 2)
+          pore = 0.5 * dt *
+                 ((previous_pore_force_[i] + s.pore_force[i]).dot(v) +
+                  (previous_pore_moment_[i] + s.pore_moment[i]).dot(half_angular_velocity_[i]));
+        if (motion_kind_[i][0] == 2) return std::array<double, 3>{0.0, 0.0, 0.0};  // a mirror: the body's energy is the half's
+        return std::array<double, 3>{impulse.dot(v) + angular_impulse.dot(half_angular_velocity_[i]), load, pore};
+      },
+      work_blocks_);
   // A moving mirror plane (a reflected roller) works on the body: with E the body's energy and the
   // mirror points at R u_image + 2 u_b n, dE/du_b = -sum_m f_m . n over its layer's points (f_m
   // their internal forces), so it puts in -sum_m f_m . n du_b over the step.
@@ -443,7 +453,8 @@ void ExplicitDynamics<Dim>::account_work(double dt) {
   for (const auto& m : mirrors_)
     for (int a = 0; a < Dim; ++a)
       if (m.plane[a])
-        plane -= 0.5 * (previous_force_[m.point][a] + s.force[m.point][a]) * (m.plane[a]->value(plane_to_) - m.plane[a]->value(plane_from_));
+        plane -= 0.5 * (previous_force_[m.point][a] + s.force[m.point][a]) *
+                 (m.plane[a]->value(plane_to_) - m.plane[a]->value(plane_from_));
   external_work_ += work[0] + plane;
   load_work_ += work[1] + plane;
   pore_work_ += work[2];
@@ -480,8 +491,10 @@ namespace {
 
 template <typename Array>
 bool all_finite(const Array& values, Index i) {
-  if constexpr (std::is_same_v<typename Array::value_type, double>) return std::isfinite(values[i]);
-  else return values[i].allFinite();
+  if constexpr (std::is_same_v<typename Array::value_type, double>)
+    return std::isfinite(values[i]);
+  else
+    return values[i].allFinite();
 }
 
 }  // namespace
@@ -518,7 +531,8 @@ std::string ExplicitDynamics<Dim>::describe_extremes() const {
   Index largest = 0;
   for (Index i = 1; i < cloud_.size(); ++i)
     if (std::abs(p[i]) > std::abs(p[largest])) largest = i;
-  return text + fmt::format("; largest |pore pressure| {:.4g} Pa at point {} {}", p[largest], largest, describe_point(cloud_, largest));
+  return text +
+         fmt::format("; largest |pore pressure| {:.4g} Pa at point {} {}", p[largest], largest, describe_point(cloud_, largest));
 }
 
 template class ExplicitDynamics<2>;

@@ -25,8 +25,8 @@ struct Energies {
   double external_work = 0.0;     // work done on the body by loads, reactions and gravity
   double dissipated = 0.0;        // sum over broken pairs of W_ij V_i V_j (bond work at breakage)
   // With pore water: the work the pore forces did on the points that move freely (not the layers
-  // whose motion is prescribed or mirrored), the energy the bulk water stores and the energy the water's sources put in (summed without
-  // sign; PoreFluid).
+  // whose motion is prescribed or mirrored), the energy the bulk water stores and the energy the water's sources put in (summed
+  // without sign; PoreFluid).
   double pore_work = 0.0;
   double water_energy = 0.0;
   double water_work = 0.0;
@@ -140,16 +140,16 @@ class ExplicitDynamics {
   Array<Vec<Dim>> previous_velocity_, previous_force_, previous_pore_force_, previous_external_force_;
   // Per point and component: 0 moves freely, 1 prescribed by a load, 2 mirrored (symmetry layer).
   std::vector<std::array<unsigned char, Dim>> motion_kind_;
-  std::vector<MirrorPair> mirrors_;  // reflected rollers' layers, then the symmetry layers
-  std::vector<unsigned char> mirrored_;  // 1: a point of mirrors_
+  std::vector<MirrorPair> mirrors_;           // reflected rollers' layers, then the symmetry layers
+  std::vector<unsigned char> mirrored_;       // 1: a point of mirrors_
   double plane_from_ = 0.0, plane_to_ = 0.0;  // the span a moving mirror plane moves over this step
-  std::vector<unsigned char> skeleton_;  // 0: a point of a traction-free layer (no skeleton, §7)
+  std::vector<unsigned char> skeleton_;       // 0: a point of a traction-free layer (no skeleton, §7)
   Array<Rot<Dim>> previous_angular_velocity_, previous_moment_, previous_pore_moment_;
   std::vector<std::array<double, 3>> work_blocks_;
   Array<Vec<Dim>> half_velocity_;
   Array<Rot<Dim>> half_angular_velocity_;
-  double mass_scale_ = 1.0;  // quasi-static: fictitious masses m' = s m, inertias I' = s I
-  double damping_ = 0.0;     // viscous damping c (1/s): a = F/m' - c v
+  double mass_scale_ = 1.0;                // quasi-static: fictitious masses m' = s m, inertias I' = s I
+  double damping_ = 0.0;                   // viscous damping c (1/s): a = F/m' - c v
   Array<Vec<Dim>> previous_acceleration_;  // adaptive damping: the last step's accelerations
   long relaxation_steps_ = 0, relaxation_capped_ = 0;
   int max_relaxation_in_step_ = 0;

@@ -43,17 +43,18 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
   // layers mirror it too (after the others: a corner mirrors another face's layer).
   auto image_of = [&](Index i, const BoundarySpec& b) {
     if (cloud.face_image[i] < 0)
-      throw Error(fmt::format("face '{}': its layer reflects the body's pore water, which needs a body at least a layer "
-                              "thick there (and no removed region within a layer of the face){}", b.face.name,
-                              b.pressure ? "; use method: layer" : ""));
+      throw Error(
+          fmt::format("face '{}': its layer reflects the body's pore water, which needs a body at least a layer "
+                      "thick there (and no removed region within a layer of the face){}",
+                      b.face.name, b.pressure ? "; use method: layer" : ""));
     return cloud.face_image[i];
   };
   for (Index i = 0; i < n; ++i) {
     if (cloud.layer[i] < 0) continue;
     const BoundarySpec& b = c.boundaries[cloud.layer[i]];
     if (b.pressure) {
-      pressure_loads_.push_back({i, b.pressure.get(), b.reflected ? image_of(i, b) : Index{-1}, cloud.face_axes[i],
-                                 b.reflects_displacement()});
+      pressure_loads_.push_back(
+          {i, b.pressure.get(), b.reflected ? image_of(i, b) : Index{-1}, cloud.face_axes[i], b.reflects_displacement()});
       state_.prescribed[i] = 1;
       state_.pressure_image[i] = pressure_loads_.back().image;
       state_.image_axes[i] = pressure_loads_.back().axes;
@@ -107,7 +108,8 @@ void PoreFluid<Dim>::apply_images(double t) {
   for (const auto& m : mirrors_) {
     state_.pressure[m.point] = state_.pressure[m.image];
     state_.face_load[m.point] = state_.face_load[m.image];  // a corner of a reflected pressure face pushes as it does
-    if (state_.has_fracture[m.point] && state_.has_fracture[m.image]) state_.fracture_pressure[m.point] = state_.fracture_pressure[m.image];
+    if (state_.has_fracture[m.point] && state_.has_fracture[m.image])
+      state_.fracture_pressure[m.point] = state_.fracture_pressure[m.image];
   }
 }
 
@@ -123,8 +125,10 @@ void PoreFluid<Dim>::find_injection_points(const SolidMesh<Dim>& mesh) {
     injection_volume_ += mesh.cloud.volume[i];
   }
   if (injection_points_.empty())
-    throw Error(fmt::format("fluid.injection: no point with a fracture space lies within radius {:.4g} m of the injection "
-                            "point; put a pre-crack through it or enlarge the radius", inj.radius));
+    throw Error(
+        fmt::format("fluid.injection: no point with a fracture space lies within radius {:.4g} m of the injection "
+                    "point; put a pre-crack through it or enlarge the radius",
+                    inj.radius));
 }
 
 template <int Dim>
@@ -173,9 +177,11 @@ void PoreFluid<Dim>::register_fractures(const SolidMesh<Dim>& mesh, const SolidS
     state_.fracture_fraction[i] = state_.fracture_fraction_old[i];
     // With the crack-compliance coupling a new space starts with the water of the residual
     // aperture only; the rest of its opening is filled from the crack by the flow.
-    const double start_fraction = initial || !coupled() ? state_.fracture_fraction[i] : fracture_fraction(spec_.residual_aperture, ctx_.spacing);
+    const double start_fraction =
+        initial || !coupled() ? state_.fracture_fraction[i] : fracture_fraction(spec_.residual_aperture, ctx_.spacing);
     state_.fracture_content[i] = fracture_water(spec_, ctx_.spacing, start_fraction, state_.fracture_pressure[i]);
-    if (!initial && mesh.cloud.in_body(i)) budget_.new_space_water += state_.fracture_content[i] * mesh.cloud.volume[i] / thickness_;
+    if (!initial && mesh.cloud.in_body(i))
+      budget_.new_space_water += state_.fracture_content[i] * mesh.cloud.volume[i] / thickness_;
     fracture_points_.push_back(i);
     added = true;
   }
@@ -192,8 +198,7 @@ void PoreFluid<Dim>::start(const SolidMesh<Dim>& mesh, const SolidState<Dim>& so
   fracture_set_changed_ = false;
   find_injection_points(mesh);
   apply_boundary(0.0);
-  for (Index i = 0; i < static_cast<Index>(state_.pressure.size()); ++i)
-    state_.volumetric_strain[i] = solid.strain[i].trace();
+  for (Index i = 0; i < static_cast<Index>(state_.pressure.size()); ++i) state_.volumetric_strain[i] = solid.strain[i].trace();
   update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
   state_.fracture_fraction_old = state_.fracture_fraction;
   for (Index i : fracture_points_)
@@ -207,8 +212,10 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
   register_fractures(mesh, solid, false);
   if (fracture_set_changed_) compute_fracture_norm(mesh, state_);
   fracture_set_changed_ = false;
-  if (spec_.fluid_first) std::fill(state_.volumetric_rate.begin(), state_.volumetric_rate.end(), 0.0);  // follow_volume_change
-  else measure_volume_change(mesh, solid, dt);
+  if (spec_.fluid_first)
+    std::fill(state_.volumetric_rate.begin(), state_.volumetric_rate.end(), 0.0);  // follow_volume_change
+  else
+    measure_volume_change(mesh, solid, dt);
   update_fracture_fractions(spec_, ctx_, solid.crack_width, state_);
   if (!coupled()) open_fractures(spec_, ctx_.spacing, state_);  // else the implicit step stores the opening's water
   update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
@@ -222,8 +229,8 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
   const double h = dt / static_cast<double>(bulk_steps);
   const long fracture_steps = fracture_points_.empty() ? 0 : spec_.fracture_implicit ? 1 : substeps_for(h, limits.fracture);
   if (bulk_steps * std::max<long>(1, fracture_steps) > 10000000)
-    throw InstabilityError(fmt::format("the fluid's stable step {:.3g} s needs more than 1e7 sub-steps per coupling step of {:.3g} s",
-                                       last_stable_step_, dt));
+    throw InstabilityError(fmt::format(
+        "the fluid's stable step {:.3g} s needs more than 1e7 sub-steps per coupling step of {:.3g} s", last_stable_step_, dt));
   last_substeps_ = static_cast<int>(bulk_steps * std::max<long>(1, fracture_steps));
   max_substeps_ = std::max(max_substeps_, last_substeps_);
   for (long k = 0; k < bulk_steps; ++k) {
@@ -294,7 +301,8 @@ void PoreFluid<Dim>::follow_volume_change(double t, double dt, const SolidMesh<D
   measure_volume_change(mesh, solid, dt);
   const Index n = static_cast<Index>(state_.pressure.size());
   for (Index i = 0; i < n; ++i)
-    if (!state_.prescribed[i]) state_.pressure[i] -= dt * state_.saturation[i] * state_.volumetric_rate[i] / state_.storage[i];  // (12)
+    if (!state_.prescribed[i])
+      state_.pressure[i] -= dt * state_.saturation[i] * state_.volumetric_rate[i] / state_.storage[i];  // (12)
   apply_images(t);
   update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
   check_pressures(t, mesh);
@@ -305,8 +313,10 @@ void PoreFluid<Dim>::check_pressures(double t, const SolidMesh<Dim>& mesh) const
   for (Index i = 0; i < mesh.cloud.size(); ++i) {
     const double p = state_.pressure[i], pf = state_.has_fracture[i] ? state_.fracture_pressure[i] : 0.0;
     if (!std::isfinite(p) || !std::isfinite(pf) || std::abs(p) > pressure_limit_ || std::abs(pf) > pressure_limit_)
-      throw InstabilityError(fmt::format("pore pressure {:.4g} Pa (fracture {:.4g} Pa) at point {} {} at t = {:.6g} s is "
-                                         "not finite or beyond {:.3g} Pa", p, pf, i, describe_point(mesh.cloud, i), t, pressure_limit_));
+      throw InstabilityError(
+          fmt::format("pore pressure {:.4g} Pa (fracture {:.4g} Pa) at point {} {} at t = {:.6g} s is "
+                      "not finite or beyond {:.3g} Pa",
+                      p, pf, i, describe_point(mesh.cloud, i), t, pressure_limit_));
   }
 }
 
@@ -419,7 +429,8 @@ void PoreFluid<Dim>::compute_bulk_flow(const SolidMesh<Dim>& mesh) {
 template <int Dim>
 void PoreFluid<Dim>::add_boundary_outflow(const SolidMesh<Dim>& mesh, double h) {
   for (Index i : fracture_points_)
-    if (state_.prescribed[i]) budget_.boundary_outflow += h * state_.fracture_boundary_inflow[i] * mesh.cloud.volume[i] / thickness_;
+    if (state_.prescribed[i])
+      budget_.boundary_outflow += h * state_.fracture_boundary_inflow[i] * mesh.cloud.volume[i] / thickness_;
 }
 
 template <int Dim>
@@ -431,7 +442,8 @@ template <int Dim>
 void PoreFluid<Dim>::update_masses(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid, double scale) const {
   const MaterialSpec& m = case_.material;
   for (Index i = 0; i < mesh.cloud.size(); ++i)
-    solid.mass[i] = scale * (m.dry_density() + state_.saturation[i] * m.porosity * spec_.water.density) * mesh.cloud.volume[i];  // (1)
+    solid.mass[i] =
+        scale * (m.dry_density() + state_.saturation[i] * m.porosity * spec_.water.density) * mesh.cloud.volume[i];  // (1)
 }
 
 template <int Dim>

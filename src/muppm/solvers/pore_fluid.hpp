@@ -128,23 +128,23 @@ class PoreFluid {
   struct PressureLoad {
     Index point;
     const TimeFunction* function;
-    Index image;  // a reflected pressure face's: the body point reflected; else -1
-    unsigned axes;  // the face's axis bit (the reflection's)
+    Index image;            // a reflected pressure face's: the body point reflected; else -1
+    unsigned axes;          // the face's axis bit (the reflection's)
     bool mirrors_skeleton;  // a reflected roller's layer (its skeleton mirrors the body's)
   };
   std::vector<PressureLoad> pressure_loads_, flux_loads_;
-  std::vector<MirrorPair> mirrors_;  // impermeable faces' layers, then the symmetry layers
-  std::vector<Index> fracture_points_;  // the points with a fracture space, ascending
-  FractureSystem system_;              // the implicit fracture step's sparse system
+  std::vector<MirrorPair> mirrors_;             // impermeable faces' layers, then the symmetry layers
+  std::vector<Index> fracture_points_;          // the points with a fracture space, ascending
+  FractureSystem system_;                       // the implicit fracture step's sparse system
   mutable std::vector<double> crack_pressure_;  // compute_pore_forces's scratch (the crack pressure each point sees)
-  BulkSystem bulk_system_;             // the implicit bulk step's
+  BulkSystem bulk_system_;                      // the implicit bulk step's
   double layer_thickness_ = 0.0;
   double thickness_ = 1.0;  // 2-D: the plate's thickness h (volumes are per h); 3-D: 1
   double pressure_limit_ = 0.0;
   std::vector<double> initial_fracture_pressure_;  // NaN: from p
   std::vector<Index> injection_points_;
-  double injection_volume_ = 0.0;         // sum V of the injection points
-  FractureWaterBudget budget_;            // the running terms (injected, leaked, outflow, new spaces)
+  double injection_volume_ = 0.0;                      // sum V of the injection points
+  FractureWaterBudget budget_;                         // the running terms (injected, leaked, outflow, new spaces)
   std::pair<double, double> initial_parts_{0.0, 0.0};  // fracture_water_parts at t = 0
   double initial_crack_space_ = 0.0;                   // crack_space at t = 0
   bool fracture_set_changed_ = false;

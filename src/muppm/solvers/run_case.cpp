@@ -8,8 +8,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <limits>
 
@@ -72,8 +72,8 @@ class Progress {
     last_ = elapsed;
     const double rate = step / std::max(elapsed, 1e-9);
     const double eta = rate > 0 ? (total_ - step) / rate : 0.0;
-    fmt::print(stderr, "{}step {}/{} ({:.0f}%)  t = {:.4e} s  {:.0f} steps/s  ETA {:.1f} s{}", tty_ ? "\r" : "", step,
-               total_, 100.0 * step / total_, t, rate, eta, tty_ ? "   " : "\n");
+    fmt::print(stderr, "{}step {}/{} ({:.0f}%)  t = {:.4e} s  {:.0f} steps/s  ETA {:.1f} s{}", tty_ ? "\r" : "", step, total_,
+               100.0 * step / total_, t, rate, eta, tty_ ? "   " : "\n");
     std::fflush(stderr);
   }
   void finish() {
@@ -164,17 +164,22 @@ class Runner {
     summary.bond_steps_per_second = summary.bonds * static_cast<double>(total) / std::max(summary.loop_seconds, 1e-12);
     log_.push_back(fmt::format("time loop: {} steps in {:.3f} s ({:.1f} steps/s)", total, summary.loop_seconds,
                                total / std::max(summary.loop_seconds, 1e-12)));
-    log_.push_back(fmt::format("bond-steps per second: {:.4e} ({} directed bonds)", summary.bond_steps_per_second, summary.bonds));
+    log_.push_back(
+        fmt::format("bond-steps per second: {:.4e} ({} directed bonds)", summary.bond_steps_per_second, summary.bonds));
     if (const auto* fluid = sim_.fluid(); fluid && explicit_fluid_steps())
-      log_.push_back(fmt::format("fluid: at most {} explicit sub-steps per coupling step (last step {}; stable fluid step then {:.6g} s)",
-                                 fluid->max_substeps(), fluid->last_substeps(), fluid->last_stable_step()));
+      log_.push_back(
+          fmt::format("fluid: at most {} explicit sub-steps per coupling step (last step {}; stable fluid step then {:.6g} s)",
+                      fluid->max_substeps(), fluid->last_substeps(), fluid->last_stable_step()));
     if (const auto* fluid = sim_.fluid(); fluid && case_.fluid.fracture_implicit && fluid->fracture_iterations() > 0)
-      log_.push_back(fmt::format("implicit fracture flow: {} Newton iterations in all ({} factorisations), at most {} in one step",
-                                 fluid->fracture_iterations(), fluid->fracture_factorizations(), fluid->max_fracture_iterations()));
+      log_.push_back(
+          fmt::format("implicit fracture flow: {} Newton iterations in all ({} factorisations), at most {} in one step",
+                      fluid->fracture_iterations(), fluid->fracture_factorizations(), fluid->max_fracture_iterations()));
     if (case_.time.quasi_static && sim_.fracture_enabled())
-      log_.push_back(fmt::format("quasi-static breakage: {} relaxation pseudo-steps in all, at most {} after one step; "
-                                 "{} step(s) still breaking bonds after {}", sim_.relaxation_steps(), sim_.max_relaxation_in_step(),
-                                 sim_.relaxation_capped(), ExplicitDynamics<Dim>::max_relaxation));
+      log_.push_back(
+          fmt::format("quasi-static breakage: {} relaxation pseudo-steps in all, at most {} after one step; "
+                      "{} step(s) still breaking bonds after {}",
+                      sim_.relaxation_steps(), sim_.max_relaxation_in_step(), sim_.relaxation_capped(),
+                      ExplicitDynamics<Dim>::max_relaxation));
     log_.push_back("finished");
     write_log();
     write_series();
@@ -253,8 +258,8 @@ class Runner {
   void write_resolved_case() {
     YAML::Emitter out;
     out << case_.resolved;
-    write_file_atomic(dir_ + "/case.yaml", std::string("# resolved case: every default filled in by muppm ") +
-                                               MUPPM_VERSION + "\n" + out.c_str() + "\n");
+    write_file_atomic(dir_ + "/case.yaml", std::string("# resolved case: every default filled in by muppm ") + MUPPM_VERSION +
+                                               "\n" + out.c_str() + "\n");
   }
 
   void describe() {
@@ -272,9 +277,9 @@ class Runner {
                                Dim == 2 ? fmt::format("; thickness {:.6g} m", case_.thickness) : ""));
     log_.push_back(fmt::format("bonds: {} directed ({:.1f} per point)", sim_.family().bonds(),
                                double(sim_.family().bonds()) / sim_.cloud().size()));
-    log_.push_back(fmt::format("material {}: lambda {:.6g} Pa, mu {:.6g} Pa (E {:.6g} Pa, nu {:.4g}), mu_c {:.6g} Pa, l {:.6g} m, G {:.4g}",
-                               m.model, m.lambda, m.shear, m.youngs(), m.poisson(), m.cosserat_shear, m.cosserat_length,
-                               m.stabilization));
+    log_.push_back(
+        fmt::format("material {}: lambda {:.6g} Pa, mu {:.6g} Pa (E {:.6g} Pa, nu {:.4g}), mu_c {:.6g} Pa, l {:.6g} m, G {:.4g}",
+                    m.model, m.lambda, m.shear, m.youngs(), m.poisson(), m.cosserat_shear, m.cosserat_length, m.stabilization));
     log_.push_back(fmt::format("density (1-phi) rho_s = {:.6g} kg/m^3; micro-inertia {:.6g} kg/m (l_I = {:.6g} m)",
                                m.dry_density(), m.micro_inertia(), m.micro_inertia_length));
     log_.push_back(fmt::format("stabilization micromoduli: c_u {:.6g}, c_theta {:.6g}", stab.c_u, stab.c_theta));
@@ -286,49 +291,60 @@ class Runner {
                                  case_.fracture.critical_damage, sim_.broken_bonds(), case_.fracture.precracks.size()));
     log_.push_back(fmt::format("stable step (Silling-Askari): translation {:.6g} s (point {}), rotation {:.6g} s (point {})",
                                st.translation, st.translation_point, st.rotation, st.rotation_point));
-    log_.push_back(fmt::format("time step {:.6g} s ({}; {:.3f} of the stable limit), {} steps to t = {:.6g} s",
-                               sim_.dt(), case_.time.step ? "given, evened to land on time.end" : fmt::format("automatic, safety {}", case_.time.safety),
-                               sim_.dt() / st.value(), sim_.total_steps(), case_.time.end));
+    log_.push_back(fmt::format(
+        "time step {:.6g} s ({}; {:.3f} of the stable limit), {} steps to t = {:.6g} s", sim_.dt(),
+        case_.time.step ? "given, evened to land on time.end" : fmt::format("automatic, safety {}", case_.time.safety),
+        sim_.dt() / st.value(), sim_.total_steps(), case_.time.end));
     if (const auto* fluid = sim_.fluid()) {
       const auto& fl = case_.fluid;
-      log_.push_back(fmt::format("pore water: rho_w {:.6g} kg/m^3, mu_w {:.6g} Pa s, K_w {:.6g} Pa; {} {:.6g} {} "
-                                 "(saturated mobility {:.6g} m^2/(Pa s)); retention {}{}; order {}",
-                                 fl.water.density, fl.water.viscosity, fl.water.bulk_modulus,
-                                 fl.permeability.kind == PermeabilitySpec::Kind::intrinsic ? "permeability" : "hydraulic conductivity",
-                                 fl.permeability.value, fl.permeability.kind == PermeabilitySpec::Kind::intrinsic ? "m^2" : "m/s",
-                                 fl.permeability.mobility(fl.water), fl.retention.model,
-                                 fl.retention.saturated() ? "" : fmt::format(" (s_a {:.6g} Pa, n {:.4g}, m {:.4g})", fl.retention.air_entry_pressure, fl.retention.n, fl.retention.m),
-                                 fl.fluid_first ? "fluid_first" : "solid_first"));
+      log_.push_back(
+          fmt::format("pore water: rho_w {:.6g} kg/m^3, mu_w {:.6g} Pa s, K_w {:.6g} Pa; {} {:.6g} {} "
+                      "(saturated mobility {:.6g} m^2/(Pa s)); retention {}{}; order {}",
+                      fl.water.density, fl.water.viscosity, fl.water.bulk_modulus,
+                      fl.permeability.kind == PermeabilitySpec::Kind::intrinsic ? "permeability" : "hydraulic conductivity",
+                      fl.permeability.value, fl.permeability.kind == PermeabilitySpec::Kind::intrinsic ? "m^2" : "m/s",
+                      fl.permeability.mobility(fl.water), fl.retention.model,
+                      fl.retention.saturated() ? ""
+                                               : fmt::format(" (s_a {:.6g} Pa, n {:.4g}, m {:.4g})",
+                                                             fl.retention.air_entry_pressure, fl.retention.n, fl.retention.m),
+                      fl.fluid_first ? "fluid_first" : "solid_first"));
       if (fluid->injecting() && case_.fracture.enabled) {
         const KgdInput in = kgd_input(0.0);
         const bool one_wing = injection_at_symmetry_face();
         std::string kgd = "no KGD comparison at t = 0 (zero rate)";
         if (in.total_rate > 0.0) {
           const KgdScales sc = kgd_scales(in);
-          kgd = fmt::format("KGD at t = 0: Q0 {:.6g} m^2/s, E' {:.6g} Pa, K_Ic {:.6g} Pa m^1/2, dimensionless toughness {:.4g} ({})",
-                            in.total_rate, sc.plane_strain_modulus, sc.toughness, kgd_dimensionless_toughness(in), kgd_regime(in));
+          kgd = fmt::format(
+              "KGD at t = 0: Q0 {:.6g} m^2/s, E' {:.6g} Pa, K_Ic {:.6g} Pa m^1/2, dimensionless toughness {:.4g} ({})",
+              in.total_rate, sc.plane_strain_modulus, sc.toughness, kgd_dimensionless_toughness(in), kgd_regime(in));
         }
-        log_.push_back(fmt::format("injection into {} points ({}: the KGD columns are for {}); {}", fluid->injection_points().size(),
-                                   one_wing ? "one wing at a symmetry face" : "the whole fracture",
-                                   one_wing ? "twice the rate" : "the rate", kgd));
+        log_.push_back(fmt::format(
+            "injection into {} points ({}: the KGD columns are for {}); {}", fluid->injection_points().size(),
+            one_wing ? "one wing at a symmetry face" : "the whole fracture", one_wing ? "twice the rate" : "the rate", kgd));
       }
       const auto limits = fluid->stable_steps(sim_.mesh());
       if (fl.bulk_implicit)
         log_.push_back("bulk pressure: implicit (backward Euler, one sparse solve per coupling step)");
       else
-        log_.push_back(fmt::format("bulk pressure: explicit (forward Euler), stable step at t = 0 {:.6g} s; sub-stepped at {} of "
-                                   "it, the count chosen every coupling step", limits.bulk, fl.safety));
+        log_.push_back(
+            fmt::format("bulk pressure: explicit (forward Euler), stable step at t = 0 {:.6g} s; sub-stepped at {} of "
+                        "it, the count chosen every coupling step",
+                        limits.bulk, fl.safety));
       if (sim_.fracture_enabled() && fl.fracture_implicit)
         log_.push_back("fracture spaces: implicit (backward Euler, Newton to convergence, one solve per bulk step)");
       else if (sim_.fracture_enabled())
-        log_.push_back(fmt::format("fracture spaces: explicit (forward Euler), stable step at t = 0 {:.6g} s; sub-stepped at {} "
-                                   "of it inside each bulk step", limits.fracture, fl.safety));
+        log_.push_back(
+            fmt::format("fracture spaces: explicit (forward Euler), stable step at t = 0 {:.6g} s; sub-stepped at {} "
+                        "of it inside each bulk step",
+                        limits.fracture, fl.safety));
     }
     if (case_.time.quasi_static)
-      log_.push_back(fmt::format("quasi-static solid: masses and micro-inertias x {:.6g} (the step is {:.3f} of the scaled stable "
-                                 "limit); damping {}", sim_.mass_scale(), sim_.dt() / (st.value() * std::sqrt(sim_.mass_scale())),
-                                 case_.time.damping >= 0.0 ? fmt::format("{:.6g} 1/s", case_.time.damping)
-                                                           : std::string("adaptive (Kilic-Madenci), from the last step's stiffness")));
+      log_.push_back(
+          fmt::format("quasi-static solid: masses and micro-inertias x {:.6g} (the step is {:.3f} of the scaled stable "
+                      "limit); damping {}",
+                      sim_.mass_scale(), sim_.dt() / (st.value() * std::sqrt(sim_.mass_scale())),
+                      case_.time.damping >= 0.0 ? fmt::format("{:.6g} 1/s", case_.time.damping)
+                                                : std::string("adaptive (Kilic-Madenci), from the last step's stiffness")));
     else if (sim_.dt() > st.value())
       log_.push_back("WARNING: time.override_stable_limit lets the step exceed the stable limit; the run may go unstable");
   }
@@ -345,8 +361,14 @@ class Runner {
   }
 
   void record(const Energies& e) {
-    std::vector<double> row{sim_.time(), static_cast<double>(sim_.steps_done()), e.kinetic, e.kinetic_rotation, e.strain,
-                            e.external_work, e.kinetic + e.strain - e.external_work - initial_energy_, e.dissipated,
+    std::vector<double> row{sim_.time(),
+                            static_cast<double>(sim_.steps_done()),
+                            e.kinetic,
+                            e.kinetic_rotation,
+                            e.strain,
+                            e.external_work,
+                            e.kinetic + e.strain - e.external_work - initial_energy_,
+                            e.dissipated,
                             static_cast<double>(sim_.broken_bonds())};
     if (sim_.fracture_enabled()) {
       last_cracks_ = measure_cracks(case_, sim_.cloud(), sim_.state());
@@ -356,8 +378,8 @@ class Runner {
       if (tip_history_.size() > 6) tip_history_.erase(tip_history_.begin());
       const auto& [t0, x0] = tip_history_.front();
       const double speed = sim_.time() > t0 ? (cm.lead_x - x0) / (sim_.time() - t0) : 0.0;
-      row.insert(row.end(), {static_cast<double>(cm.tips.size()), static_cast<double>(cm.branch_count), cm.length,
-                             cm.lead_x, cm.lead_y, speed});
+      row.insert(row.end(), {static_cast<double>(cm.tips.size()), static_cast<double>(cm.branch_count), cm.length, cm.lead_x,
+                             cm.lead_y, speed});
     }
     if (const auto* fluid = sim_.fluid()) {
       row.push_back(static_cast<double>(fluid->last_substeps()));
@@ -392,9 +414,10 @@ class Runner {
       if (sim_.fracture_enabled()) csv += ",p_tips,p_crack_path,p_far_field";
       for (const auto& probe : case_.output.probes) csv += fmt::format(",p_{0},pf_{0}", probe.name);
       if (sim_.fluid()->injecting())
-        csv += ",injected_volume,fracture_volume,compression_storage,leaked_off,boundary_outflow,new_space_water,water_balance_error"
-               ",crack_volume,wellbore_width"
-               ",kgd_k_length,kgd_k_width,kgd_k_pressure,kgd_m_length,kgd_m_width";
+        csv +=
+            ",injected_volume,fracture_volume,compression_storage,leaked_off,boundary_outflow,new_space_water,water_balance_error"
+            ",crack_volume,wellbore_width"
+            ",kgd_k_length,kgd_k_width,kgd_k_pressure,kgd_m_length,kgd_m_width";
     }
     csv += "\n";
     for (const auto& row : series_) {
@@ -412,7 +435,7 @@ class Runner {
     if (sim_.fracture_enabled()) sim_.update_fracture_output();
     const std::string name = fmt::format("fields/step_{:08d}.vtu", sim_.steps_done());
     write_file_atomic(dir_ + "/" + name, snapshot_vtu(sim_.cloud(), sim_.state(), sim_.model(), case_.output.fields,
-                                                             sim_.fluid() ? &sim_.fluid()->state() : nullptr));
+                                                      sim_.fluid() ? &sim_.fluid()->state() : nullptr));
     snapshots_.emplace_back(sim_.time(), name);
     write_file_atomic(dir_ + "/fields.pvd", pvd_document(snapshots_));
     if (sim_.fracture_enabled()) write_crack_profile();
@@ -433,7 +456,9 @@ class Runner {
     keep_last_state("last");
     throw InterruptedError(fmt::format("interrupted by {} after {}; the results so far are in {} (series.csv and the fields "
                                        "up to this step). There is no restart yet: to go on, run the case again (a shorter "
-                                       "time.end, or output.times, gets the part you need sooner)", name, where, dir_), signal);
+                                       "time.end, or output.times, gets the part you need sooner)",
+                                       name, where, dir_),
+                           signal);
   }
 
   // On an instability or an interruption: the log and series so far, and the fields of the state
@@ -470,9 +495,11 @@ class Runner {
       const double parts[3] = {e.kinetic, e.strain, e.water_energy};
       const char* names[3] = {"kinetic", "strain", "the water's"};
       const int largest = static_cast<int>(std::max_element(parts, parts + 3) - parts);
-      why = fmt::format("the stored energy {:.4g} J (kinetic {:.4g}, strain {:.4g}, water {:.4g}; mostly {}) exceeds 100 x the "
-                        "energy put in ({:.4g} J: initial {:.4g}, loads {:.4g}, water's sources {:.4g}); {}", stored, e.kinetic, e.strain,
-                        e.water_energy, names[largest], max_scale_, initial_stored_, e.load_work, e.water_work, sim_.describe_extremes());
+      why = fmt::format(
+          "the stored energy {:.4g} J (kinetic {:.4g}, strain {:.4g}, water {:.4g}; mostly {}) exceeds 100 x the "
+          "energy put in ({:.4g} J: initial {:.4g}, loads {:.4g}, water's sources {:.4g}); {}",
+          stored, e.kinetic, e.strain, e.water_energy, names[largest], max_scale_, initial_stored_, e.load_work, e.water_work,
+          sim_.describe_extremes());
     }
     if (why.empty()) return;
     log_.push_back(fmt::format("UNSTABLE at step {} (t = {:.6g} s): {}", sim_.steps_done(), sim_.time(), why));
@@ -511,8 +538,10 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
 }
 
 void check_case(const Case& c) {
-  if (c.dim == 2) ExplicitDynamics<2> sim(c);
-  else ExplicitDynamics<3> sim(c);
+  if (c.dim == 2)
+    ExplicitDynamics<2> sim(c);
+  else
+    ExplicitDynamics<3> sim(c);
 }
 
 }  // namespace muppm

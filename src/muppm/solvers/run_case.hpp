@@ -10,8 +10,8 @@ namespace muppm {
 
 struct RunOptions {
   std::string out_dir;
-  int threads = 0;        // 0: OpenMP's default
-  bool progress = true;   // progress line on stderr
+  int threads = 0;       // 0: OpenMP's default
+  bool progress = true;  // progress line on stderr
 };
 
 struct RunSummary {

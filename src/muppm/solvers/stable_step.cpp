@@ -11,11 +11,10 @@ namespace muppm {
 // the stiffness of a uniform micro-rotation (V6). tests/verification/test_stiffness_spectrum.cpp (StableStep) checks
 // against the largest eigenfrequency of the assembled operator that the bound is conservative.
 template <int Dim>
-StableStep stable_time_step(const SolidMesh<Dim>& mesh, const MaterialSpec& m, const Stabilization& stab,
-                            double horizon, double undrained_modulus) {
+StableStep stable_time_step(const SolidMesh<Dim>& mesh, const MaterialSpec& m, const Stabilization& stab, double horizon,
+                            double undrained_modulus) {
   const double modulus = m.p_wave_modulus() + m.cosserat_shear + undrained_modulus;
-  const double c_trans = bond_micromodulus_for_modulus(Dim, modulus, horizon, mesh.cloud.thickness) +
-                         0.5 * stab.G * stab.c_u;
+  const double c_trans = bond_micromodulus_for_modulus(Dim, modulus, horizon, mesh.cloud.thickness) + 0.5 * stab.G * stab.c_u;
   const double c_rot = (1.0 + 0.5 * stab.G) * stab.c_theta;
   const double rho = m.dry_density();
   const double inertia = m.micro_inertia();

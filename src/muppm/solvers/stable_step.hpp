@@ -17,7 +17,7 @@ struct StableStep {
 // `undrained_modulus`: the stiffness S_r^2 / C the pore water adds to the skeleton when it has no
 // time to drain (0 when dry), added to the translational modulus.
 template <int Dim>
-StableStep stable_time_step(const SolidMesh<Dim>& mesh, const MaterialSpec& material, const Stabilization& stab,
-                            double horizon, double undrained_modulus = 0.0);
+StableStep stable_time_step(const SolidMesh<Dim>& mesh, const MaterialSpec& material, const Stabilization& stab, double horizon,
+                            double undrained_modulus = 0.0);
 
 }  // namespace muppm
