@@ -7,7 +7,8 @@
 # analysis/kgd, docs/kgd.md). Pressure 0 on top, bottom and right; u_x = 0 on the right; u_y = 0 on
 # the right, top and bottom. Water viscosity 1e-3 Pa s (not given; toughness-dominated, K = 5.5).
 # Quasi-static solid (mass scaling, adaptive damping) and the crack-compliance coupling of the
-# fracture water (docs/hydraulic-fracture.md, where the results are compared with KGD).
+# fracture water (docs/hydraulic-fracture.md, where the results are compared with KGD). The faces
+# keep the boundary-layer method (method: layer) with which those results were made.
 name: ex1-low-grid2-k1e-12
 dimension: 2
 domain:
@@ -35,9 +36,9 @@ fracture:
     - {from: [-0.1, 5.0], to: [0.1, 5.0]}  # mirrored across the symmetry face: the full 0.2 m crack
 boundaries:
   - {face: left, symmetry: true}
-  - {face: right, displacement: {x: 0, y: 0}, pressure: 0}
-  - {face: top, displacement: {y: 0}, pressure: 0}
-  - {face: bottom, displacement: {y: 0}, pressure: 0}
+  - {face: right, displacement: {x: 0, y: 0}, pressure: 0, method: layer}
+  - {face: top, displacement: {y: 0}, pressure: 0, method: layer}
+  - {face: bottom, displacement: {y: 0}, pressure: 0, method: layer}
 time:
   end: 600.0
   step: 9.0e-3

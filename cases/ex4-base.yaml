@@ -5,6 +5,8 @@
 # from the left edge along mid-height, tension on top and bottom, pores at -50 kPa (S_r = 0.993)
 # with the skeleton at the effective stress that balances them (zero total stress), the faces'
 # pressure ramped from -50 kPa to 0 over 1 ms (docs/examples.md), viscosity 0.1 Pa s as printed.
+# The faces keep the paper's boundary-layer method (method: layer, porous skeleton layers), with
+# which these results and the G_cr calibration were made (docs/examples.md).
 name: ex4-base
 dimension: 2
 domain:
@@ -38,11 +40,13 @@ boundaries:
   - face: top
     traction: {y: {function: ramp_hold, value: 1.0e7, ramp_time: 2.0e-4}}
     pressure: &face_pressure {function: table, points: [[0.0, -5.0e4], [1.0e-3, 0.0]]}
+    method: layer
   - face: bottom
     traction: {y: {function: ramp_hold, value: -1.0e7, ramp_time: 2.0e-4}}
     pressure: *face_pressure
-  - {face: left, pressure: *face_pressure}
-  - {face: right, pressure: *face_pressure}
+    method: layer
+  - {face: left, pressure: *face_pressure, method: layer, traction_free: false}
+  - {face: right, pressure: *face_pressure, method: layer, traction_free: false}
 time:
   end: 4.5e-3
 output:
