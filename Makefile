@@ -33,6 +33,7 @@ validate: build
 	cd $(BUILD) && ctest --output-on-failure -L verification -V | grep -E "^[0-9]-D|^dim|Passed|Failed|tests passed"
 	bash scripts/fuzz-case-reader.sh
 	bash scripts/validate-v8-matrix.sh $(BUILD)/bin/muppm
+	bash scripts/validate-hydraulic-fracture.sh $(BUILD)/bin/muppm
 	bash scripts/validate-examples.sh $(BUILD)/bin/muppm
 
 # A Debian package of the install tree (CPack): $(BUILD)/muppm_<version>_<arch>.deb.

@@ -1,4 +1,4 @@
-# Smoke variant of ex2b-grid1 (grid 1, first 1 ms): Example 2b of the paper (Section 3.2): dynamic crack branching in a dry porous plate.
+# Smoke variant of ex2b-grid2 (grid 2, the base case, first 1 ms): Example 2b of the paper (Section 3.2): dynamic crack branching in a dry porous plate.
 # Case b: 4e4 MPa/s; the paper reports multiple branching.
 # Plate 1.0 m x 0.4 m, pre-crack 0.5 m from the left edge along mid-height (traction-free faces),
 # tension sigma(t) on top and bottom: a ramp at 4e4 MPa/s to 10 MPa, then held; left and right
@@ -8,7 +8,7 @@ name: ex2b-smoke
 dimension: 2
 domain:
   box: {min: [0.0, 0.0], max: [1.0, 0.4]}
-  points: [150, 60]           # grid 1: spacing 6.67e-3 m
+  points: [200, 80]           # grid 2 (the base case): spacing 5e-3 m
   thickness: 1.0
 horizon: {length: 0.02}          # delta = l = 0.02 m
 material:

@@ -47,9 +47,11 @@ add_test(NAME regression.ex2b_smoke
 add_test(NAME verification.V8_terzaghi
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/terzaghi.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/v8)
 add_test(NAME verification.kgd_toughness
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/kgd_toughness.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/kgd-toughness)
-add_test(NAME verification.griffith_tension
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/griffith_tension.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/griffith-tension)
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/kgd_toughness.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/kgd-toughness kgd_toughness.yaml 0.20 0.25 0.50)
+add_test(NAME verification.griffith_breakdown
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/griffith_breakdown.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/griffith-breakdown 0.45 1.0e+6 17.0)
+add_test(NAME verification.griffith_sneddon
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/griffith_sneddon.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/griffith-sneddon)
 add_test(NAME verification.injection_budget
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/injection_budget.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/injection-budget)
 add_test(NAME verification.quasi_static
@@ -97,6 +99,6 @@ endforeach()
 set(muppm_threaded_tests
     verification.V12_thread_determinism io.vtk_reader_reads_output regression.demo_wave_2d
     regression.ex2a_smoke regression.ex2b_smoke verification.V8_terzaghi verification.kgd_toughness
-    verification.griffith_tension verification.injection_budget verification.quasi_static regression.ex3_smoke regression.ex4_smoke
+    verification.griffith_breakdown verification.griffith_sneddon verification.injection_budget verification.quasi_static regression.ex3_smoke regression.ex4_smoke
     regression.ex1_low_smoke regression.ex1_high_smoke)
 set_tests_properties(${muppm_threaded_tests} PROPERTIES PROCESSORS 2 ENVIRONMENT OMP_NUM_THREADS=2)

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "muppm/physics/bond_breakage.hpp"
+#include "muppm/physics/crack_reference.hpp"
+#include "muppm/physics/micropolar_elastic.hpp"
 #include "support/fields.hpp"
 #include "support/test_cases.hpp"
 
@@ -223,3 +225,20 @@ TEST(CriticalBondEnergy, PairsAcrossAPlaneAddUpToGcr) {
     EXPECT_NEAR(per_area / g, 1.0, 0.15);
   }
 }
+
+// (46a)-(46b): the reference state of a crack pressure is the uniform compression -dp n (x) n, and
+// its strain is the one the skeleton's law (22) turns back into it, in plane strain and in 3-D.
+template <int Dim>
+void reference_strain_test() {
+  const MicropolarElastic law{6.7e9, 1.13e10, 5.0e9, 0.15};
+  Vec<Dim> normal = Vec<Dim>::Zero();
+  normal[0] = 0.6;
+  normal[1] = 0.8;
+  const Mat<Dim> sigma = crack_reference_stress<Dim>(2.5e6, normal);
+  EXPECT_NEAR(normal.dot(sigma * normal), -2.5e6, 1e-6);
+  const Mat<Dim> eps = isotropic_elastic_strain<Dim>(sigma, law.lambda, law.mu);
+  EXPECT_LT((law.stress<Dim>(eps, Mat<Dim>::Zero()) - sigma).norm(), 1e-9 * sigma.norm());
+  EXPECT_LT((eps - eps.transpose()).norm(), 1e-20);
+}
+TEST(CrackReference, StrainIsTheLawsInverseOfTheStress2D) { reference_strain_test<2>(); }
+TEST(CrackReference, StrainIsTheLawsInverseOfTheStress3D) { reference_strain_test<3>(); }

@@ -1,8 +1,9 @@
-# Quasi-static fracture toughness (docs/hydraulic-fracture.md, "Why the pressure is high"): a
-# Griffith crack under remote tension, V11's rock, grid and pre-crack (3 x 4 m, half-length 0.45 m,
-# the left face its symmetry plane), dry, tractions +-sigma(t) on top and bottom ramped at
-# 62.5 kPa/s with the quasi-static solid. The stress at which the first bond breaks gives the
-# model's K_c, to compare with K_Ic = (G_cr E')^1/2 (tests/verification/griffith_tension.sh).
+# Quasi-static fracture toughness (docs/hydraulic-fracture.md, "Breakdown"): a Griffith crack under
+# remote tension, V11's rock, grid and pre-crack (3 x 4 m, half-length @A@ m, the left face its
+# symmetry plane), dry, tractions +-sigma(t) on top and bottom: @S0@ Pa reached in 4 s, then
+# 62.5 kPa/s, with the quasi-static solid. The stress at which the first bond breaks gives the
+# model's K_c, to compare with K_Ic = (G_cr E')^1/2 (tests/verification/griffith_breakdown.sh
+# fills in the @...@ values).
 name: griffith-tension
 dimension: 2
 domain:
@@ -19,18 +20,18 @@ material:
 fracture:
   energy_release_rate: 100.0
   precracks:
-    - {from: [-0.45, 2.0], to: [0.45, 2.0]}
+    - {from: [-@A@, 2.0], to: [@A@, 2.0]}
 boundaries:
   - {face: left, symmetry: true}
   - face: top
-    traction: {y: {function: ramp, rate: 6.25e4}}
+    traction: {y: {function: table, points: [[0.0, 0.0], [4.0, @S0@], [20.0, @S1@]]}}
   - face: bottom
-    traction: {y: {function: ramp, rate: -6.25e4}}
+    traction: {y: {function: table, points: [[0.0, 0.0], [4.0, -@S0@], [20.0, -@S1@]]}}
 time:
-  end: 32.0
+  end: @END@
   step: 4.0e-3
   quasi_static: {}
 output:
-  times: [32.0]
-  series_every: 50
+  times: [@END@]
+  series_every: 25
   fields: [displacement, damage]

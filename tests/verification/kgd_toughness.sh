@@ -1,21 +1,23 @@
 #!/usr/bin/env bash
 # V11 (validation.md, docs/hydraulic-fracture.md): a toughness-dominated KGD fracture driven by
-# injection with the crack-compliance coupling and the quasi-static solid. Once the crack is
-# longer than 5 horizons its length must be within 15 % and its wellbore width within 25 % of the
-# K vertex, both growing with t as the K vertex does; the crack straight along its line; the
-# water budget of the fracture spaces closed at every row and the issue's three-term balance
-# (injected = fracture volume + leaked-off + compression storage) within 2 %. The wellbore
-# pressure is checked only to fall as the crack grows: it is about twice the K vertex's
-# (docs/hydraulic-fracture.md, "V11").
+# injection into a dry, impermeable skeleton (bulk_water: false: what KGD assumes) with the
+# crack-compliance coupling and the quasi-static solid. Once the crack is longer than 5 horizons
+# its length must be within LEN_TOL of the K vertex at every row, its wellbore width and
+# pressure within WIDTH_TOL and P_TOL over the rows (the crack advances a spacing at a time), all
+# with the K vertex's trends; the crack straight along its line; the water budget of the fracture
+# spaces closed at every row and the issue's three-term balance (injected = fracture volume +
+# leaked-off + compression storage) within 2 %.
+# Usage: kgd_toughness.sh MUPPM PYTHON DIR OUT CASE LEN_TOL WIDTH_TOL P_TOL (fractions)
 set -u
-muppm=$1; py=$2; dir=$3; out=$4
+muppm=$1; py=$2; dir=$3; out=$4; case_file=$5; len_tol=$6; width_tol=$7; p_tol=$8
 rm -rf "$out"
-"$muppm" run "$dir/kgd_toughness.yaml" --out "$out" --quiet || { echo "FAIL: run"; exit 1; }
-"$py" - "$out" <<'PY'
+"$muppm" run "$dir/$case_file" --out "$out" --quiet || { echo "FAIL: run"; exit 1; }
+"$py" - "$out" "$len_tol" "$width_tol" "$p_tol" <<'PY'
 import csv, sys
-out = sys.argv[1]
+out, len_tol, width_tol, p_tol = sys.argv[1], *map(float, sys.argv[2:5])
 rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(f"{out}/series.csv"))]
-horizon, spacing, line = 0.15, 0.05, 2.0
+horizon, spacing = 0.15, 0.05
+line = rows[0]["tip_y"]
 ok = True
 def check(good, text):
     global ok
@@ -23,18 +25,20 @@ def check(good, text):
     print(("ok: " if good else "FAIL: ") + text)
 long = [r for r in rows if r["tip_x"] > 5 * horizon]
 check(len(long) >= 3, f"{len(long)} rows with the crack longer than 5 horizons")
-widths = []
+widths, pressures = [], []
 for r in long:
     length = r["tip_x"] + 0.5 * spacing  # the last fractured point is half a spacing short of the tip
     dl, dw = length / r["kgd_k_length"] - 1, r["wellbore_width"] / r["kgd_k_width"] - 1
+    dp = r["pf_wellbore"] / r["kgd_k_pressure"] - 1
     widths.append(dw)
-    check(abs(dl) < 0.15, f"t = {r['time']:.1f} s: length {length:.3f} m ({100 * dl:+.1f} % of the K vertex), wellbore width "
-          f"{1e6 * r['wellbore_width']:.1f} um ({100 * dw:+.1f} %), pressure {1e-6 * r['pf_wellbore']:.3f} MPa "
-          f"(K vertex {1e-6 * r['kgd_k_pressure']:.3f})")
-# The crack advances a spacing at a time: the width swings by a few per cent over each advance,
-# so the width is held to the K vertex over the advances, not at every row.
-mean_dw = sum(widths) / len(widths)
-check(abs(mean_dw) < 0.25, f"wellbore width {100 * mean_dw:+.1f} % of the K vertex over the rows (25 %)")
+    pressures.append(dp)
+    check(abs(dl) < len_tol, f"t = {r['time']:.1f} s: length {length:.3f} m ({100 * dl:+.1f} % of the K vertex), wellbore width "
+          f"{1e6 * r['wellbore_width']:.1f} um ({100 * dw:+.1f} %), pressure {1e-6 * r['pf_wellbore']:.3f} MPa ({100 * dp:+.1f} %)")
+# The crack advances a spacing at a time: width and pressure swing by several per cent over each
+# advance, so they are held to the K vertex over the advances, not at every row.
+mean_dw, mean_dp = sum(widths) / len(widths), sum(pressures) / len(pressures)
+check(abs(mean_dw) < width_tol, f"wellbore width {100 * mean_dw:+.1f} % of the K vertex over the rows ({100 * width_tol:.0f} %)")
+check(abs(mean_dp) < p_tol, f"wellbore pressure {100 * mean_dp:+.1f} % of the K vertex over the rows ({100 * p_tol:.0f} %)")
 # Trends by least-squares slopes of log(quantity) against log(t) over the rows past 5 horizons (the
 # K vertex: 2/3 and 1/3): a fit over every row, not a comparison of a few, so that a one-spacing
 # advance landing a step earlier or later (round-off) cannot flip it.
@@ -47,7 +51,7 @@ sl, sw = slope("tip_x", 0.5 * spacing), slope("wellbore_width")
 check(0.5 < sl < 0.85, f"length grows as t^{sl:.3f} (K vertex t^0.667; 0.5 .. 0.85)")
 check(0.2 < sw < 0.5, f"wellbore width grows as t^{sw:.3f} (K vertex t^0.333; 0.2 .. 0.5)")
 # The pressure falls from the breakdown pressure (its peak before the pre-crack grows) once the crack
-# runs; its late slope is flat here (the block's fixed faces; docs/hydraulic-fracture.md, "V11").
+# runs (in the 3 x 4 m block its late slope is flat: the block's fixed faces; docs/hydraulic-fracture.md).
 def mean(rs, key): return sum(r[key] for r in rs) / len(rs)
 breakdown = max(r["pf_wellbore"] for r in rows if r["tip_x"] <= rows[0]["tip_x"])
 late = long[-max(1, len(long) // 3):]

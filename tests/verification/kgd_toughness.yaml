@@ -1,8 +1,9 @@
 # V11 (validation.md): a small toughness-dominated KGD hydraulic fracture. One wing: the left face
 # is the symmetry plane (u_x = 0, no flow); water is injected at the mouth of a pre-crack of 3
 # horizons a wing at q (the full fracture's Q0 = 2q); Example 1's rock and water (dimensionless
-# toughness 5.5), a conductivity of 1e-14 m/s (no leak-off over the run). The crack must grow
-# from 0.45 m to about 1 m along the K vertex (tests/verification/kgd_toughness.sh).
+# toughness 5.5) in a dry skeleton (bulk_water: false: an impermeable elastic rock, no leak-off,
+# as KGD assumes). The crack must grow from 0.45 m to about 1 m along the K vertex
+# (tests/verification/kgd_toughness.sh; the 6 x 8 m block: kgd_toughness_large.yaml).
 name: kgd-toughness
 dimension: 2
 domain:
@@ -18,7 +19,7 @@ material:
   porosity: 0.19
 fluid:
   water: {density: 1000.0, viscosity: 1.0e-3, bulk_modulus: 2.2e9}
-  hydraulic_conductivity: 1.0e-14
+  bulk_water: false
   retention: {model: saturated}
   order: fluid_first
   crack_compliance: auto

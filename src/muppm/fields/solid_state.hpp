@@ -50,12 +50,16 @@ struct SolidState {
   std::vector<double> damage, crack_width;
   std::vector<double> work_ratio;  // largest W_ij / W_cr over the point's intact bonds (output)
   std::vector<unsigned char> fractured, can_fail;
+  // The crack pressure's own state (46a)-(46b) from which the bond work is counted: its force
+  // factor sigma^r K^-1, its strain eps^r and the strain's change over the last step.
+  Array<M> reference_shape, reference_strain, reference_strain_change;
 
   void resize(Index n) {
     for (auto* a : {&displacement, &velocity, &acceleration, &force, &external_force, &pore_force}) a->assign(n, V::Zero());
     for (auto* a : {&micro_rotation, &angular_velocity, &angular_acceleration, &moment, &external_moment, &pore_moment})
       a->assign(n, R::Zero());
-    for (auto* a : {&shape_inv, &shape_weighted, &strain, &initial_stress, &stress, &stab_stress, &stress_shape})
+    for (auto* a : {&shape_inv, &shape_weighted, &strain, &initial_stress, &stress, &stab_stress, &stress_shape, &reference_shape,
+                    &reference_strain, &reference_strain_change})
       a->assign(n, M::Zero());
     for (auto* a : {&wryness, &couple_stress, &stab_couple, &couple_shape}) a->assign(n, RM::Zero());
     mass.assign(n, 0.0);

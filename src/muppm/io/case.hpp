@@ -44,6 +44,8 @@ struct FractureSpec {
   double critical_damage = 0.35;     // D_cr
   bool grid_calibrated = false;      // W_cr from the grid's crossing pairs, else the continuum (45)
   bool normal_opening = false;       // crack width (49) from the opening normal to the crack, else (48)
+  // With pore water: the bond work counted from the crack pressure's own state (46c), else from zero (44).
+  bool crack_pressure_reference = true;
   std::vector<Precrack> precracks;
 };
 
@@ -152,6 +154,9 @@ struct Case {
   FractureSpec fracture;
   FluidSpec fluid;
   std::optional<InjectionSpec> injection;  // in the fluid section
+  // fluid.crack_pressure: every fracture space's pressure prescribed as a function of time (Pa), no
+  // fracture flow (static checks of a pressurised crack); null: the fracture flow (13).
+  TimeFunctionPtr crack_pressure;
   TimeSpec time;
   OutputSpec output;
   YAML::Node resolved;  // the case tree with every default written in

@@ -489,6 +489,7 @@ class CaseReader {
     if (width != "bond_mean" && width != "normal")
       r.error("crack_width", fmt::format("unknown crack width '{}' (bond_mean or normal)", width));
     f.normal_opening = width == "normal";
+    f.crack_pressure_reference = r.boolean("crack_pressure_reference", true);
     for (NodeReader& p : r.sequence("precracks")) {
       Precrack crack;
       if (dim() == 2) {
@@ -634,9 +635,14 @@ class CaseReader {
     f.water.surface_tension = w.number("surface_tension", 0.0728);
     w.require_positive("surface_tension", f.water.surface_tension);
     w.finish();
+    f.bulk_water = r.boolean("bulk_water", true);
     auto k = r.maybe_number("permeability");
     auto kh = r.maybe_number("hydraulic_conductivity");
-    if (k.has_value() == kh.has_value()) {
+    if (!f.bulk_water) {
+      // A dry skeleton: no bulk flow, so no permeability to give (a silently unused key misleads).
+      for (const char* key : {"permeability", "hydraulic_conductivity"})
+        if (r.has(key)) r.error(key, "the bulk holds no pore water (bulk_water: false): it has no permeability; remove the key");
+    } else if (k.has_value() == kh.has_value()) {
       if (!r.has("permeability") && !r.has("hydraulic_conductivity"))
         r.error("permeability", "give permeability (intrinsic, m^2) or hydraulic_conductivity (m/s)");
       else if (k && kh)
@@ -651,6 +657,9 @@ class CaseReader {
     r.require_non_negative("stabilization", f.stabilization);
     f.residual_aperture = r.number("residual_aperture", 1e-6);
     r.require_positive("residual_aperture", f.residual_aperture);
+    f.cavitation_pressure = r.number("cavitation_pressure", -1.0e5);
+    if (!(f.cavitation_pressure < 0.0))
+      r.error("cavitation_pressure", "give a pressure below zero (Pa; the water of a saturated crack cavitates below it)");
     const std::string order = r.string("order", "solid_first");
     if (order != "solid_first" && order != "fluid_first")
       r.error("order", fmt::format("unknown order '{}' (solid_first or fluid_first)", order));
@@ -667,6 +676,8 @@ class CaseReader {
     r.require_range("safety", f.safety, 1e-6, 1.0);
     read_crack_compliance(r, f);
     read_injection(r);
+    r.mark_known("crack_pressure");
+    if (r.has("crack_pressure")) c_.crack_pressure = read_time_function(r, "crack_pressure");
     r.finish();
     if (!(c_.material.porosity > 0.0))
       root_.child("material").error("porosity", "the pore water needs a porosity > 0 (its storage is phi dS/dp + phi S/K_w)");
@@ -751,6 +762,8 @@ class CaseReader {
                                  "a fluid-driven crack needs the quasi-static solid (time.quasi_static, with a given "
                                  "time.step): with the dynamic skeleton a pressurised crack gains energy the injection "
                                  "never put in and the run goes unstable (docs/hydraulic-fracture.md)");
+    check_crack_pressure_keys();
+    check_dry_bulk_keys();
     if (!c_.fluid.enabled || !std::isinf(c_.fluid.water.bulk_modulus)) return;
     bool saturated = c_.fluid.retention.saturated();
     for (const auto& init : c_.initial)
@@ -759,6 +772,30 @@ class CaseReader {
     if (saturated)
       root_.child("fluid").child("water").error(
           "bulk_modulus", "incompressible water (inf) leaves a saturated point without storage: give a finite bulk modulus");
+  }
+
+  // fluid.crack_pressure holds the fracture spaces' pressure: no flow to inject into or to couple.
+  void check_crack_pressure_keys() {
+    if (!c_.crack_pressure) return;
+    NodeReader f = root_.child("fluid");
+    if (!c_.fracture.enabled)
+      f.error("crack_pressure", "a prescribed crack pressure acts in fracture spaces: it needs the 'fracture' section");
+    if (c_.injection)
+      f.error("crack_pressure", "give either injection (the fracture flow) or crack_pressure (prescribed, no flow), not both");
+    if (c_.fluid.crack_compliance > 0.0)
+      f.error("crack_pressure", "a prescribed crack pressure has no fracture flow to couple: remove crack_compliance");
+  }
+
+  // bulk_water: false leaves nothing for a bulk pressure to act on.
+  void check_dry_bulk_keys() {
+    if (!c_.fluid.enabled || c_.fluid.bulk_water) return;
+    NodeReader f = root_.child("fluid");
+    if (c_.fluid.bulk_implicit) f.error("bulk_flow", "the bulk holds no pore water (bulk_water: false): no bulk flow to solve");
+    for (const auto& init : c_.initial)
+      if (init.pressure)
+        f.error("bulk_water", "an initial pore pressure needs pore water in the bulk (bulk_water: true); use fracture_pressure");
+    for (const auto& b : c_.boundaries)
+      if (b.flux) f.error("bulk_water", fmt::format("face '{}': a water flux needs pore water in the bulk", b.face.name));
   }
 
   std::string file_;

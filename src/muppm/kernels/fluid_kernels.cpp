@@ -53,8 +53,8 @@ template <int Dim>
 void update_fracture_point(const FluidSpec& spec, const FluidContext<Dim>& ctx, double crack_width, double beta, Index i,
                            FluidState<Dim>& f) {
   const double aperture = std::max(crack_width, spec.residual_aperture);
-  const RetentionSpec::State sf =
-      spec.retention.for_aperture(aperture, spec.water.surface_tension).state(f.fracture_pressure[i]);  // (27)
+  const RetentionSpec::State sf = spec.retention.for_aperture(aperture, spec.water.surface_tension, spec.cavitation_pressure)
+                                      .state(f.fracture_pressure[i]);  // (27)
   f.fracture_saturation[i] = sf.saturation;
   f.fracture_storage[i] = f.fracture_fraction[i] * (sf.slope + sf.saturation * beta);
   f.fracture_mobility[i] =
@@ -74,6 +74,7 @@ void update_fluid_constitutive(const FluidSpec& spec, const FluidContext<Dim>& c
     f.saturation[i] = st.saturation;
     f.storage[i] = storage_coefficient(ctx.porosity, st, spec.water);  // §5
     f.mobility[i] = st.relative_permeability * saturated_mobility;     // (24)
+    if (!spec.bulk_water) f.saturation[i] = f.mobility[i] = 0.0;       // a dry bulk: no water, no flow, no leak-off
     if (!f.has_fracture[i]) continue;
     f.fracture_fraction[i] = fracture_fraction(std::max(crack_width[i], spec.residual_aperture), ctx.spacing);
     update_fracture_point(spec, ctx, crack_width[i], beta, i, f);
@@ -475,8 +476,8 @@ void open_fractures(const FluidSpec& spec, double spacing, FluidState<Dim>& f) {
     if (!f.has_fracture[i]) continue;
     const double old_fraction = f.fracture_fraction_old[i], new_fraction = f.fracture_fraction[i];
     if (old_fraction == new_fraction) continue;
-    const RetentionSpec before = spec.retention.for_aperture(aperture(old_fraction), sigma);
-    const RetentionSpec after = spec.retention.for_aperture(aperture(new_fraction), sigma);
+    const RetentionSpec before = spec.retention.for_aperture(aperture(old_fraction), sigma, spec.cavitation_pressure);
+    const RetentionSpec after = spec.retention.for_aperture(aperture(new_fraction), sigma, spec.cavitation_pressure);
     const double target = water_content(before, compressibility, f.fracture_pressure[i]) * old_fraction / new_fraction;
     // Incompressible water that cannot fit (saturated, closing) keeps its pressure.
     if (compressibility > 0.0 || target < 1.0)

@@ -1,5 +1,7 @@
 #include "muppm/kernels/fracture_kernels.hpp"
 
+#include "muppm/physics/crack_reference.hpp"
+
 namespace muppm {
 
 template <int Dim>
@@ -151,6 +153,29 @@ void update_crack_width(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, bool nor
     s.crack_width[i] = broken > 0 ? sum / broken : 0.0;  // (49), (49')
   }
 }
+
+template <int Dim>
+void update_crack_reference(const SolidMesh<Dim>& mesh, const std::vector<double>& excess, double lambda, double mu,
+                            SolidState<Dim>& s, bool first) {
+  const Index n = mesh.cloud.size();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    Mat<Dim> strain = Mat<Dim>::Zero();
+    s.reference_shape[i].setZero();
+    if (excess[i] > 0.0) {
+      const Mat<Dim> sigma = crack_reference_stress<Dim>(excess[i], broken_bond_direction(mesh, i));  // (46a)
+      strain = isotropic_elastic_strain<Dim>(sigma, lambda, mu);                                      // (46b)
+      if (s.shape_ok[i]) s.reference_shape[i] = sigma * s.shape_inv[i];
+    }
+    s.reference_strain_change[i] = first ? Mat<Dim>::Zero() : Mat<Dim>(strain - s.reference_strain[i]);
+    s.reference_strain[i] = strain;
+  }
+}
+
+template void update_crack_reference<2>(const SolidMesh<2>&, const std::vector<double>&, double, double, SolidState<2>&, bool);
+template void update_crack_reference<3>(const SolidMesh<3>&, const std::vector<double>&, double, double, SolidState<3>&, bool);
+template Vec<2> broken_bond_direction<2>(const SolidMesh<2>&, Index);
+template Vec<3> broken_bond_direction<3>(const SolidMesh<3>&, Index);
 
 template void break_bonds<2>(const PointCloud<2>&, const Family&, BondState&, const SolidState<2>&, const FractureParams&,
                              Breakage&);

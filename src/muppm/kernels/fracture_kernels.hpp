@@ -48,6 +48,17 @@ void update_damage(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const Fractur
 template <int Dim>
 void update_crack_width(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, bool normal_opening);
 
+// The crack pressure's reference state (46a)-(46b) at every point from its excess pressure dp_i
+// (PoreFluid::crack_excess) along its broken-bond normal (49'): sigma^r K^-1, eps^r and the change
+// of eps^r since the last call (zero at the first).
+template <int Dim>
+void update_crack_reference(const SolidMesh<Dim>& mesh, const std::vector<double>& excess, double lambda, double mu,
+                            SolidState<Dim>& s, bool first);
+
+// The crack's normal at point i (49'): the mean direction of its broken bonds; zero when they cancel.
+template <int Dim>
+Vec<Dim> broken_bond_direction(const SolidMesh<Dim>& mesh, Index i);
+
 // The largest W_ij / W_cr over each point's intact bonds: how close the point is to breaking.
 template <int Dim>
 void update_work_ratio(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, double critical_work);

@@ -138,12 +138,18 @@ template <int Dim, bool with_energy, bool with_work>
       // (docs/formulation.md §5; V5 fails with Y).
       force += V[j] * t_net;                              // (8)
       moment += V[j] * (m_net + 0.5 * cross(xi, t_net));  // (11)
-      if (with_work && composite.dot(xi) > 0.0) {         // (44), only while the bond opens
+      if constexpr (with_work) {
         const auto& vh = work_step->half_velocity;
         const auto& wh = work_step->half_angular_velocity;
-        const Vec<Dim> d_composite = work_step->dt * ((vh[j] - vh[i]) - cross(Rot<Dim>(0.5 * (wh[i] + wh[j])), xi));
+        Vec<Dim> d_composite = work_step->dt * ((vh[j] - vh[i]) - cross(Rot<Dim>(0.5 * (wh[i] + wh[j])), xi));
         const Rot<Dim> d_rel_rot = work_step->dt * (wh[j] - wh[i]);
-        work_step->work[b] += t_net.dot(d_composite) + m_net.dot(d_rel_rot);
+        Vec<Dim> opening = composite, t_work = t_net;
+        if (work_step->from_crack_reference) {  // (46c): less the crack pressure's own state
+          t_work -= w * ((s.reference_shape[i] + s.reference_shape[j]) * xi);
+          opening -= 0.5 * ((s.reference_strain[i] + s.reference_strain[j]) * xi);
+          d_composite -= 0.5 * ((s.reference_strain_change[i] + s.reference_strain_change[j]) * xi);
+        }
+        if (opening.dot(xi) > 0.0) work_step->work[b] += t_work.dot(d_composite) + m_net.dot(d_rel_rot);  // (44), while it opens
       }
       if constexpr (with_energy) {
         const Vec<Dim> r1 = composite - s.strain[i] * xi;  // (32)

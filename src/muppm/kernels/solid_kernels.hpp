@@ -48,11 +48,14 @@ struct BondWorkStep {
   const Array<Rot<Dim>>& half_angular_velocity;
   double dt;
   std::vector<double>& work;
+  // Count the work from the crack pressure's reference state (46c) (SolidState::reference_*).
+  bool from_crack_reference = false;
 };
 
 // Net force (8) and moment (11) of each point from the stabilized states (29)-(30); with
 // `with_energy`, also the stored energy density (local + stabilization) of each point; with
-// `work_step`, adds (T_ij - T_ji) . dU~ + (M_ij - M_ji) . dOmega to W_ij of every stretched bond (44).
+// `work_step`, adds (T_ij - T_ji) . dU~ + (M_ij - M_ji) . dOmega to W_ij of every stretched bond (44),
+// or, from the crack pressure's reference state, (46c).
 template <int Dim>
 void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s, bool with_energy,
                              const BondWorkStep<Dim>* work_step = nullptr);

@@ -26,22 +26,27 @@ struct RetentionSpec {
   double air_entry_pressure = 0.0;      // s_a (Pa)
   double n = 2.0;
   double m = 0.5;  // default 1 - 1/n
+  // A fracture space whose water would be saturated at every pressure cavitates below this
+  // pressure instead (formulation.md §5, (27c)): S = 1 / (1 + ((p_c - p) / |p_c|)^2) for p < p_c.
+  // -inf (the bulk's retention): never.
+  double cavitation_pressure = -std::numeric_limits<double>::infinity();
 
   bool saturated() const { return model == "saturated"; }
 
   // The retention of a crack of aperture a (formulation.md §5): the same curve shape, with the
   // air-entry suction of a slot, 2 sigma_w / a. An open crack drains at a few hundred pascals of
   // suction; the bulk's s_a would make an opening crack hold its water at gigapascals.
-  RetentionSpec for_aperture(double aperture, double surface_tension) const {
+  // A saturated crack's water cavitates below `cavitation` (< 0; -inf: never).
+  RetentionSpec for_aperture(double aperture, double surface_tension, double cavitation) const {
     RetentionSpec r = *this;
-    if (!saturated()) r.air_entry_pressure = 2.0 * surface_tension / aperture;
+    if (!saturated())
+      r.air_entry_pressure = 2.0 * surface_tension / aperture;
+    else
+      r.cavitation_pressure = cavitation;
     return r;
   }
 
-  double saturation(double p) const {
-    if (saturated() || p >= 0.0) return 1.0;
-    return std::pow(1.0 + std::pow(-p / air_entry_pressure, n), -m);  // (10)
-  }
+  double saturation(double p) const { return state(p).saturation; }
   // dS_r/dp (>= 0): suction drains the pores.
   double saturation_slope(double p) const { return state(p).slope; }
   // Mualem (26)-(27): k_r = S^1/2 [1 - (1 - S^(1/m))^m]^2.
@@ -58,13 +63,21 @@ struct RetentionSpec {
     double saturation = 1.0, slope = 0.0, relative_permeability = 1.0;
   };
   State state(double p) const {
-    if (saturated() || p >= 0.0) return {};
+    if (saturated()) return p >= cavitation_pressure ? State{} : cavitated(p);
+    if (p >= 0.0) return {};
     const double x = -p / air_entry_pressure;
     const double xn = std::pow(x, n);
     const double b = 1.0 + xn;
     const double s = std::pow(b, -m);  // (10)
     const double inner = 1.0 - std::pow(xn / b, m);
     return {s, m * n * xn / (x * air_entry_pressure) * s / b, std::sqrt(s) * inner * inner};
+  }
+  // (27c): below p_c the water boils off the space it cannot fill; C^1 at p_c, S -> 0 as p -> -inf,
+  // so that a sealed crack pulled open desaturates at about p_c instead of stretching its water.
+  State cavitated(double p) const {
+    const double scale = -cavitation_pressure, x = (cavitation_pressure - p) / scale;
+    const double s = 1.0 / (1.0 + x * x);
+    return {s, 2.0 * x / scale * s * s, s};
   }
 };
 
@@ -118,14 +131,18 @@ inline double fracture_mobility(double aperture, double spacing, double viscosit
 
 struct FluidSpec {
   bool enabled = false;
+  // false: the bulk holds no pore water (a dry skeleton; only the fracture spaces carry water, no
+  // leak-off, no pore-pressure force of the bulk): what the KGD solutions assume (docs/kgd.md).
+  bool bulk_water = true;
   WaterSpec water;
   RetentionSpec retention;
   PermeabilitySpec permeability;
-  double stabilization = 0.5;       // G of the flow states (38)-(39); default the material's
-  double residual_aperture = 1e-6;  // a_min (m) under the width used for fracture storage and flow
-  bool fluid_first = false;         // order of the fractional step (formulation.md §8)
-  bool fracture_implicit = true;    // backward Euler for the fracture spaces (else explicit, sub-cycled)
-  bool bulk_implicit = false;       // backward Euler for the bulk pressure (else explicit, sub-cycled)
+  double stabilization = 0.5;           // G of the flow states (38)-(39); default the material's
+  double residual_aperture = 1e-6;      // a_min (m) under the width used for fracture storage and flow
+  double cavitation_pressure = -1.0e5;  // p_c (Pa) of a saturated fracture space's water (27c); -inf: never
+  bool fluid_first = false;             // order of the fractional step (formulation.md §8)
+  bool fracture_implicit = true;        // backward Euler for the fracture spaces (else explicit, sub-cycled)
+  bool bulk_implicit = false;           // backward Euler for the bulk pressure (else explicit, sub-cycled)
   // Fracture-solid coupling (docs/hydraulic-fracture.md): 0 the sequential split; > 0 the
   // implicit fracture step also stores water in the crack's estimated compliance (this factor
   // times that of a straight, uniformly pressurised crack of the fracture spaces' length).
@@ -136,11 +153,13 @@ struct FluidSpec {
 // Water per unit point volume in a fracture space of fraction A at pressure p (its own
 // retention (27)), and its slope d/dp: the fracture space's storage in (13).
 inline double fracture_water(const FluidSpec& spec, double spacing, double fraction, double p) {
-  const RetentionSpec r = spec.retention.for_aperture(2.0 * spacing * fraction, spec.water.surface_tension);
+  const RetentionSpec r =
+      spec.retention.for_aperture(2.0 * spacing * fraction, spec.water.surface_tension, spec.cavitation_pressure);
   return fraction * r.saturation(p) * (1.0 + p * compressibility(spec.water));
 }
 inline double fracture_capacity(const FluidSpec& spec, double spacing, double fraction, double p) {
-  const RetentionSpec::State st = spec.retention.for_aperture(2.0 * spacing * fraction, spec.water.surface_tension).state(p);
+  const RetentionSpec::State st =
+      spec.retention.for_aperture(2.0 * spacing * fraction, spec.water.surface_tension, spec.cavitation_pressure).state(p);
   return fraction * (st.slope + st.saturation * compressibility(spec.water));
 }
 

@@ -381,7 +381,13 @@ void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
   compute_stresses(*model_, s);
   mirror_solid_state(mirrors_, s);
   if (case_.fracture.enabled) {
-    const BondWorkStep<Dim> work_step{half_velocity_, half_angular_velocity_, dt, bonds_.work};
+    const bool from_reference = fluid_ && case_.fracture.crack_pressure_reference;
+    if (from_reference) {  // the crack pressure's own state (46a)-(46b), at the pressures the step started with
+      fluid_->crack_excess(crack_excess_);
+      update_crack_reference(mesh(), crack_excess_, case_.material.lambda, case_.material.shear, s, !reference_started_);
+      reference_started_ = true;
+    }
+    const BondWorkStep<Dim> work_step{half_velocity_, half_angular_velocity_, dt, bonds_.work, from_reference};
     compute_internal_forces(mesh(), stab_, s, with_energy, &work_step);
   } else {
     compute_internal_forces(mesh(), stab_, s, with_energy);
@@ -393,9 +399,9 @@ void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
     fluid_->update_masses(mesh(), s, mass_scale_);
     fluid_->pore_forces(mesh(), s);
   }
-  if (!advance && fluid_ && fluid_->coupled()) {  // the crack's water follows the pseudo-step's opening
+  if (!advance && fluid_ && fluid_->follows_openings()) {  // the crack's water follows the pseudo-step's opening
     update_crack_width();
-    fluid_->redistribute(dt, mesh(), s);
+    fluid_->redistribute(time_, dt, mesh(), s);
     fluid_->pore_forces(mesh(), s);
   }
   update_accelerations();
@@ -483,6 +489,8 @@ Energies ExplicitDynamics<Dim>::energies() const {
     e.pore_work = pore_work_;
     e.water_energy = fluid_->water_energy(mesh());
     e.water_work = fluid_->water_work();
+    // A prescribed crack pressure is a load: what it does on the skeleton is put in from outside.
+    if (fluid_->prescribes_crack_pressure()) e.water_work += std::abs(pore_work_);
   }
   return e;
 }

@@ -135,7 +135,9 @@ class ExplicitDynamics {
   double dissipated_ = 0.0;
   long broken_bonds_ = 0;
   FractureParams fracture_;
-  Breakage breakage_;  // reused every step
+  Breakage breakage_;                 // reused every step
+  std::vector<double> crack_excess_;  // PoreFluid::crack_excess, reused every step
+  bool reference_started_ = false;    // the crack reference state has been computed once
   // Buffers of the previous step, kept to account the external work without allocating.
   Array<Vec<Dim>> previous_velocity_, previous_force_, previous_pore_force_, previous_external_force_;
   // Per point and component: 0 moves freely, 1 prescribed by a load, 2 mirrored (symmetry layer).

@@ -66,7 +66,8 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
       state_.dry[i] = b.reflects_displacement() ? 0 : 1;
     }
   }
-  for (const auto& m : cloud.mirrors) state_.prescribed[m.point] = 1;  // takes its image's pressure
+  if (!spec_.bulk_water) std::fill(state_.dry.begin(), state_.dry.end(), 1);  // no bulk pore-pressure force
+  for (const auto& m : cloud.mirrors) state_.prescribed[m.point] = 1;         // takes its image's pressure
   mirrors_.insert(mirrors_.end(), cloud.mirrors.begin(), cloud.mirrors.end());
   for (const auto& m : mirrors_) state_.dry[m.point] = state_.dry[m.point] || state_.dry[m.image];  // a corner of a dry layer
   for (const auto& load : pressure_loads_)
@@ -84,6 +85,11 @@ void PoreFluid<Dim>::apply_boundary(double t) {
   if (!injection_points_.empty()) {
     const double per_volume = case_.injection->rate->value(t) * thickness_ / injection_volume_;
     for (Index i : injection_points_) state_.fracture_source[i] = per_volume;
+  }
+  if (case_.crack_pressure) {
+    const double value = case_.crack_pressure->value(t);
+    for (Index i : fracture_points_)
+      if (!state_.prescribed[i]) state_.fracture_pressure[i] = value;
   }
 }
 
@@ -227,7 +233,10 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
   last_stable_step_ = std::min(limits.bulk, limits.fracture);
   const long bulk_steps = spec_.bulk_implicit ? 1 : substeps_for(dt, limits.bulk);  // backward Euler: one step
   const double h = dt / static_cast<double>(bulk_steps);
-  const long fracture_steps = fracture_points_.empty() ? 0 : spec_.fracture_implicit ? 1 : substeps_for(h, limits.fracture);
+  // A prescribed crack pressure (apply_boundary) leaves the fracture spaces no flow to step.
+  const long fracture_steps = fracture_points_.empty() || case_.crack_pressure ? 0
+                              : spec_.fracture_implicit                        ? 1
+                                                                               : substeps_for(h, limits.fracture);
   if (bulk_steps * std::max<long>(1, fracture_steps) > 10000000)
     throw InstabilityError(fmt::format(
         "the fluid's stable step {:.3g} s needs more than 1e7 sub-steps per coupling step of {:.3g} s", last_stable_step_, dt));
@@ -321,14 +330,16 @@ void PoreFluid<Dim>::check_pressures(double t, const SolidMesh<Dim>& mesh) const
 }
 
 template <int Dim>
-void PoreFluid<Dim>::redistribute(double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid) {
-  if (!coupled()) return;
+void PoreFluid<Dim>::redistribute(double t, double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid) {
+  if (!follows_openings()) return;
   register_fractures(mesh, solid, false);
   if (fracture_set_changed_) compute_fracture_norm(mesh, state_);
   fracture_set_changed_ = false;
   // Only the openings changed (no time passes, the bulk pressures are held).
   update_fracture_fractions(spec_, ctx_, solid.crack_width, state_);
+  if (case_.crack_pressure) apply_boundary(t);  // the new fracture spaces at the prescribed pressure
   update_fracture_constitutive(spec_, ctx_, solid.crack_width, fracture_points_, state_);
+  if (!coupled()) return;
   update_crack_compliance(mesh);
   if (fracture_points_.empty()) return;
   implicit_fracture_step(spec_, mesh, ctx_, fracture_points_, dt, system_, state_, false);
@@ -375,7 +386,7 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
   const Index count = static_cast<Index>(points.size());
   for (Index k = 0; k < count; ++k) state_.exchange_integral[points[k]] = 0.0;
   const double hf = fracture_steps > 0 ? h / static_cast<double>(fracture_steps) : 0.0;
-  if (spec_.fracture_implicit && count > 0) {
+  if (spec_.fracture_implicit && count > 0 && !case_.crack_pressure) {
     implicit_fracture_step(spec_, mesh, ctx_, points, h, system_, state_);
     max_fracture_iterations_ = std::max(max_fracture_iterations_, system_.last_iterations);
     fracture_iterations_ += system_.last_iterations;
@@ -439,6 +450,19 @@ void PoreFluid<Dim>::pore_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& so
 }
 
 template <int Dim>
+void PoreFluid<Dim>::crack_excess(std::vector<double>& excess) const {
+  const Index n = static_cast<Index>(state_.pressure.size());
+  excess.assign(n, 0.0);
+  if (crack_pressure_.size() != static_cast<std::size_t>(n)) return;  // no pore forces yet
+  for (Index i = 0; i < n; ++i) {
+    const double crack = crack_pressure_[i];
+    if (std::isnan(crack)) continue;
+    const double push = state_.dry[i] ? 0.0 : state_.saturation[i] * state_.pressure[i];
+    excess[i] = std::max(0.0, crack - std::max(0.0, push));  // (46a)
+  }
+}
+
+template <int Dim>
 void PoreFluid<Dim>::update_masses(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid, double scale) const {
   const MaterialSpec& m = case_.material;
   for (Index i = 0; i < mesh.cloud.size(); ++i)
@@ -456,6 +480,7 @@ double PoreFluid<Dim>::boundary_outflow(const SolidMesh<Dim>& mesh) const {
 
 template <int Dim>
 double PoreFluid<Dim>::undrained_modulus() const {
+  if (!spec_.bulk_water) return 0.0;
   if (!std::isinf(spec_.water.bulk_modulus)) return spec_.water.bulk_modulus / ctx_.porosity;
   double largest = 0.0;
   for (std::size_t i = 0; i < state_.saturation.size(); ++i)

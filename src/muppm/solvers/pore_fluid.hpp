@@ -47,11 +47,14 @@ class PoreFluid {
   // volume change, C dp = -S_r d(tr eps) (12), so that the pore forces the step ends with are those
   // of its own strain (formulation.md §8: a pressure that lags the strain by a step is unstable).
   void follow_volume_change(double t, double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
-  // Crack-compliance coupling only (else nothing): after a relaxation pseudo-step of the
-  // quasi-static solid, the fracture water redistributes over the new openings (no time passes:
-  // no injection, no exchange); new fracture spaces join first.
-  void redistribute(double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
+  // After a relaxation pseudo-step of the quasi-static solid at time t (follows_openings only, else
+  // nothing): new fracture spaces join; with the crack-compliance coupling the fracture water
+  // redistributes over the new openings (no time passes: no injection, no exchange), with a
+  // prescribed crack pressure the new spaces take it.
+  void redistribute(double t, double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
   bool coupled() const { return spec_.crack_compliance > 0.0; }
+  bool prescribes_crack_pressure() const { return case_.crack_pressure != nullptr; }
+  bool follows_openings() const { return coupled() || prescribes_crack_pressure(); }
   // The layers' pressures from the body's at t (pressure faces, impermeable faces' and symmetry
   // mirrors, formulation.md §7): after editing the pressures by hand.
   void apply_images(double t);
@@ -63,6 +66,10 @@ class PoreFluid {
   void family_changed(const std::vector<Index>& points) {
     for (Index i : points) state_.family_changed[i] = 1;
   }
+  // The crack pressure in excess of the pore water's push at every point, dp_i = max(0, c_i -
+  // max(0, S_r,i p_i)) (46a), c_i the crack pressure its broken bonds carried in the last
+  // pore_forces (0 where none): the load of the crack pressure's reference state.
+  void crack_excess(std::vector<double>& excess) const;
   // Pore-pressure force and moment on every point (not per volume), into the solid's arrays.
   void pore_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid) const;
   // Mixture density (1) times volume: ((1 - phi) rho_s + S_r phi rho_w) V, times the quasi-static

@@ -297,17 +297,17 @@ class Runner {
         sim_.dt() / st.value(), sim_.total_steps(), case_.time.end));
     if (const auto* fluid = sim_.fluid()) {
       const auto& fl = case_.fluid;
-      log_.push_back(
-          fmt::format("pore water: rho_w {:.6g} kg/m^3, mu_w {:.6g} Pa s, K_w {:.6g} Pa; {} {:.6g} {} "
-                      "(saturated mobility {:.6g} m^2/(Pa s)); retention {}{}; order {}",
-                      fl.water.density, fl.water.viscosity, fl.water.bulk_modulus,
-                      fl.permeability.kind == PermeabilitySpec::Kind::intrinsic ? "permeability" : "hydraulic conductivity",
-                      fl.permeability.value, fl.permeability.kind == PermeabilitySpec::Kind::intrinsic ? "m^2" : "m/s",
-                      fl.permeability.mobility(fl.water), fl.retention.model,
-                      fl.retention.saturated() ? ""
-                                               : fmt::format(" (s_a {:.6g} Pa, n {:.4g}, m {:.4g})",
-                                                             fl.retention.air_entry_pressure, fl.retention.n, fl.retention.m),
-                      fl.fluid_first ? "fluid_first" : "solid_first"));
+      log_.push_back(fmt::format(
+          "{}: rho_w {:.6g} kg/m^3, mu_w {:.6g} Pa s, K_w {:.6g} Pa; {} {:.6g} {} "
+          "(saturated mobility {:.6g} m^2/(Pa s)); retention {}{}; order {}",
+          fl.bulk_water ? "pore water" : "fracture water only", fl.water.density, fl.water.viscosity, fl.water.bulk_modulus,
+          fl.permeability.kind == PermeabilitySpec::Kind::intrinsic ? "permeability" : "hydraulic conductivity",
+          fl.permeability.value, fl.permeability.kind == PermeabilitySpec::Kind::intrinsic ? "m^2" : "m/s",
+          fl.permeability.mobility(fl.water), fl.retention.model,
+          fl.retention.saturated() ? ""
+                                   : fmt::format(" (s_a {:.6g} Pa, n {:.4g}, m {:.4g})", fl.retention.air_entry_pressure,
+                                                 fl.retention.n, fl.retention.m),
+          fl.fluid_first ? "fluid_first" : "solid_first"));
       if (fluid->injecting() && case_.fracture.enabled) {
         const KgdInput in = kgd_input(0.0);
         const bool one_wing = injection_at_symmetry_face();
@@ -323,14 +323,19 @@ class Runner {
             one_wing ? "one wing at a symmetry face" : "the whole fracture", one_wing ? "twice the rate" : "the rate", kgd));
       }
       const auto limits = fluid->stable_steps(sim_.mesh());
-      if (fl.bulk_implicit)
+      if (!fl.bulk_water)
+        log_.push_back(
+            "bulk pressure: none (bulk_water: false: a dry skeleton, only the fracture spaces carry water, no leak-off)");
+      else if (fl.bulk_implicit)
         log_.push_back("bulk pressure: implicit (backward Euler, one sparse solve per coupling step)");
       else
         log_.push_back(
             fmt::format("bulk pressure: explicit (forward Euler), stable step at t = 0 {:.6g} s; sub-stepped at {} of "
                         "it, the count chosen every coupling step",
                         limits.bulk, fl.safety));
-      if (sim_.fracture_enabled() && fl.fracture_implicit)
+      if (case_.crack_pressure)
+        log_.push_back("fracture spaces: the pressure prescribed (fluid.crack_pressure), no fracture flow");
+      else if (sim_.fracture_enabled() && fl.fracture_implicit)
         log_.push_back("fracture spaces: implicit (backward Euler, Newton to convergence, one solve per bulk step)");
       else if (sim_.fracture_enabled())
         log_.push_back(

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# The long hydraulic-fracture checks (docs/hydraulic-fracture.md): the breakdown of a Griffith
+# crack of half-length 6 delta (remote tension, crack pressure, sealed and saturated), and V11 on
+# the 6 x 8 m block against the K vertex with the issue's tolerances (length 10 %, width and
+# pressure 15 %). About 25 minutes on two cores.
+set -u -o pipefail
+muppm=${1:-build/bin/muppm}
+here="$(cd "$(dirname "$0")/.." && pwd)/tests/verification"
+out=${OUT:-out/validate/hydraulic-fracture}
+mkdir -p "$out"
+status=0
+bash "$here/griffith_breakdown.sh" "$muppm" /usr/bin/python3 "$here" "$out/griffith-6delta" 0.9 6.0e+5 14.0 | tee "$out/griffith-6delta.log" || status=1
+bash "$here/kgd_toughness.sh" "$muppm" /usr/bin/python3 "$here" "$out/v11-large" kgd_toughness_large.yaml 0.10 0.15 0.15 | tee "$out/v11-large.log" || status=1
+exit $status
