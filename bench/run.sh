@@ -20,6 +20,16 @@ for c in dry-2d-200x100 fluid-2d-200x100 dry-3d-40cube; do
   done
 done
 
+# The implicit bulk step (issue 17): a 400-point confined unsaturated column whose operator is
+# re-assembled and re-factorised every step (the pattern and its symbolic analysis kept); the
+# time per step of the loop, 1 thread.
+out="$work/implicit-column"
+"$muppm" run "$here/cases/implicit-column.yaml" --out "$out" --threads 1 --quiet >/dev/null
+loop=$(sed -n 's/^time loop: \([0-9]*\) steps in \([0-9.]*\) s.*/\1 \2/p' "$out/run.log")
+set -- $loop
+printf "\n%-22s %8s %8s %12s %14s\n" case threads steps "loop (s)" "ms per step"
+printf "%-22s %8s %8s %12s %14s\n" implicit-column 1 "$1" "$2" "$(awk -v n="$1" -v t="$2" 'BEGIN { printf "%.2f", 1000 * t / n }')"
+
 # Whole cases at full resolution (WHOLE=1, or `make bench-cases`): Example 2a grid 2 and Example 4
 # base, 2 threads, wall time of the run and its time loop's bond-steps per second.
 if [ "${WHOLE:-0}" = 1 ]; then

@@ -1,7 +1,9 @@
 // The muppm command line: run a case, check a case (every error at once), version, help.
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <filesystem>
 
 #include "muppm/core/error.hpp"
@@ -9,7 +11,22 @@
 #include "muppm/solvers/run_case.hpp"
 #include "muppm_git_version.hpp"
 
+namespace {
+
+// OpenMP threads wait passively unless the user chose (OMP_WAIT_POLICY): libgomp's default spins
+// at every barrier, and a run whose partner core is taken by another process then crawls (V11:
+// 35 s alone, 754 s next to another 2-thread run; docs/performance.md). libgomp reads the variable
+// when it is loaded, before main, so the setting takes a re-exec of this program.
+void wait_passively_by_default(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
+  setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+  execv("/proc/self/exe", argv);  // returns only if it failed: run on with libgomp's default
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  wait_passively_by_default(argv);
   CLI::App app{"muppm: coupled micro-periporomechanics (dynamic fracture of unsaturated porous media)"};
   app.set_version_flag("--version", std::string("muppm ") + MUPPM_VERSION + " (git " + MUPPM_GIT_COMMIT + ")");
   app.require_subcommand(1);

@@ -1,5 +1,9 @@
 #include "muppm/kernels/implicit_bulk.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include <algorithm>
 #include <utility>
 
@@ -9,6 +13,14 @@
 namespace muppm {
 
 namespace {
+
+#ifdef _OPENMP
+int thread_count() { return omp_get_max_threads(); }
+int thread_index() { return omp_get_thread_num(); }
+#else
+int thread_count() { return 1; }
+int thread_index() { return 0; }
+#endif
 
 // A point's pressure and gradient belong to its owner: itself, or for a mirror (symmetry layer)
 // the point it reflects, followed through corners; `axes` composes the reflections.
@@ -30,18 +42,12 @@ std::vector<Owner> owners(Index n, const std::vector<MirrorPair>& mirrors) {
   return own;
 }
 
-// One row of L p + d: coefficients on unknowns (merged later) and the constant part.
-struct Row {
-  std::vector<std::pair<Index, double>> terms;
-  double constant = 0.0;
-};
-
 }  // namespace
 
 template <int Dim>
-void assemble_bulk_operator(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
-                            const FluidState<Dim>& f, const std::vector<MirrorPair>& mirrors, const std::vector<Index>& unknown,
-                            Eigen::SparseMatrix<double>& operator_matrix, Eigen::VectorXd& offset) {
+void assemble_bulk_rows(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
+                        const FluidState<Dim>& f, const std::vector<MirrorPair>& mirrors, const std::vector<Index>& unknown,
+                        BulkRows& rows) {
   const auto& X = mesh.cloud.position;
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
@@ -50,24 +56,41 @@ void assemble_bulk_operator(const SolidMesh<Dim>& mesh, const FlowStabilization&
   Index count = 0;
   for (Index i = 0; i < n; ++i) count = std::max(count, unknown[i] + 1);
   const double half_g = 0.5 * stab.G;
-  std::vector<Row> rows(count);
+  rows.columns.resize(count);
+  rows.coefficients.resize(count);
+  rows.constant.assign(count, 0.0);
+  rows.slots.resize(static_cast<std::size_t>(thread_count()));
+  for (auto& slot : rows.slots) slot.resize(count, -1);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    if (unknown[i] < 0 || f.prescribed[i]) continue;  // a prescribed unknown's row is its face's condition
-    Row& row = rows[unknown[i]];
-    auto add_pressure = [&](Index k, double coef) {  // coef x p_k
+    if (unknown[i] < 0) continue;
+    const Index r = unknown[i];
+    auto& columns = rows.columns[r];
+    auto& coefficients = rows.coefficients[r];
+    columns.clear();  // keeps its capacity
+    coefficients.clear();
+    if (f.prescribed[i]) continue;  // a prescribed unknown's row is its face's condition
+    double& constant = rows.constant[r];
+    std::vector<Index>& slot = rows.slots[static_cast<std::size_t>(thread_index())];
+    auto add_pressure = [&](Index k, double coef) {  // coef x p_k, merged into the row's term of p_k
       const Index o = own[k].point;
-      if (unknown[o] >= 0)
-        row.terms.emplace_back(unknown[o], coef);
-      else
-        row.constant += coef * f.pressure[o];
+      const Index col = unknown[o];
+      if (col < 0) {
+        constant += coef * f.pressure[o];
+      } else if (slot[col] < 0) {
+        slot[col] = static_cast<Index>(columns.size());
+        columns.push_back(col);
+        coefficients.push_back(coef);
+      } else {
+        coefficients[slot[col]] += coef;
+      }
     };
     auto add_gradient = [&](Index k, const Vec<Dim>& u) {  // u . grad Phi_k, (20) expanded
       Index o = own[k].point;
       Vec<Dim> v = reflect<Dim>(u, own[k].axes);  // u . R g_o = (R u) . g_o
       if (f.pressure_image[o] >= 0) {             // a reflected pressure face's point: g_o = -R (g_image + w) - w
         const Vec<Dim> rv = reflect<Dim>(v, f.image_axes[o]);
-        row.constant -= rv.dot(ctx.water_weight) + v.dot(ctx.water_weight);
+        constant -= rv.dot(ctx.water_weight) + v.dot(ctx.water_weight);
         v = -rv;
         o = f.pressure_image[o];
       }
@@ -78,7 +101,7 @@ void assemble_bulk_operator(const SolidMesh<Dim>& mesh, const FlowStabilization&
         const double c = fam.influence[b] * V[m] * su.dot(xi);
         add_pressure(m, c);
         add_pressure(o, -c);
-        row.constant -= c * ctx.water_weight.dot(xi);
+        constant -= c * ctx.water_weight.dot(xi);
       }
     };
     // (38)-(40) as compute_bulk_rates evaluates them, with q = -M grad Phi, sorted by what they
@@ -97,18 +120,65 @@ void assemble_bulk_operator(const SolidMesh<Dim>& mesh, const FlowStabilization&
       const double potential = -V[j] * spring * (c_i + c_j);
       add_pressure(j, potential);
       add_pressure(i, -potential);
-      row.constant -= potential * ctx.water_weight.dot(xi);
+      constant -= potential * ctx.water_weight.dot(xi);
     }
+    for (Index col : columns) slot[col] = -1;
   }
+}
+
+template <int Dim>
+void assemble_bulk_operator(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
+                            const FluidState<Dim>& f, const std::vector<MirrorPair>& mirrors, const std::vector<Index>& unknown,
+                            Eigen::SparseMatrix<double>& operator_matrix, Eigen::VectorXd& offset) {
+  BulkRows rows;
+  assemble_bulk_rows(mesh, stab, ctx, f, mirrors, unknown, rows);
+  const Index count = static_cast<Index>(rows.constant.size());
   std::vector<Eigen::Triplet<double>> triplets;
   offset.resize(count);
   for (Index r = 0; r < count; ++r) {
-    for (const auto& [col, coef] : rows[r].terms) triplets.emplace_back(r, col, coef);
-    offset[r] = rows[r].constant;
+    for (std::size_t k = 0; k < rows.columns[r].size(); ++k)
+      triplets.emplace_back(r, rows.columns[r][k], rows.coefficients[r][k]);
+    offset[r] = rows.constant[r];
   }
   operator_matrix.resize(count, count);
-  operator_matrix.setFromTriplets(triplets.begin(), triplets.end());  // sums the duplicates
+  operator_matrix.setFromTriplets(triplets.begin(), triplets.end());
 }
+
+namespace {
+
+// The index of entry (row, col) in a column-major matrix's values (it must be in the pattern).
+Index value_position(const Eigen::SparseMatrix<double>& m, Index row, Index col) {
+  const int* inner = m.innerIndexPtr();
+  const int* begin = inner + m.outerIndexPtr()[col];
+  const int* end = inner + m.outerIndexPtr()[col + 1];
+  return static_cast<Index>(std::lower_bound(begin, end, row) - inner);
+}
+
+// The pattern of C/h + L with the faces' condition entries, and where each of its terms goes.
+void make_pattern(BulkSystem& sys, const std::vector<unsigned char>& condition, const std::vector<Index>& image) {
+  const Index count = static_cast<Index>(sys.points.size());
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (Index r = 0; r < count; ++r) {
+    triplets.emplace_back(r, r, 0.0);
+    if (condition[r] && image[r] >= 0) triplets.emplace_back(r, image[r], 0.0);
+    for (Index col : sys.rows.columns[r]) triplets.emplace_back(r, col, 0.0);
+  }
+  sys.matrix.resize(count, count);
+  sys.matrix.setFromTriplets(triplets.begin(), triplets.end());
+  sys.positions.resize(count);
+  sys.diagonal_position.assign(count, -1);
+  sys.image_position.assign(count, -1);
+  for (Index r = 0; r < count; ++r) {
+    sys.diagonal_position[r] = value_position(sys.matrix, r, r);
+    if (condition[r] && image[r] >= 0) sys.image_position[r] = value_position(sys.matrix, r, image[r]);
+    sys.positions[r].clear();
+    for (Index col : sys.rows.columns[r]) sys.positions[r].push_back(value_position(sys.matrix, r, col));
+  }
+  sys.solver.analyzePattern(sys.matrix);
+  sys.pattern_ready = true;
+}
+
+}  // namespace
 
 template <int Dim>
 void implicit_bulk_step(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
@@ -128,24 +198,33 @@ void implicit_bulk_step(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
         sys.unknown[i] = static_cast<Index>(sys.points.size());
         sys.points.push_back(i);
       }
-    Eigen::SparseMatrix<double> divergence;
-    assemble_bulk_operator(mesh, stab, ctx, f, mirrors, sys.unknown, divergence, sys.offset);
-    Eigen::SparseMatrix<double> storage(divergence.rows(), divergence.cols());
-    std::vector<Eigen::Triplet<double>> diagonal;
-    sys.condition_scale.assign(sys.points.size(), 0.0);
-    for (std::size_t r = 0; r < sys.points.size(); ++r) {
+    assemble_bulk_rows(mesh, stab, ctx, f, mirrors, sys.unknown, sys.rows);
+    const Index count = static_cast<Index>(sys.points.size());
+    std::vector<unsigned char> condition(count, 0);
+    std::vector<Index> image(count, -1);
+    for (Index r = 0; r < count; ++r) {
       const Index i = sys.points[r];
-      if (!f.prescribed[i]) {
-        diagonal.emplace_back(r, r, f.storage[i] / h);
+      condition[r] = f.prescribed[i];
+      if (f.prescribed[i] && f.pressure_image[i] >= 0) image[r] = sys.unknown[f.pressure_image[i]];
+    }
+    if (!sys.pattern_ready) make_pattern(sys, condition, image);
+    double* values = sys.matrix.valuePtr();
+    std::fill(values, values + sys.matrix.nonZeros(), 0.0);
+    sys.offset.resize(count);
+    sys.condition_scale.assign(count, 0.0);
+#pragma omp parallel for schedule(static)
+    for (Index r = 0; r < count; ++r) {  // each row's entries are its own: no two rows share a value
+      const Index i = sys.points[r];
+      sys.offset[r] = sys.rows.constant[r];
+      for (std::size_t k = 0; k < sys.positions[r].size(); ++k) values[sys.positions[r][k]] += sys.rows.coefficients[r][k];
+      if (!condition[r]) {
+        values[sys.diagonal_position[r]] += f.storage[i] / h;
         continue;
       }
       sys.condition_scale[r] = (f.storage[i] > 0.0 ? f.storage[i] : 1.0) / h;  // incompressible and saturated: no storage
-      diagonal.emplace_back(r, r, sys.condition_scale[r]);
-      if (f.pressure_image[i] >= 0) diagonal.emplace_back(r, sys.unknown[f.pressure_image[i]], sys.condition_scale[r]);
+      values[sys.diagonal_position[r]] += sys.condition_scale[r];
+      if (image[r] >= 0) values[sys.image_position[r]] += sys.condition_scale[r];
     }
-    storage.setFromTriplets(diagonal.begin(), diagonal.end());
-    sys.matrix = storage + divergence;
-    sys.solver.analyzePattern(sys.matrix);
     sys.solver.factorize(sys.matrix);
     if (sys.solver.info() != Eigen::Success) throw InstabilityError("the implicit bulk-flow system could not be factorised");
     sys.factorised_step = h;
@@ -170,6 +249,10 @@ template void assemble_bulk_operator<2>(const SolidMesh<2>&, const FlowStabiliza
 template void assemble_bulk_operator<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&,
                                         const FluidState<3>&, const std::vector<MirrorPair>&, const std::vector<Index>&,
                                         Eigen::SparseMatrix<double>&, Eigen::VectorXd&);
+template void assemble_bulk_rows<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, const FluidState<2>&,
+                                    const std::vector<MirrorPair>&, const std::vector<Index>&, BulkRows&);
+template void assemble_bulk_rows<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, const FluidState<3>&,
+                                    const std::vector<MirrorPair>&, const std::vector<Index>&, BulkRows&);
 template void implicit_bulk_step<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&,
                                     const std::vector<MirrorPair>&, double, bool, BulkSystem&, FluidState<2>&);
 template void implicit_bulk_step<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&,

@@ -22,8 +22,26 @@ void assemble_bulk_operator(const SolidMesh<Dim>& mesh, const FlowStabilization&
                             const FluidState<Dim>& f, const std::vector<MirrorPair>& mirrors, const std::vector<Index>& unknown,
                             Eigen::SparseMatrix<double>& operator_matrix, Eigen::VectorXd& offset);
 
-// The sparse system of the backward-Euler bulk step, kept between steps: with saturated water
-// (constant storage and mobility) it is factorised once per step length.
+// The rows of L p + d, merged: per row the unknowns it touches (in the order the stencil meets
+// them, the same at every call), their coefficients and the constant. Kept between calls, so
+// that re-assembling allocates nothing (the storage and mobilities of unsaturated water change
+// every step; the stencil does not).
+struct BulkRows {
+  std::vector<std::vector<Index>> columns;
+  std::vector<std::vector<double>> coefficients;
+  std::vector<double> constant;
+  std::vector<std::vector<Index>> slots;  // per thread: each unknown's place in the row being built (-1: none)
+};
+
+template <int Dim>
+void assemble_bulk_rows(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
+                        const FluidState<Dim>& f, const std::vector<MirrorPair>& mirrors, const std::vector<Index>& unknown,
+                        BulkRows& rows);
+
+// The sparse system of the backward-Euler bulk step, kept between steps: its sparsity pattern and
+// symbolic factorisation are made once (the stencil never changes), the values are written in
+// place at every step; with saturated water (constant storage and mobility) it is factorised once
+// per step length.
 struct BulkSystem {
   std::vector<Index> unknown;          // unknown number of each point, -1 if known
   std::vector<Index> points;           // the point of each unknown
@@ -32,6 +50,10 @@ struct BulkSystem {
   Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
   double factorised_step = 0.0;         // h of the factorisation (0: none)
   std::vector<double> condition_scale;  // a face's row: its scale (storage / h), else 0
+  BulkRows rows;
+  std::vector<std::vector<Index>> positions;             // per row, per column of `rows`: its index in matrix's values
+  std::vector<Index> diagonal_position, image_position;  // per row: (r, r) and a reflected face's (r, image), or -1
+  bool pattern_ready = false;
 };
 
 // One backward-Euler step of length h of (12): C (p - p^n) / h = -S_r Vdot - div q(p) + source
