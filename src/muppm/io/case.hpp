@@ -44,8 +44,9 @@ struct FractureSpec {
   double critical_damage = 0.35;     // D_cr
   bool grid_calibrated = false;      // W_cr from the grid's crossing pairs, else the continuum (45)
   bool normal_opening = false;       // crack width (49) from the opening normal to the crack, else (48)
-  // With pore water: the bond work counted from the crack pressure's own state (46c), else from zero (44).
-  bool crack_pressure_reference = true;
+  // With pore water: the bond work counted from the crack pressure's own state (46c), else from zero
+  // (44). Default: on with the quasi-static solid, off in dynamic runs.
+  bool crack_pressure_reference = false;
   std::vector<Precrack> precracks;
 };
 

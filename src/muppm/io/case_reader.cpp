@@ -489,7 +489,13 @@ class CaseReader {
     if (width != "bond_mean" && width != "normal")
       r.error("crack_width", fmt::format("unknown crack width '{}' (bond_mean or normal)", width));
     f.normal_opening = width == "normal";
-    f.crack_pressure_reference = r.boolean("crack_pressure_reference", true);
+    // Default: with the quasi-static solid, where a pressurised crack is driven (the correction is a
+    // static superposition); a dynamic run keeps the paper's (44): there closing faces pressurise
+    // their water in transients, and counting from that state broke 3.6 x the bonds of Example 3.
+    const YAML::Node raw = root_.node();
+    const YAML::Node time = raw["time"];
+    const bool quasi_static = time && time.IsMap() && time["quasi_static"];
+    f.crack_pressure_reference = r.boolean("crack_pressure_reference", quasi_static);
     for (NodeReader& p : r.sequence("precracks")) {
       Precrack crack;
       if (dim() == 2) {
