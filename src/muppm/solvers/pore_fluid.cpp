@@ -386,7 +386,7 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
   const Index count = static_cast<Index>(points.size());
   for (Index k = 0; k < count; ++k) state_.exchange_integral[points[k]] = 0.0;
   const double hf = fracture_steps > 0 ? h / static_cast<double>(fracture_steps) : 0.0;
-  if (spec_.fracture_implicit && count > 0 && !case_.crack_pressure) {
+  if (spec_.fracture_implicit && fracture_steps > 0) {  // none when empty or the crack pressure is prescribed
     implicit_fracture_step(spec_, mesh, ctx_, points, h, system_, state_);
     max_fracture_iterations_ = std::max(max_fracture_iterations_, system_.last_iterations);
     fracture_iterations_ += system_.last_iterations;
