@@ -86,6 +86,66 @@ TEST(Kgd, ViscosityVertexAndGeertsmaDeKlerkAgree) {
   EXPECT_NEAR(in.total_rate * t / (m.wellbore_width * m.half_length), 1.44, 0.01);
 }
 
+// The M vertex's first-order profile (docs/kgd.md) satisfies what the fracture must: its pressure
+// is the elastic integral of its opening (checked by quadrature against the closed forms), the
+// injected water fills it with the vertex's length and opening, and the flow through it obeys the
+// lubrication equation, Pi'(xi) = -(F(xi) + 2/3 xi Omega) / Omega^3, F = int_xi^1 Omega.
+namespace {
+double shape_slope(double s) {  // dOmega/dxi of kgd_viscosity_vertex_shape, by its terms
+  const double q = 1.0 - s * s, r = std::sqrt(q);
+  const double log_term = s == 0.0 ? 0.0 : 4.0 * s * std::log((1.0 - r) / (1.0 + r));
+  return -std::sqrt(3.0) * 4.0 / 3.0 * s * std::pow(q, -1.0 / 3.0) + 0.15601 * 10.0 / 3.0 * s * std::pow(q, 2.0 / 3.0) +
+         0.066322 * log_term;
+}
+// int_xi^1 Omega by Gauss-Chebyshev on s = cos(theta) (the weight takes the (1 - s^2)^(2/3) end).
+double shape_integral(double xi) {
+  const int n = 20000;
+  const double top = std::acos(xi);
+  double sum = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double theta = (k + 0.5) * top / n;
+    sum += kgd_viscosity_vertex_shape(std::cos(theta)) * std::sin(theta);
+  }
+  return sum * top / n;
+}
+}  // namespace
+
+TEST(Kgd, ViscosityVertexPressureIsTheElasticIntegralOfItsOpening) {
+  const int n = 200000;
+  for (double xi : {0.0, 0.3, 0.6, 0.8}) {
+    // PV int_-1^1 Omega'(s) / (xi - s) ds with the singular part subtracted, s = cos(theta).
+    const double f0 = shape_slope(xi);
+    double sum = f0 * std::log((1.0 + xi) / (1.0 - xi));
+    for (int k = 0; k < n; ++k) {
+      const double theta = (k + 0.5) * std::numbers::pi / n, s = std::cos(theta);
+      sum += (shape_slope(s) - f0) / (xi - s) * std::sin(theta) * std::numbers::pi / n;
+    }
+    EXPECT_NEAR(sum / (4.0 * std::numbers::pi), kgd_viscosity_vertex_shape_pressure(xi), 2e-4) << "xi = " << xi;
+  }
+}
+
+TEST(Kgd, ViscosityVertexProfileHoldsTheWaterAndObeysLubrication) {
+  // Volume: gamma^2 int_-1^1 Omega = 1 gives the length factor and gamma Omega(0) the opening's.
+  const double gamma = 1.0 / std::sqrt(2.0 * shape_integral(0.0));
+  EXPECT_NEAR(gamma / 0.6159, 1.0, 0.01);
+  EXPECT_NEAR(gamma * kgd_viscosity_vertex_shape(0.0) / 1.1265, 1.0, 0.01);
+  for (double xi = 0.2; xi < 0.81; xi += 0.1) {
+    const double h = 1e-4, omega = kgd_viscosity_vertex_shape(xi);
+    const double slope = (kgd_viscosity_vertex_shape_pressure(xi + h) - kgd_viscosity_vertex_shape_pressure(xi - h)) / (2 * h);
+    const double lubrication = -(shape_integral(xi) + 2.0 / 3.0 * xi * omega) / std::pow(omega, 3);
+    EXPECT_NEAR(slope / lubrication, 1.0, 0.05) << "xi = " << xi;  // a first-order solution: 1-4 %
+  }
+  // The dimensional profile: eps E' Pi(x / l), the value at the source the vertex's net pressure.
+  KgdInput in = example1();
+  in.viscosity = 10.0;
+  const KgdFracture m = kgd_viscosity_vertex(in, 50.0);
+  EXPECT_DOUBLE_EQ(kgd_viscosity_vertex_net_pressure(in, 50.0, 0.0), m.net_pressure);
+  EXPECT_GT(m.net_pressure, kgd_viscosity_vertex_net_pressure(in, 50.0, 0.5 * m.half_length));
+  EXPECT_TRUE(std::isnan(kgd_viscosity_vertex_net_pressure(in, 50.0, m.half_length)));
+  // Against Geertsma-de Klerk's pressure at the source, 1.09 (E'^2 mu / t)^1/3: 1.149 of it.
+  EXPECT_NEAR(m.net_pressure / kgd_geertsma_de_klerk(in, 50.0).net_pressure, 1.0, 0.15);
+}
+
 TEST(Kgd, DimensionlessToughnessSelectsTheRegime) {
   KgdInput in = example1();
   const double k = kgd_dimensionless_toughness(in);

@@ -25,6 +25,25 @@ void check_time(double t) {
   if (!(t > 0.0)) throw Error("KGD: the time must be positive");
 }
 
+// First-order M-vertex coefficients for a Newtonian fluid (Adachi & Detournay 2002, n = 1).
+constexpr double kA0 = 1.7320508075688772, kA1 = -0.15601, kB = 0.066322;
+
+// 2F1(a, 1; 1/2; z) by its series (0 <= z < 1; the terms fall as z^k).
+double hypergeometric_a_1_half(double a, double z) {
+  double term = 1.0, sum = 1.0;
+  for (int k = 0; k < 100000 && std::abs(term) > 1e-16 * std::abs(sum); ++k) {
+    term *= (a + k) / (0.5 + k) * z;
+    sum += term;
+  }
+  return sum;
+}
+
+// eps E' of the M vertex at t: the scale of its net pressure.
+double viscosity_pressure_scale(const KgdInput& in, double t) {
+  const KgdScales s = kgd_scales(in);
+  return std::cbrt(s.viscosity_factor / (s.plane_strain_modulus * t)) * s.plane_strain_modulus;
+}
+
 }  // namespace
 
 KgdScales kgd_scales(const KgdInput& in) {
@@ -62,7 +81,28 @@ KgdFracture kgd_viscosity_vertex(const KgdInput& in, double t) {
   const KgdScales s = kgd_scales(in);
   const double e = s.plane_strain_modulus, m = s.viscosity_factor, q3 = std::pow(in.total_rate, 3);
   return {0.6159 * std::pow(e * q3 * std::pow(t, 4) / m, 1.0 / 6.0), 1.1265 * std::pow(m * q3 * t * t / e, 1.0 / 6.0),
-          std::numeric_limits<double>::quiet_NaN()};
+          viscosity_pressure_scale(in, t) * kgd_viscosity_vertex_shape_pressure(0.0)};
+}
+
+double kgd_viscosity_vertex_shape(double xi) {
+  const double q = 1.0 - xi * xi, s = std::sqrt(q);
+  const double log_term = xi == 0.0 ? 0.0 : 2.0 * xi * xi * std::log((1.0 - s) / (1.0 + s));
+  return kA0 * std::pow(q, 2.0 / 3.0) + kA1 * std::pow(q, 5.0 / 3.0) + kB * (4.0 * s + log_term);
+}
+
+double kgd_viscosity_vertex_shape_pressure(double xi) {
+  // The pressures of the three openings by the elastic integral p = E'/(4 pi) PV int w'(s)/(x - s) ds.
+  const double pi = std::numbers::pi, beta = std::tgamma(0.5) * std::tgamma(2.0 / 3.0) / std::tgamma(7.0 / 6.0);
+  const double z = xi * xi;
+  const double pi0 = beta / (3.0 * pi) * hypergeometric_a_1_half(-1.0 / 6.0, z);
+  const double pi1 = 10.0 * beta / (21.0 * pi) * hypergeometric_a_1_half(-7.0 / 6.0, z);
+  return kA0 * pi0 + kA1 * pi1 + kB * (2.0 - pi * std::abs(xi));
+}
+
+double kgd_viscosity_vertex_net_pressure(const KgdInput& in, double t, double x) {
+  const double xi = std::abs(x) / kgd_viscosity_vertex(in, t).half_length;
+  if (!(xi < 1.0)) return std::numeric_limits<double>::quiet_NaN();
+  return viscosity_pressure_scale(in, t) * kgd_viscosity_vertex_shape_pressure(xi);
 }
 
 KgdFracture kgd_geertsma_de_klerk(const KgdInput& in, double t) {

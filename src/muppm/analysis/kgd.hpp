@@ -42,10 +42,21 @@ std::string kgd_regime(const KgdInput& in);
 
 KgdFracture kgd_toughness_vertex(const KgdInput& in, double t);  // zero viscosity
 KgdFracture kgd_viscosity_vertex(const KgdInput& in, double t);  // zero toughness
+// The M vertex's net pressure at the source is that of the first-order profile (0.5469 eps E').
 // Geertsma–de Klerk (1969) in the form of Economides & Nolte (2000), with the wing rate Q0/2.
 KgdFracture kgd_geertsma_de_klerk(const KgdInput& in, double t);
 
 // Opening of the K-vertex fracture at distance x from the source: w(0) (1 - (x/l)^2)^1/2, 0 outside.
 double kgd_toughness_vertex_opening(const KgdInput& in, double t, double x);
+
+// The M vertex's profiles in the first-order solution of Adachi & Detournay (2002), xi = x / l in
+// [0, 1): the dimensionless opening and net pressure (docs/kgd.md),
+//   Omega(xi) = A0 (1 - xi^2)^(2/3) + A1 (1 - xi^2)^(5/3) + B [4 (1 - xi^2)^1/2 + 2 xi^2 ln|(1 - s)/(1 + s)|],
+//   Pi(xi) = A0 Pi0 + A1 Pi1 + B (2 - pi xi),   s = (1 - xi^2)^1/2,
+// with w = eps L gamma Omega, p = eps E' Pi, eps = (mu'/(E' t))^(1/3), l = gamma L.
+double kgd_viscosity_vertex_shape(double xi);
+double kgd_viscosity_vertex_shape_pressure(double xi);
+// Net pressure of the M vertex at distance x from the source (x in [0, l); NaN at or past the tip).
+double kgd_viscosity_vertex_net_pressure(const KgdInput& in, double t, double x);
 
 }  // namespace muppm

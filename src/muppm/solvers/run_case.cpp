@@ -404,7 +404,7 @@ class Runner {
         row.insert(row.end(), {b.injected, b.fracture_volume, b.compression_storage, b.leaked_off, b.boundary_outflow,
                                b.new_space_water, b.relative_error(), b.crack_volume, wellbore_width()});
         const KgdFracture k = kgd_at(kgd_toughness_vertex, sim_.time()), m = kgd_at(kgd_viscosity_vertex, sim_.time());
-        row.insert(row.end(), {k.half_length, k.wellbore_width, k.net_pressure, m.half_length, m.wellbore_width});
+        row.insert(row.end(), {k.half_length, k.wellbore_width, k.net_pressure, m.half_length, m.wellbore_width, m.net_pressure});
       }
     }
     series_.push_back(std::move(row));
@@ -422,7 +422,7 @@ class Runner {
         csv +=
             ",injected_volume,fracture_volume,compression_storage,leaked_off,boundary_outflow,new_space_water,water_balance_error"
             ",crack_volume,wellbore_width"
-            ",kgd_k_length,kgd_k_width,kgd_k_pressure,kgd_m_length,kgd_m_width";
+            ",kgd_k_length,kgd_k_width,kgd_k_pressure,kgd_m_length,kgd_m_width,kgd_m_pressure";
     }
     csv += "\n";
     for (const auto& row : series_) {
