@@ -2,7 +2,8 @@
 # The long hydraulic-fracture checks (docs/hydraulic-fracture.md): the breakdown of a Griffith
 # crack of half-length 6 delta (remote tension, crack pressure, sealed and saturated), and V11 on
 # the 6 x 8 m block against the K vertex with the issue's tolerances (length 10 %, width and
-# pressure 15 %). About 25 minutes on two cores.
+# pressure 15 %), and V14, the viscosity-dominated KGD against the M vertex. About 30 minutes on
+# two cores.
 set -u -o pipefail
 muppm=${1:-build/bin/muppm}
 here="$(cd "$(dirname "$0")/.." && pwd)/tests/verification"
@@ -11,4 +12,8 @@ mkdir -p "$out"
 status=0
 bash "$here/griffith_breakdown.sh" "$muppm" /usr/bin/python3 "$here" "$out/griffith-6delta" 0.9 6.0e+5 14.0 | tee "$out/griffith-6delta.log" || status=1
 bash "$here/kgd_toughness.sh" "$muppm" /usr/bin/python3 "$here" "$out/v11-large" kgd_toughness_large.yaml 0.10 0.15 0.15 | tee "$out/v11-large.log" || status=1
+# V14: the viscosity-dominated KGD against the M vertex (length, width 15 %; net pressure profile 20 %).
+rm -rf "$out/v14"
+{ "$muppm" run "$here/kgd_viscosity.yaml" --out "$out/v14" --quiet &&
+  /usr/bin/python3 "$here/check_kgd_viscosity.py" "$out/v14" 0.05 0.15 0.15 0.15 0.20; } | tee "$out/v14.log" || status=1
 exit $status
