@@ -2,21 +2,23 @@
 # Whole-run benchmarks of the explicit step: a 2-D 200 x 100 block, dry and with pore water (the
 # fluid's cost on the same grid), and a dry 3-D 40^3 block,
 # horizon 3 spacings, 1 and 2 threads. Reports bond-steps per second (directed bonds x steps /
-# wall time of the time loop) and the loop's wall time, as muppm's run.log measures them.
+# wall time of the time loop), the loop's wall time and the peak memory per directed bond (the
+# process's resident peak over its bonds: points and output included), as muppm's run.log measures them.
 set -euo pipefail
 muppm=${1:-build/bin/muppm}
 work=${BENCH_DIR:-out/bench}
 mkdir -p "$work"
 here=$(cd "$(dirname "$0")" && pwd)
-printf "%-22s %8s %10s %8s %12s %16s\n" case threads bonds steps "loop (s)" "bond-steps/s"
+printf "%-22s %8s %10s %8s %12s %16s %10s\n" case threads bonds steps "loop (s)" "bond-steps/s" "B/bond"
 for c in dry-2d-200x100 fluid-2d-200x100 dry-3d-40cube; do
   for t in 1 2; do
     out="$work/$c-t$t"
     "$muppm" run "$here/cases/$c.yaml" --out "$out" --threads "$t" --quiet >/dev/null
     loop=$(sed -n 's/^time loop: \([0-9]*\) steps in \([0-9.]*\) s.*/\1 \2/p' "$out/run.log")
     rate=$(sed -n 's/^bond-steps per second: \([0-9.e+]*\) (\([0-9]*\) directed bonds)/\1 \2/p' "$out/run.log")
-    set -- $loop $rate
-    printf "%-22s %8s %10s %8s %12s %16s\n" "$c" "$t" "$4" "$1" "$2" "$3"
+    memory=$(sed -n 's/^peak memory: .* (\([0-9.]*\) B per directed bond.*/\1/p' "$out/run.log")
+    set -- $loop $rate $memory
+    printf "%-22s %8s %10s %8s %12s %16s %10s\n" "$c" "$t" "$4" "$1" "$2" "$3" "$5"
   done
 done
 

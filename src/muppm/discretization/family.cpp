@@ -99,7 +99,6 @@ Family build_family(const PointCloud<Dim>& cloud, double horizon) {
     family.offset[i + 1] += family.offset[i];
   }
   family.neighbor.resize(family.offset[n]);
-  family.influence.assign(family.offset[n], 1.0);
 
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {

@@ -13,7 +13,9 @@ struct Family {
   std::vector<Index> offset;           // bonds of i: [offset[i], offset[i+1])
   std::vector<Index> neighbor;         // j of each bond
   std::vector<Index> reverse;          // the bond (j, i) of each bond (i, j)
-  std::vector<double> influence;       // omega of each bond (formulation.md §1: 1)
+  // omega of each bond (formulation.md §1: 1): a function, not an array, so that the bond loops
+  // neither store nor load 8 B per bond for it; an influence function would go here.
+  static constexpr double influence(Index /*bond*/) { return 1.0; }
   std::vector<double> inverse_length;  // 1 / |xi| of each bond: the bond loops' one division, done once
 
   Index points() const { return static_cast<Index>(offset.size()) - 1; }

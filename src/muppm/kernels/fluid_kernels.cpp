@@ -30,7 +30,7 @@ void compute_fluid_shape(const SolidMesh<Dim>& mesh, FluidState<Dim>& f) {
     double inverse_lengths = 0.0;
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       const Vec<Dim> xi = X[fam.neighbor[b]] - X[i];
-      K += (fam.influence[b] * V[fam.neighbor[b]]) * xi * xi.transpose();  // K^p_i (§2)
+      K += (fam.influence(b) * V[fam.neighbor[b]]) * xi * xi.transpose();  // K^p_i (§2)
       inverse_lengths += V[fam.neighbor[b]] / xi.norm();
     }
     f.shape_inv[i] = K.inverse();
@@ -110,7 +110,7 @@ void compute_fracture_norm(const SolidMesh<Dim>& mesh, FluidState<Dim>& f) {
       const Index j = fam.neighbor[b];
       if (!f.has_fracture[j]) continue;
       const Vec<Dim> xi = X[j] - X[i];
-      K += (fam.influence[b] * V[j]) * xi * xi.transpose();
+      K += (fam.influence(b) * V[j]) * xi * xi.transpose();
     }
     Eigen::SelfAdjointEigenSolver<Mat<Dim>> eig;
     eig.computeDirect(K, Eigen::EigenvaluesOnly);
@@ -132,7 +132,7 @@ void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<D
       const Vec<Dim> xi = X[j] - X[i];
       // Phi_j - Phi_i with Phi = p - rho_w g . X (the potential of (24)).
       const double dphi = (f.pressure[j] - f.pressure[i]) - ctx.water_weight.dot(xi);
-      sum += (fam.influence[b] * V[j] * dphi) * xi;
+      sum += (fam.influence(b) * V[j] * dphi) * xi;
     }
     f.gradient[i] = f.shape_inv[i] * sum;        // (20)
     f.flux[i] = -f.mobility[i] * f.gradient[i];  // (24)
@@ -169,7 +169,7 @@ void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       const Index j = fam.neighbor[b];
       const Vec<Dim> xi = X[j] - X[i];
-      const double w = fam.influence[b];
+      const double w = fam.influence(b);
       const double dphi = (f.pressure[j] - f.pressure[i]) - ctx.water_weight.dot(xi);
       const double r_ij = dphi - f.gradient[i].dot(xi);   // (40) at i
       const double r_ji = -dphi + f.gradient[j].dot(xi);  // (40) at j, bond xi_ji = -xi
@@ -190,7 +190,7 @@ namespace {
 // band normaliser; times V_i V_j it is the pair conductance of the implicit step.
 template <int Dim>
 double fracture_pair_conductivity(const Family& fam, const FluidState<Dim>& f, Index i, Index j, Index b) {
-  return fam.influence[b] * (f.fracture_mobility[i] + f.fracture_mobility[j]) / (0.5 * (f.fracture_norm[i] + f.fracture_norm[j]));
+  return fam.influence(b) * (f.fracture_mobility[i] + f.fracture_mobility[j]) / (0.5 * (f.fracture_norm[i] + f.fracture_norm[j]));
 }
 
 }  // namespace
@@ -293,7 +293,7 @@ void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, c
   // round-off difference into a different sequence of advances.
   auto conductance = [&](Index i, Index j, Index b) {
     const Index jj = stand_in(j);
-    return V[i] * V[j] * fam.influence[b] * (f.fracture_mobility[i] + f.fracture_mobility[jj]) /
+    return V[i] * V[j] * fam.influence(b) * (f.fracture_mobility[i] + f.fracture_mobility[jj]) /
            (0.5 * (f.fracture_norm[i] + f.fracture_norm[jj]));
   };
   // Backward Euler, row i times V_i (so the system is symmetric), theta the water content:
@@ -552,7 +552,7 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       const Index j = fam.neighbor[b];
       if (!mesh.bonds.broken(b) || !f.has_fracture[j]) continue;
-      const double w = fam.influence[b] * V[j];
+      const double w = fam.influence(b) * V[j];
       weighted += w * f.fracture_saturation[j] * f.fracture_pressure[j];
       weight += w;
     }
@@ -571,9 +571,9 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
         p_net = Vec<Dim>::Zero();  // K^-1 of a point without correspondence strain is not used
         if (solid.shape_ok[i]) p_net += bulk_i * (solid.shape_inv[i] * xi);
         if (solid.shape_ok[j]) p_net += bulk_term(j) * (solid.shape_inv[j] * xi);
-        p_net *= fam.influence[b];
+        p_net *= fam.influence(b);
       } else if (mesh.bonds.broken(b) && !std::isnan(crack[i]) && !std::isnan(crack[j])) {  // (9): across the crack
-        p_net = fam.influence[b] * (crack[i] * (f.shape_inv[i] * xi) + crack[j] * (f.shape_inv[j] * xi));
+        p_net = fam.influence(b) * (crack[i] * (f.shape_inv[i] * xi) + crack[j] * (f.shape_inv[j] * xi));
       } else {
         continue;
       }

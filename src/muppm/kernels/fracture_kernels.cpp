@@ -100,7 +100,7 @@ void update_damage(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const Fractur
     double all = 0.0, intact = 0.0;  // over the skeleton's bonds (a traction-free layer is no damage)
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       if (!mesh.bonds.solid[b]) continue;
-      const double wv = fam.influence[b] * V[fam.neighbor[b]];
+      const double wv = fam.influence(b) * V[fam.neighbor[b]];
       all += wv;
       intact += mesh.bonds.intact[b] ? wv : 0.0;
     }

@@ -98,7 +98,7 @@ void assemble_bulk_rows(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
       for (Index b = fam.begin(o); b < fam.end(o); ++b) {
         const Index m = fam.neighbor[b];
         const Vec<Dim> xi = X[m] - X[o];
-        const double c = fam.influence[b] * V[m] * su.dot(xi);
+        const double c = fam.influence(b) * V[m] * su.dot(xi);
         add_pressure(m, c);
         add_pressure(o, -c);
         constant -= c * ctx.water_weight.dot(xi);
@@ -110,7 +110,7 @@ void assemble_bulk_rows(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       const Index j = fam.neighbor[b];
       const Vec<Dim> xi = X[j] - X[i];
-      const double w = fam.influence[b];
+      const double w = fam.influence(b);
       const double c_j = stab.factor * f.mobility[j];
       const double spring = half_g * w / xi.norm();
       const double flux_mobility_j =

@@ -17,7 +17,7 @@ void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const
       if (!mesh.bonds.intact[b]) continue;
       const Index j = fam.neighbor[b];
       const Vec<Dim> xi = X[j] - X[i];
-      const Mat<Dim> outer = (fam.influence[b] * V[j]) * xi * xi.transpose();
+      const Mat<Dim> outer = (fam.influence(b) * V[j]) * xi * xi.transpose();
       K += outer;  // K_i = sum rho w xi(x)xi V_j (§2)
       K_weighted += outer / xi.norm();
     }
@@ -54,7 +54,7 @@ void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, 
       if (!mesh.bonds.intact[b]) continue;
       const Index j = fam.neighbor[b];
       const Vec<Dim> xi = X[j] - X[i];
-      const double wv = fam.influence[b] * V[j];
+      const double wv = fam.influence(b) * V[j];
       const Rot<Dim> mean_rot = 0.5 * (s.micro_rotation[i] + s.micro_rotation[j]);               // (6)
       const Vec<Dim> composite = (s.displacement[j] - s.displacement[i]) - cross(mean_rot, xi);  // (3), (5)
       const Rot<Dim> rel_rot = s.micro_rotation[j] - s.micro_rotation[i];                        // (4)
@@ -118,7 +118,7 @@ template <int Dim, bool with_energy, bool with_work>
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       if (!mesh.bonds.intact[b]) continue;
       const Index j = fam.neighbor[b];
-      const double w = fam.influence[b];
+      const double w = fam.influence(b);
       const Vec<Dim> xi = X[j] - X[i];
       const double inv_len = fam.inverse_length[b];
       const Rot<Dim> mean_rot = 0.5 * (s.micro_rotation[i] + s.micro_rotation[j]);

@@ -15,7 +15,7 @@ ExplicitDynamics<Dim>::ExplicitDynamics(const Case& c)
     : case_(c),
       cloud_(generate_points<Dim>(c)),
       family_(build_family<Dim>(cloud_, c.horizon)),
-      bonds_(family_),
+      bonds_(family_, c.fracture.enabled),
       model_(make_solid_model<Dim>(c.material)),
       stab_(stabilization_micromoduli(Dim, c.material, c.horizon, cloud_.thickness)),
       loads_(c, cloud_) {

@@ -4,6 +4,7 @@
 #ifdef _OPENMP
 #include <omp.h>
 #endif
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -60,6 +61,12 @@ class InterruptHandlers {
 };
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The process's peak resident memory so far (getrusage: kB on Linux).
+double peak_resident_bytes() {
+  rusage usage{};
+  return getrusage(RUSAGE_SELF, &usage) == 0 ? 1024.0 * static_cast<double>(usage.ru_maxrss) : 0.0;
+}
 
 // A progress line on stderr, at most once a second (carriage return on a terminal).
 class Progress {
@@ -166,6 +173,10 @@ class Runner {
                                total / std::max(summary.loop_seconds, 1e-12)));
     log_.push_back(
         fmt::format("bond-steps per second: {:.4e} ({} directed bonds)", summary.bond_steps_per_second, summary.bonds));
+    summary.peak_memory_bytes = peak_resident_bytes();
+    log_.push_back(fmt::format("peak memory: {:.1f} MiB ({:.1f} B per directed bond, points and output included)",
+                               summary.peak_memory_bytes / 1048576.0,
+                               summary.peak_memory_bytes / std::max<double>(1.0, static_cast<double>(summary.bonds))));
     if (const auto* fluid = sim_.fluid(); fluid && explicit_fluid_steps())
       log_.push_back(
           fmt::format("fluid: at most {} explicit sub-steps per coupling step (last step {}; stable fluid step then {:.6g} s)",

@@ -19,6 +19,7 @@ struct RunSummary {
   double loop_seconds = 0.0;
   double bond_steps_per_second = 0.0;
   std::size_t points = 0, bonds = 0;
+  double peak_memory_bytes = 0.0;  // the process's peak resident memory
 };
 
 // Throws InstabilityError (after writing what it had) when the run goes unstable.

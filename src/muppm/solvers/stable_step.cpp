@@ -25,7 +25,7 @@ StableStep stable_time_step(const SolidMesh<Dim>& mesh, const MaterialSpec& m, c
     double sum = 0.0;
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       const Index j = fam.neighbor[b];
-      sum += fam.influence[b] * mesh.cloud.volume[j] / (mesh.cloud.position[j] - mesh.cloud.position[i]).norm();
+      sum += fam.influence(b) * mesh.cloud.volume[j] / (mesh.cloud.position[j] - mesh.cloud.position[i]).norm();
     }
     if (sum <= 0.0) continue;
     const double dt_u = std::sqrt(2.0 * rho / (sum * c_trans));
