@@ -25,6 +25,7 @@ fluid:
   injection: {at: [0.0, 1.0], rate: 1.6666667e-5}
 fracture:
   energy_release_rate: 100.0
+  contact: true  # closed faces (50): its loop too must not depend on the thread count
   precracks:
     - {from: [-0.3, 1.0], to: [0.3, 1.0]}
 boundaries:

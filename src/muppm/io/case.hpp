@@ -47,6 +47,7 @@ struct FractureSpec {
   // With pore water: the bond work counted from the crack pressure's own state (46c), else from zero
   // (44). Default: on with the quasi-static solid, off in dynamic runs.
   bool crack_pressure_reference = false;
+  bool contact = false;  // closed crack faces push each other apart (50), else pass through (the paper)
   std::vector<Precrack> precracks;
 };
 

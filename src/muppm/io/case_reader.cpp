@@ -496,6 +496,7 @@ class CaseReader {
     const YAML::Node time = raw["time"];
     const bool quasi_static = time && time.IsMap() && time["quasi_static"];
     f.crack_pressure_reference = r.boolean("crack_pressure_reference", quasi_static);
+    f.contact = r.boolean("contact", false);
     for (NodeReader& p : r.sequence("precracks")) {
       Precrack crack;
       if (dim() == 2) {

@@ -1,5 +1,6 @@
 #include "muppm/kernels/fracture_kernels.hpp"
 
+#include "muppm/physics/crack_contact.hpp"
 #include "muppm/physics/crack_reference.hpp"
 
 namespace muppm {
@@ -181,6 +182,33 @@ template void break_bonds<2>(const PointCloud<2>&, const Family&, BondState&, co
                              Breakage&);
 template void break_bonds<3>(const PointCloud<3>&, const Family&, BondState&, const SolidState<3>&, const FractureParams&,
                              Breakage&);
+template <int Dim>
+void add_crack_contact(const SolidMesh<Dim>& mesh, double micromodulus, SolidState<Dim>& s, bool with_energy) {
+  const Family& fam = mesh.family;
+  const auto& X = mesh.cloud.position;
+  const auto& V = mesh.cloud.volume;
+  const Index n = mesh.cloud.size();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    Vec<Dim> push = Vec<Dim>::Zero();
+    double energy = 0.0;
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      if (!mesh.bonds.broken(b)) continue;
+      const Index j = fam.neighbor[b];
+      const Vec<Dim> y = X[j] - X[i] + s.displacement[j] - s.displacement[i];
+      const double length = 1.0 / fam.inverse_length[b], stretch = (y.norm() - length) * fam.inverse_length[b];
+      if (stretch >= 0.0) continue;
+      push += V[j] * contact_force_density<Dim>(micromodulus, stretch, y);  // (50)
+      energy += 0.5 * V[j] * contact_energy_density(micromodulus, stretch, length);
+    }
+    s.force[i] += V[i] * push;
+    if (with_energy) s.energy_density[i] += energy;
+  }
+}
+
+template void add_crack_contact<2>(const SolidMesh<2>&, double, SolidState<2>&, bool);
+template void add_crack_contact<3>(const SolidMesh<3>&, double, SolidState<3>&, bool);
+
 template <int Dim>
 void update_work_ratio(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, double critical_work) {
   const Family& fam = mesh.family;

@@ -59,6 +59,12 @@ void update_crack_reference(const SolidMesh<Dim>& mesh, const std::vector<double
 template <int Dim>
 Vec<Dim> broken_bond_direction(const SolidMesh<Dim>& mesh, Index i);
 
+// Contact of closed crack faces (50): adds every compressed broken bond's push to the force of
+// both ends (each point sums its own bonds: no races, the same sums at any thread count) and, with
+// `with_energy`, its stored energy to their energy densities.
+template <int Dim>
+void add_crack_contact(const SolidMesh<Dim>& mesh, double micromodulus, SolidState<Dim>& s, bool with_energy);
+
 // The largest W_ij / W_cr over each point's intact bonds: how close the point is to breaking.
 template <int Dim>
 void update_work_ratio(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, double critical_work);

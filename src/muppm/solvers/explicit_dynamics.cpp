@@ -7,6 +7,7 @@
 
 #include "muppm/core/deterministic_sum.hpp"
 #include "muppm/physics/bond_breakage.hpp"
+#include "muppm/physics/crack_contact.hpp"
 
 namespace muppm {
 
@@ -268,9 +269,17 @@ void ExplicitDynamics<Dim>::refresh(bool with_energy) {
   compute_stresses(*model_, state_);
   mirror_solid_state(mirrors_, state_);
   compute_internal_forces(mesh(), stab_, state_, with_energy);
+  add_crack_contact(with_energy);
   if (with_energy) store_energy_density();
   if (fluid_) fluid_->pore_forces(mesh(), state_);
   update_accelerations();
+}
+
+template <int Dim>
+void ExplicitDynamics<Dim>::add_crack_contact(bool with_energy) {
+  if (!case_.fracture.contact) return;
+  const double c = contact_micromodulus<Dim>(case_.material.youngs(), case_.horizon, cloud_.thickness);
+  muppm::add_crack_contact(mesh(), c, state_, with_energy);  // (50)
 }
 
 template <int Dim>
@@ -392,6 +401,7 @@ void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
   } else {
     compute_internal_forces(mesh(), stab_, s, with_energy);
   }
+  add_crack_contact(with_energy);
   if (with_energy) store_energy_density();
   if (advance && fluid_ && !case_.fluid.fluid_first) fluid_update(time_ - dt);  // with this step's volume change
   if (advance && fluid_ && case_.fluid.fluid_first) {  // the bulk's undrained response to this step's volume change

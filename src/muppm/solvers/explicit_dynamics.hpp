@@ -107,6 +107,7 @@ class ExplicitDynamics {
   void fracture_update();
   void choose_time_step();
   void update_accelerations();
+  void add_crack_contact(bool with_energy);  // closed crack faces (50), with fracture.contact
   void store_energy_density();
   void set_up_fluid();
   void fluid_update(double t_start);
