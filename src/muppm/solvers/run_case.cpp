@@ -503,11 +503,19 @@ class Runner {
   // stored energy (kinetic, strain and the bulk water's) far above all the energy ever put in
   // (the initial energy, the loads' work and the water's sources'). Without a source the coupled
   // energy can only fall (flow and breakage dissipate), so a run-away in any field shows here.
+  // The energy of round-off: the body strained by 1e-9 everywhere (K V 1e-18). A run with nothing
+  // put in yet (a load that starts later) stores about 1e-34 J of it, which is no instability.
+  double round_off_energy() const {
+    double volume = 0.0;
+    for (Index i = 0; i < sim_.cloud().size(); ++i)
+      if (sim_.cloud().in_body(i)) volume += sim_.cloud().volume[i];
+    return 1e-18 * case_.material.bulk_3d() * volume;
+  }
   void check_stability(const Energies& e) {
     std::string why = sim_.find_non_finite();
     const double stored = e.kinetic + e.strain + e.water_energy;
     if (why.empty() && !(std::isfinite(stored) && std::isfinite(e.external_work))) why = "the energy is not finite (NaN or inf)";
-    if (why.empty() && stored > 100.0 * max_scale_ + 1e-300) {
+    if (why.empty() && stored > 100.0 * max_scale_ + round_off_energy()) {
       const double parts[3] = {e.kinetic, e.strain, e.water_energy};
       const char* names[3] = {"kinetic", "strain", "the water's"};
       const int largest = static_cast<int>(std::max_element(parts, parts + 3) - parts);
