@@ -51,4 +51,24 @@ output: {{every: 1000000}}
 
 inline Case block_case(const Block& b) { return read_case_text(block_yaml(b), "test-block.yaml"); }
 
+// tests/verification/quasi_static.yaml's plate: 0.2 x 0.05 m, plane strain, quasi-static for 0.4 s,
+// symmetry on the left and bottom, the right end pulled by `traction` (Pa) from t = 0.
+inline Block loaded_plate(double traction) {
+  Block b;
+  b.nx = 40;
+  b.ny = 10;
+  b.dx = 0.005;
+  b.E = 2.0e10;
+  b.nu = 0.2;
+  b.mu_c = 5.0e9;
+  b.porosity = 0.0;
+  b.end = 0.4;
+  b.time_extra = ", step: 1.0e-3, quasi_static: {}";
+  b.extra = fmt::format(
+      "boundaries:\n  - {{face: left, symmetry: true}}\n  - {{face: bottom, symmetry: true}}\n"
+      "  - {{face: right, traction: {{x: {}}}}}\n",
+      traction);
+  return b;
+}
+
 }  // namespace muppm::test

@@ -12,26 +12,14 @@ using namespace muppm;
 
 namespace {
 
-// tests/verification/test_quasi_static.cpp's plate (plane strain, symmetry on the left and
-// bottom, an end traction from t = 0), cut at x = 0.1 m from edge to edge when `cut`.
+// The quasi-static loaded plate (test::loaded_plate), cut at x = 0.1 m from edge to edge when `cut`.
 test::Block plate(double traction, bool cut, bool contact) {
-  test::Block b;
-  b.nx = 40;
-  b.ny = 10;
-  b.E = 2.0e10;
-  b.nu = 0.2;
-  b.mu_c = 5.0e9;
-  b.porosity = 0.0;
-  b.end = 0.4;
-  b.time_extra = ", step: 1.0e-3, quasi_static: {}";
-  b.extra = fmt::format(
-      "boundaries:\n  - {{face: left, symmetry: true}}\n  - {{face: bottom, symmetry: true}}\n"
-      "  - {{face: right, traction: {{x: {}}}}}\n",
-      traction);
+  test::Block b = test::loaded_plate(traction);
   if (cut)
-    b.extra += fmt::format("fracture:\n  energy_release_rate: 1.0e9\n  contact: {}\n  precracks:\n"
-                           "    - {{from: [0.1, -0.1], to: [0.1, 0.1]}}\n",
-                           contact ? "true" : "false");
+    b.extra += fmt::format(
+        "fracture:\n  energy_release_rate: 1.0e9\n  contact: {}\n  precracks:\n"
+        "    - {{from: [0.1, -0.1], to: [0.1, 0.1]}}\n",
+        contact ? "true" : "false");
   return b;
 }
 

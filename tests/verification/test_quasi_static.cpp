@@ -11,25 +11,6 @@ using namespace muppm;
 
 namespace {
 
-// tests/verification/quasi_static.yaml's plate (plane strain, symmetry on the left and bottom)
-// with its end traction constant from t = 0.
-test::Block loaded_plate() {
-  test::Block b;
-  b.nx = 40;
-  b.ny = 10;
-  b.dx = 0.005;
-  b.E = 2.0e10;
-  b.nu = 0.2;
-  b.mu_c = 5.0e9;
-  b.porosity = 0.0;
-  b.end = 0.4;
-  b.time_extra = ", step: 1.0e-3, quasi_static: {}";
-  b.extra =
-      "boundaries:\n  - {face: left, symmetry: true}\n  - {face: bottom, symmetry: true}\n"
-      "  - {face: right, traction: {x: 1.0e6}}\n";
-  return b;
-}
-
 // The mean u_x of the points whose x lies in [lo, hi].
 double mean_ux(const ExplicitDynamics<2>& sim, double lo, double hi) {
   double sum = 0.0;
@@ -46,7 +27,7 @@ double mean_ux(const ExplicitDynamics<2>& sim, double lo, double hi) {
 }  // namespace
 
 TEST(QuasiStatic, StepLoadNeverOvershootsTheStaticAnswer) {
-  ExplicitDynamics<2> sim(test::block_case(loaded_plate()));
+  ExplicitDynamics<2> sim(test::block_case(test::loaded_plate(1.0e6)));
   const double sigma = 1.0e6, E = 2.0e10, nu = 0.2;
   const double edge_static = sigma * (1 - nu * nu) / E * 0.1975;  // u_x = eps_xx x at the last body column
   std::vector<double> edge, layer;

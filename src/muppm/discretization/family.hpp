@@ -10,9 +10,9 @@
 namespace muppm {
 
 struct Family {
-  std::vector<Index> offset;           // bonds of i: [offset[i], offset[i+1])
-  std::vector<Index> neighbor;         // j of each bond
-  std::vector<Index> reverse;          // the bond (j, i) of each bond (i, j)
+  std::vector<Index> offset;    // bonds of i: [offset[i], offset[i+1])
+  std::vector<Index> neighbor;  // j of each bond
+  std::vector<Index> reverse;   // the bond (j, i) of each bond (i, j)
   // omega of each bond (formulation.md §1: 1): a function, not an array, so that the bond loops
   // neither store nor load 8 B per bond for it; an influence function would go here.
   static constexpr double influence(Index /*bond*/) { return 1.0; }
