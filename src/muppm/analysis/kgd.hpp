@@ -41,8 +41,8 @@ double kgd_dimensionless_toughness(const KgdInput& in);
 std::string kgd_regime(const KgdInput& in);
 
 KgdFracture kgd_toughness_vertex(const KgdInput& in, double t);  // zero viscosity
-KgdFracture kgd_viscosity_vertex(const KgdInput& in, double t);  // zero toughness
-// The M vertex's net pressure at the source is that of the first-order profile (0.5469 eps E').
+// Zero toughness; its net pressure at the source is the first-order profile's, 0.5469 eps E'.
+KgdFracture kgd_viscosity_vertex(const KgdInput& in, double t);
 // Geertsma–de Klerk (1969) in the form of Economides & Nolte (2000), with the wing rate Q0/2.
 KgdFracture kgd_geertsma_de_klerk(const KgdInput& in, double t);
 

@@ -19,6 +19,7 @@ ExplicitDynamics<Dim>::ExplicitDynamics(const Case& c)
       bonds_(family_, c.fracture.enabled),
       model_(make_solid_model<Dim>(c.material)),
       stab_(stabilization_micromoduli(Dim, c.material, c.horizon, cloud_.thickness)),
+      contact_micromodulus_(contact_micromodulus<Dim>(c.material.youngs(), c.horizon, cloud_.thickness)),
       loads_(c, cloud_) {
   const Index n = cloud_.size();
   state_.resize(n);
@@ -277,9 +278,7 @@ void ExplicitDynamics<Dim>::refresh(bool with_energy) {
 
 template <int Dim>
 void ExplicitDynamics<Dim>::add_crack_contact(bool with_energy) {
-  if (!case_.fracture.contact) return;
-  const double c = contact_micromodulus<Dim>(case_.material.youngs(), case_.horizon, cloud_.thickness);
-  muppm::add_crack_contact(mesh(), c, state_, with_energy);  // (50)
+  if (case_.fracture.contact) muppm::add_crack_contact(mesh(), contact_micromodulus_, state_, with_energy);  // (50)
 }
 
 template <int Dim>

@@ -123,6 +123,7 @@ class ExplicitDynamics {
   SolidState<Dim> state_;
   std::unique_ptr<SolidModel<Dim>> model_;
   Stabilization stab_;
+  double contact_micromodulus_;  // c of (50), used with fracture.contact
   BoundaryLoads<Dim> loads_;
   StableStep stable_;
   std::unique_ptr<PoreFluid<Dim>> fluid_;  // null: the dry skeleton

@@ -505,17 +505,17 @@ class Runner {
   // energy can only fall (flow and breakage dissipate), so a run-away in any field shows here.
   // The energy of round-off: the body strained by 1e-9 everywhere (K V 1e-18). A run with nothing
   // put in yet (a load that starts later) stores about 1e-34 J of it, which is no instability.
-  double round_off_energy() const {
+  static double round_off_energy(const Case& c, const PointCloud<Dim>& cloud) {
     double volume = 0.0;
-    for (Index i = 0; i < sim_.cloud().size(); ++i)
-      if (sim_.cloud().in_body(i)) volume += sim_.cloud().volume[i];
-    return 1e-18 * case_.material.bulk_3d() * volume;
+    for (Index i = 0; i < cloud.size(); ++i)
+      if (cloud.in_body(i)) volume += cloud.volume[i];
+    return 1e-18 * c.material.bulk_3d() * volume;
   }
   void check_stability(const Energies& e) {
     std::string why = sim_.find_non_finite();
     const double stored = e.kinetic + e.strain + e.water_energy;
     if (why.empty() && !(std::isfinite(stored) && std::isfinite(e.external_work))) why = "the energy is not finite (NaN or inf)";
-    if (why.empty() && stored > 100.0 * max_scale_ + round_off_energy()) {
+    if (why.empty() && stored > 100.0 * max_scale_ + round_off_energy_) {
       const double parts[3] = {e.kinetic, e.strain, e.water_energy};
       const char* names[3] = {"kinetic", "strain", "the water's"};
       const int largest = static_cast<int>(std::max_element(parts, parts + 3) - parts);
@@ -542,6 +542,7 @@ class Runner {
   double initial_energy_ = 0.0;  // kinetic + strain at t = 0 (the energy_balance column's reference)
   double initial_stored_ = 0.0;  // and the bulk water's energy (the instability guard's)
   double max_scale_ = 0.0;
+  const double round_off_energy_ = round_off_energy(case_, sim_.cloud());  // the guard's floor
   CrackMetrics last_cracks_;
   std::vector<Index> probe_points_;
   Index wellbore_faces_[2] = {-1, -1};  // above and below the pre-crack at the injection point
