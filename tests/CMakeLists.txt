@@ -34,6 +34,20 @@ add_test(NAME cli.run_log_fluid_steps
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_log_fluid_steps.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_BINARY_DIR}/cli-run-log)
 add_test(NAME cli.interrupt_stops
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_stops.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_BINARY_DIR}/cli-interrupt)
+# V13: checkpoint and restart (docs/restart.md). Interrupted halfway by SIGINT and restarted, a dry
+# dynamic crack (Example 2a's smoke, to 0.65 ms), a coupled one (Example 3's, to 0.5 ms) and a
+# fluid-driven one (V12's hydraulic case: quasi-static, implicit fracture step) write the files of
+# the uninterrupted run.
+add_test(NAME verification.V13_restart_dry_fracture
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart.sh ${MUPPM_BIN} ${PROJECT_SOURCE_DIR}/cases/ex2a-smoke.yaml ${CMAKE_CURRENT_BINARY_DIR}/v13-dry 120 "s/^  end: 1.0e-3/  end: 6.5e-4/")
+add_test(NAME verification.V13_restart_coupled
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart.sh ${MUPPM_BIN} ${PROJECT_SOURCE_DIR}/cases/ex3-smoke.yaml ${CMAKE_CURRENT_BINARY_DIR}/v13-coupled 200 "s/^  end: 1.5e-3/  end: 5.0e-4/")
+add_test(NAME verification.V13_restart_hydraulic
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_hydraulic.yaml ${CMAKE_CURRENT_BINARY_DIR}/v13-hydraulic 500)
+add_test(NAME verification.V13_restart_periodic
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart_periodic.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/v13-periodic)
+add_test(NAME cli.bad_checkpoint_refused
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_checkpoint.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/bad-checkpoint)
 add_test(NAME verification.V12_thread_determinism
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/thread_determinism.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/v12)
 add_test(NAME io.vtk_reader_reads_output
@@ -100,5 +114,6 @@ set(muppm_threaded_tests
     verification.V12_thread_determinism io.vtk_reader_reads_output regression.demo_wave_2d
     regression.ex2a_smoke regression.ex2b_smoke verification.V8_terzaghi verification.kgd_toughness
     verification.griffith_breakdown verification.griffith_sneddon verification.injection_budget verification.quasi_static regression.ex3_smoke regression.ex4_smoke
-    regression.ex1_low_smoke regression.ex1_high_smoke)
+    regression.ex1_low_smoke regression.ex1_high_smoke verification.V13_restart_dry_fracture verification.V13_restart_coupled
+    verification.V13_restart_hydraulic verification.V13_restart_periodic)
 set_tests_properties(${muppm_threaded_tests} PROPERTIES PROCESSORS 2 ENVIRONMENT OMP_NUM_THREADS=2)

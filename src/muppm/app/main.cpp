@@ -34,11 +34,16 @@ int main(int argc, char** argv) {
   std::string run_file, out_dir, check_file;
   int threads = 0;
   bool quiet = false;
+  std::string restart_dir;
+  long interrupt_after = 0;
   CLI::App* run = app.add_subcommand("run", "run a case; progress on stderr, results in --out");
   run->add_option("case", run_file, "case file (YAML)")->required();
   run->add_option("--out", out_dir, "output directory (default: out/<case name>)");
   run->add_option("--threads", threads, "OpenMP threads (default: all)")->check(CLI::PositiveNumber);
   run->add_flag("--quiet", quiet, "no progress line");
+  run->add_option("--restart", restart_dir, "go on from the checkpoint of the run in this directory (its output directory)");
+  run->add_option("--interrupt-after", interrupt_after, "raise SIGINT after this step (to test interruption and restart)")
+      ->check(CLI::PositiveNumber);
   CLI::App* check = app.add_subcommand("check", "validate a case and report every error with its line and key");
   check->add_option("case", check_file, "case file (YAML)")->required();
 
@@ -48,7 +53,13 @@ int main(int argc, char** argv) {
     if (*run) {
       muppm::Case c = muppm::read_case_file(run_file);
       muppm::RunOptions options;
-      options.out_dir = out_dir.empty() ? (std::filesystem::path("out") / c.name).string() : out_dir;
+      if (!restart_dir.empty() && !out_dir.empty() && std::filesystem::path(out_dir) != std::filesystem::path(restart_dir))
+        throw muppm::Error("--restart DIR goes on in DIR: leave --out out, or give the same directory");
+      options.out_dir = !restart_dir.empty() ? restart_dir
+                        : out_dir.empty()    ? (std::filesystem::path("out") / c.name).string()
+                                             : out_dir;
+      options.restart = !restart_dir.empty();
+      options.interrupt_after = interrupt_after;
       options.threads = threads;
       options.progress = !quiet;
       auto summary = muppm::run_case(c, options);

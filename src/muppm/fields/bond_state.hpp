@@ -16,6 +16,10 @@ struct BondState {
 
   explicit BondState(const Family& family = Family{}, bool breakable = true)
       : intact(family.bonds(), 1), solid(family.bonds(), 1), work(breakable ? family.bonds() : 0, 0.0) {}
+  template <class Archive>
+  void checkpoint(Archive& ar) {
+    ar("intact", intact), ar("solid", solid), ar("work", work);
+  }
   // A bond that was part of the skeleton and broke (a pre-crack or breakage).
   bool broken(Index b) const { return solid[b] && !intact[b]; }
 };

@@ -63,6 +63,25 @@ struct FluidState {
   std::vector<double> boundary_inflow, fracture_boundary_inflow;  // bulk, fracture space
   std::vector<double> exchange_integral;                          // the exchange over the fracture sub-steps (per volume)
 
+  // Every array, for checkpoint and restart (core/archive.hpp).
+  template <class Archive>
+  void checkpoint(Archive& ar) {
+    ar("pressure", pressure), ar("fracture_pressure", fracture_pressure), ar("has_fracture", has_fracture);
+    ar("saturation", saturation), ar("storage", storage), ar("mobility", mobility);
+    ar("fracture_saturation", fracture_saturation), ar("fracture_storage", fracture_storage);
+    ar("fracture_mobility", fracture_mobility), ar("fracture_fraction", fracture_fraction);
+    ar("fracture_fraction_old", fracture_fraction_old), ar("fracture_content", fracture_content);
+    ar("fracture_compliance", fracture_compliance), ar("shape_inv", shape_inv);
+    ar("inverse_length_sum", inverse_length_sum), ar("gradient", gradient), ar("flux", flux);
+    ar("fracture_norm", fracture_norm), ar("volumetric_strain", volumetric_strain);
+    ar("volumetric_rate", volumetric_rate), ar("family_changed", family_changed), ar("rate", rate);
+    ar("fracture_rate", fracture_rate), ar("exchange", exchange), ar("prescribed", prescribed);
+    ar("boundary_value", boundary_value), ar("pressure_image", pressure_image), ar("image_axes", image_axes);
+    ar("face_load", face_load), ar("dry", dry), ar("source", source), ar("fracture_source", fracture_source);
+    ar("boundary_inflow", boundary_inflow), ar("fracture_boundary_inflow", fracture_boundary_inflow);
+    ar("exchange_integral", exchange_integral);
+  }
+
   void resize(Index n) {
     for (auto* a : {&pressure,
                     &fracture_pressure,

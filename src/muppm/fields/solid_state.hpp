@@ -54,6 +54,24 @@ struct SolidState {
   // factor sigma^r K^-1, its strain eps^r and the strain's change over the last step.
   Array<M> reference_shape, reference_strain, reference_strain_change;
 
+  // Every array, for checkpoint and restart (core/archive.hpp).
+  template <class Archive>
+  void checkpoint(Archive& ar) {
+    ar("displacement", displacement), ar("velocity", velocity), ar("acceleration", acceleration);
+    ar("micro_rotation", micro_rotation), ar("angular_velocity", angular_velocity);
+    ar("angular_acceleration", angular_acceleration), ar("mass", mass), ar("inertia", inertia);
+    ar("shape_inv", shape_inv), ar("shape_weighted", shape_weighted), ar("shape_ok", shape_ok);
+    ar("shape_min_initial", shape_min_initial), ar("strain", strain), ar("wryness", wryness);
+    ar("initial_stress", initial_stress), ar("initial_stress_zz", initial_stress_zz), ar("stress", stress);
+    ar("couple_stress", couple_stress), ar("stab_stress", stab_stress), ar("stab_couple", stab_couple);
+    ar("stress_shape", stress_shape), ar("couple_shape", couple_shape), ar("force", force);
+    ar("external_force", external_force), ar("moment", moment), ar("external_moment", external_moment);
+    ar("pore_force", pore_force), ar("pore_moment", pore_moment), ar("energy_density", energy_density);
+    ar("damage", damage), ar("crack_width", crack_width), ar("work_ratio", work_ratio), ar("fractured", fractured);
+    ar("can_fail", can_fail), ar("reference_shape", reference_shape), ar("reference_strain", reference_strain);
+    ar("reference_strain_change", reference_strain_change);
+  }
+
   void resize(Index n) {
     for (auto* a : {&displacement, &velocity, &acceleration, &force, &external_force, &pore_force}) a->assign(n, V::Zero());
     for (auto* a : {&micro_rotation, &angular_velocity, &angular_acceleration, &moment, &external_moment, &pore_moment})

@@ -10,11 +10,14 @@
 
 namespace muppm {
 
-void write_file_atomic(const std::string& path, std::string_view content) {
+void write_file_atomic(const std::string& path, std::string_view content) { write_file_atomic(path, {content}); }
+
+void write_file_atomic(const std::string& path, std::initializer_list<std::string_view> parts) {
   const std::string tmp = fmt::format("{}.tmp.{}", path, static_cast<long>(::getpid()));
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
   if (!f) throw Error(fmt::format("cannot write '{}'", tmp));
-  const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
+  bool ok = true;
+  for (const std::string_view part : parts) ok = ok && std::fwrite(part.data(), 1, part.size(), f) == part.size();
   const bool closed = std::fclose(f) == 0;
   if (!ok || !closed) {
     std::remove(tmp.c_str());

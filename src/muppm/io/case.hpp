@@ -130,6 +130,12 @@ struct PlotSpec {
   double magnification = 1.0;
 };
 
+// When a run writes its checkpoint (docs/restart.md), besides on SIGINT / SIGTERM.
+struct CheckpointSpec {
+  long every = 0;        // every N steps (0: not by count)
+  double minutes = 0.0;  // every M minutes of wall time (0: not by time)
+};
+
 struct OutputSpec {
   long every = 0;             // snapshot every N steps (0: only at `times`, first and last)
   std::vector<double> times;  // snapshot at the first step reaching each time
@@ -137,6 +143,7 @@ struct OutputSpec {
   long series_every = 10;  // series.csv row every N steps
   std::vector<Probe> probes;
   PlotSpec plot;
+  CheckpointSpec checkpoint;
 };
 
 struct Case {

@@ -591,6 +591,12 @@ class CaseReader {
     o.series_every = r.integer("series_every", 10);
     r.require_positive("series_every", static_cast<double>(o.series_every));
     read_probes(r);
+    NodeReader k = r.child("checkpoint");
+    o.checkpoint.every = k.integer("every", 0);
+    k.require_non_negative("every", static_cast<double>(o.checkpoint.every));
+    o.checkpoint.minutes = k.number("minutes", 30.0);
+    k.require_non_negative("minutes", o.checkpoint.minutes);
+    k.finish();
     if (r.has("plot")) {
       NodeReader p = r.child("plot");
       o.plot.field = p.string("field", "displacement");

@@ -2,7 +2,9 @@
 // displacement and micro-rotation (formulation.md §8), with boundary-layer loads (§7).
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <memory>
 
 #include "muppm/discretization/family.hpp"
@@ -93,6 +95,27 @@ class ExplicitDynamics {
 
   // Recomputes stresses and forces at the current state (after editing the state by hand).
   void refresh(bool with_energy = true);
+
+  // The state between two steps, for checkpoint and restart (core/archive.hpp): what the
+  // constructor rebuilds from the case (points, families, loads, mirrors) is not in it.
+  template <class Archive>
+  void checkpoint(Archive& ar) {
+    ar("state", state_), ar("bonds", bonds_), ar("dt", dt_), ar("time", time_), ar("steps_done", steps_done_);
+    ar("external_work", external_work_), ar("pore_work", pore_work_), ar("load_work", load_work_);
+    ar("dissipated", dissipated_), ar("broken_bonds", broken_bonds_), ar("breakage_points", breakage_.points);
+    ar("reference_started", reference_started_), ar("previous_velocity", previous_velocity_);
+    ar("previous_force", previous_force_), ar("previous_pore_force", previous_pore_force_);
+    ar("previous_external_force", previous_external_force_), ar("previous_angular_velocity", previous_angular_velocity_);
+    ar("previous_moment", previous_moment_), ar("previous_pore_moment", previous_pore_moment_);
+    ar("mass_scale", mass_scale_), ar("damping", damping_), ar("previous_acceleration", previous_acceleration_);
+    ar("relaxation_steps", relaxation_steps_), ar("relaxation_capped", relaxation_capped_);
+    ar("max_relaxation_in_step", max_relaxation_in_step_);
+    if (fluid_) ar("fluid", *fluid_);
+  }
+  // After a restart: the run goes on to t_end with the checkpoint's step (a changed time.end).
+  void continue_to(double t_end) {
+    total_steps_ = std::max(steps_done_, steps_done_ + static_cast<long>(std::ceil((t_end - time_) / dt_ - 1e-9)));
+  }
 
  private:
   void detach_traction_free_layers();

@@ -105,6 +105,20 @@ class PoreFluid {
   const std::vector<Index>& injection_points() const { return injection_points_; }
   FractureWaterBudget fracture_budget(const SolidMesh<Dim>& mesh) const;
 
+  // The water's state between two steps, for checkpoint and restart (core/archive.hpp): the
+  // fields, the fracture spaces, the budget's running terms and the counters. The sparse systems
+  // are caches, rebuilt by the next step (the same matrices, the same factorisations).
+  template <class Archive>
+  void checkpoint(Archive& ar) {
+    ar("state", state_), ar("fracture_points", fracture_points_), ar("crack_pressure", crack_pressure_);
+    ar("initial_fracture_pressure", initial_fracture_pressure_), ar("budget", budget_);
+    ar("initial_parts", initial_parts_), ar("initial_crack_space", initial_crack_space_);
+    ar("fracture_set_changed", fracture_set_changed_), ar("last_substeps", last_substeps_);
+    ar("max_substeps", max_substeps_), ar("max_fracture_iterations", max_fracture_iterations_);
+    ar("fracture_iterations", fracture_iterations_), ar("fracture_factorizations", fracture_factorizations_);
+    ar("last_stable_step", last_stable_step_), ar("water_work", water_work_);
+  }
+
  private:
   void apply_boundary(double t);
   void measure_volume_change(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid, double dt);

@@ -13,11 +13,14 @@
 #include <csignal>
 #include <filesystem>
 #include <limits>
+#include <set>
 
 #include "muppm/analysis/crack_metrics.hpp"
 #include "muppm/analysis/crack_pressures.hpp"
 #include "muppm/analysis/kgd.hpp"
+#include "muppm/core/archive.hpp"
 #include "muppm/io/atomic_file.hpp"
+#include "muppm/io/checkpoint.hpp"
 #include "muppm/io/snapshot.hpp"
 #include "muppm/io/vtu_writer.hpp"
 #include "muppm/solvers/explicit_dynamics.hpp"
@@ -101,6 +104,10 @@ class SnapshotSchedule {
   SnapshotSchedule(const OutputSpec& o, long total, double dt) : every_(o.every), total_(total), dt_(dt), times_(o.times) {
     std::sort(times_.begin(), times_.end());
   }
+  // A restart at time t: the listed times up to t were met before it.
+  void skip_to(double t) {
+    while (next_ < times_.size() && t >= times_[next_] - 1e-6 * dt_) ++next_;
+  }
   bool due(long step, double t) {
     bool hit = step == 0 || step == total_ || (every_ > 0 && step % every_ == 0);
     while (next_ < times_.size() && t >= times_[next_] - 1e-6 * dt_) {
@@ -128,21 +135,32 @@ class Runner {
   }
 
   RunSummary run() {
-    InterruptHandlers interrupts;  // before run.log exists: a signal after it is always noted
+    InterruptHandlers interrupts;     // before run.log exists: a signal after it is always noted
+    if (options_.restart) restore();  // before anything is written: a bad checkpoint leaves the directory as it was
     std::filesystem::create_directories(std::filesystem::path(dir_) / "fields");
     write_resolved_case();
-    describe();
-    write_log();
-    const long total = sim_.total_steps();
+    const long first = sim_.steps_done() + 1, total = sim_.total_steps();
     SnapshotSchedule schedule(case_.output, total, sim_.dt());
     Progress progress(options_.progress, total);
-    const Energies e0 = sim_.energies();
-    initial_energy_ = e0.kinetic + e0.strain;
-    initial_stored_ = initial_energy_ + e0.water_energy;
-    record(e0);
-    if (schedule.due(0, 0.0)) snapshot();
+    if (options_.restart) {
+      schedule.skip_to(sim_.time());
+      remove_files_after_checkpoint();
+      log_.push_back(fmt::format("RESTARTED from {} at step {} (t = {:.6g} s); {} steps to t = {:.6g} s", checkpoint_path(dir_),
+                                 sim_.steps_done(), sim_.time(), total, case_.time.end));
+      write_log();
+      write_series();
+    } else {
+      describe();
+      write_log();
+      const Energies e0 = sim_.energies();
+      initial_energy_ = e0.kinetic + e0.strain;
+      initial_stored_ = initial_energy_ + e0.water_energy;
+      record(e0);
+      if (schedule.due(0, 0.0)) snapshot();
+    }
     const auto t0 = Clock::now();
-    for (long k = 1; k <= total; ++k) {
+    last_checkpoint_ = t0;
+    for (long k = first; k <= total; ++k) {
       if (interrupt_signal != 0) stop_interrupted(progress);
       const bool series_step = k % case_.output.series_every == 0 || k == total;
       const bool snap = schedule.due(k, k * sim_.dt());
@@ -159,18 +177,20 @@ class Runner {
         check_stability(e);
       }
       if (snap) snapshot();
+      if (k < total && checkpoint_due(k)) write_checkpoint_now();
+      if (k == options_.interrupt_after) std::raise(SIGINT);
       progress.update(k, sim_.time());
     }
     progress.update(total, sim_.time(), true);
     progress.finish();
     RunSummary summary;
-    summary.steps = total;
+    summary.steps = total - first + 1;
     summary.loop_seconds = seconds_since(t0);
     summary.points = static_cast<std::size_t>(sim_.cloud().size());
     summary.bonds = sim_.family().bonds();
-    summary.bond_steps_per_second = summary.bonds * static_cast<double>(total) / std::max(summary.loop_seconds, 1e-12);
-    log_.push_back(fmt::format("time loop: {} steps in {:.3f} s ({:.1f} steps/s)", total, summary.loop_seconds,
-                               total / std::max(summary.loop_seconds, 1e-12)));
+    summary.bond_steps_per_second = summary.bonds * static_cast<double>(summary.steps) / std::max(summary.loop_seconds, 1e-12);
+    log_.push_back(fmt::format("time loop: {} steps in {:.3f} s ({:.1f} steps/s)", summary.steps, summary.loop_seconds,
+                               summary.steps / std::max(summary.loop_seconds, 1e-12)));
     log_.push_back(
         fmt::format("bond-steps per second: {:.4e} ({} directed bonds)", summary.bond_steps_per_second, summary.bonds));
     summary.peak_memory_bytes = peak_resident_bytes();
@@ -266,11 +286,65 @@ class Runner {
     return t > 0.0 && in.total_rate > 0.0 ? vertex(in, t) : KgdFracture{nan, nan, nan};
   }
 
-  void write_resolved_case() {
+  std::string resolved_case_text() const {
     YAML::Emitter out;
     out << case_.resolved;
+    return out.c_str();
+  }
+  void write_resolved_case() {
     write_file_atomic(dir_ + "/case.yaml", std::string("# resolved case: every default filled in by muppm ") + MUPPM_VERSION +
-                                               "\n" + out.c_str() + "\n");
+                                               "\n" + resolved_case_text() + "\n");
+  }
+
+  // Checkpoint and restart (docs/restart.md): the solver's state and what the outputs remember
+  // (the log, the series rows, the snapshots written, the tip history, the crack profile).
+ public:
+  template <class Archive>
+  void checkpoint(Archive& ar) {
+    ar("solver", sim_), ar("log", log_), ar("series", series_), ar("snapshots", snapshots_);
+    ar("initial_energy", initial_energy_), ar("initial_stored", initial_stored_), ar("max_scale", max_scale_);
+    ar("tip_history", tip_history_), ar("crack_profile", profile_);
+  }
+
+ private:
+  bool checkpoint_due(long step) const {
+    const CheckpointSpec& every = case_.output.checkpoint;
+    return (every.every > 0 && step % every.every == 0) ||
+           (every.minutes > 0.0 && seconds_since(last_checkpoint_) >= 60.0 * every.minutes);
+  }
+  void write_checkpoint_now() {
+    checkpoint_buffer_.clear();
+    checkpoint(checkpoint_buffer_);
+    write_checkpoint(checkpoint_path(dir_), resolved_case_text(), checkpoint_buffer_.bytes());
+    last_checkpoint_ = Clock::now();
+  }
+  // Reads the checkpoint into the solver and the outputs' memory; throws Error (nothing written
+  // yet) on a bad checkpoint or a case changed in a key that sets the state.
+  void restore() {
+    const std::string path = checkpoint_path(dir_);
+    const Checkpoint saved = read_checkpoint(path);
+    if (const std::string change = changed_case_key(saved.case_text, resolved_case_text()); !change.empty())
+      throw Error(
+          fmt::format("cannot restart from '{}': the case changed in a key that sets the state ({}); a restart may "
+                      "change only time.end and output's schedule and fields",
+                      path, change));
+    ArchiveReader ar(saved.state, path);
+    checkpoint(ar);
+    if (!ar.done()) throw Error(fmt::format("{}: bytes left after the run's state (not written by this muppm)", path));
+    sim_.continue_to(case_.time.end);
+  }
+  // After a restart: the snapshots the interrupted run wrote after its checkpoint (the last
+  // state at an interruption) go, and the files that list the outputs are those of the checkpoint.
+  void remove_files_after_checkpoint() {
+    std::set<std::string> kept;
+    for (const auto& [t, name] : snapshots_) kept.insert(std::filesystem::path(name).filename().string());
+    for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(dir_) / "fields")) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind("step_", 0) == 0 && entry.path().extension() == ".vtu" && !kept.count(name))
+        std::filesystem::remove(entry.path());
+    }
+    write_file_atomic(dir_ + "/fields.pvd", pvd_document(snapshots_));
+    if (sim_.fracture_enabled()) write_crack_profile_file();
   }
 
   void describe() {
@@ -467,13 +541,14 @@ class Runner {
     const std::string where = fmt::format("step {} of {} (t = {:.6g} s of {:.6g} s)", sim_.steps_done(), sim_.total_steps(),
                                           sim_.time(), case_.time.end);
     log_.push_back(fmt::format("INTERRUPTED by {} after {}", name, where));
+    write_checkpoint_now();  // the state between two steps, before the last row below touches it
+    log_.push_back(fmt::format("checkpoint written: {}", checkpoint_path(dir_)));
     sim_.refresh(true);  // the stored energy of the state it stopped at (a step without it may have run)
     record(sim_.energies());
     keep_last_state("last");
     throw InterruptedError(fmt::format("interrupted by {} after {}; the results so far are in {} (series.csv and the fields "
-                                       "up to this step). There is no restart yet: to go on, run the case again (a shorter "
-                                       "time.end, or output.times, gets the part you need sooner)",
-                                       name, where, dir_),
+                                       "up to this step). To go on: muppm run {} --restart {}",
+                                       name, where, dir_, case_.file, dir_),
                            signal);
   }
 
@@ -496,8 +571,9 @@ class Runner {
   // always records a series row first, so last_cracks_ is this step's.
   void write_crack_profile() {
     for (const auto& [x, bands] : last_cracks_.profile) profile_ += fmt::format("{:.9e},{:.9e},{}\n", sim_.time(), x, bands);
-    write_file_atomic(dir_ + "/crack_profile.csv", "time,x,bands\n" + profile_);
+    write_crack_profile_file();
   }
+  void write_crack_profile_file() { write_file_atomic(dir_ + "/crack_profile.csv", "time,x,bands\n" + profile_); }
 
   // The instability guard (formulation.md §8): a value of the state that is not finite, or the
   // stored energy (kinetic, strain and the bulk water's) far above all the energy ever put in
@@ -550,6 +626,8 @@ class Runner {
   std::size_t substeps_column_ = static_cast<std::size_t>(-1);
   std::vector<std::pair<double, double>> tip_history_;
   std::string profile_;
+  Clock::time_point last_checkpoint_ = Clock::now();
+  ArchiveWriter checkpoint_buffer_;  // kept: the next checkpoint reuses its memory
 };
 
 }  // namespace

@@ -10,8 +10,10 @@ namespace muppm {
 
 struct RunOptions {
   std::string out_dir;
-  int threads = 0;       // 0: OpenMP's default
-  bool progress = true;  // progress line on stderr
+  int threads = 0;           // 0: OpenMP's default
+  bool progress = true;      // progress line on stderr
+  bool restart = false;      // go on from out_dir's checkpoint (docs/restart.md)
+  long interrupt_after = 0;  // > 0: raise SIGINT after this step (tests of interruption and restart)
 };
 
 struct RunSummary {
