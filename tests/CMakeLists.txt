@@ -20,6 +20,7 @@ add_test(NAME cli.check_broken_cases
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_broken_cases.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/cli/broken)
 add_test(NAME cli.input_keys_documented
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_keys_documented.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME cli.layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_layering.sh ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}/src)
 add_test(NAME cli.check_good_cases
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_good_cases.sh ${MUPPM_BIN} ${PROJECT_SOURCE_DIR}/cases)
 add_test(NAME cli.unstable_run_stops

@@ -101,6 +101,8 @@ TEST(Checkpoint, ChangedCaseKey) {
             "material.youngs_modulus: 5e9 in the checkpoint, 6e9 now");
   EXPECT_EQ(changed_case_key(base, "material: {youngs_modulus: 5e9}\ntime: {end: 1}\noutput: {every: 10, probes: {a: [0, 2]}}\n"),
             "output.probes.a[1]: 1 in the checkpoint, 2 now");
-  EXPECT_EQ(changed_case_key(base, "material: {youngs_modulus: 5e9, porosity: 0.2}\ntime: {end: 1}\noutput: {every: 10, probes: {a: [0, 1]}}\n"),
-            "material.porosity: (absent) in the checkpoint, 0.2 now");
+  EXPECT_EQ(
+      changed_case_key(
+          base, "material: {youngs_modulus: 5e9, porosity: 0.2}\ntime: {end: 1}\noutput: {every: 10, probes: {a: [0, 1]}}\n"),
+      "material.porosity: (absent) in the checkpoint, 0.2 now");
 }

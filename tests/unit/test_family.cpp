@@ -37,7 +37,7 @@ TEST(Family, CellListMatchesBruteForce2D) {
       "regions:\n  notch: {box: {min: [0.0, 0.02], max: [0.04, 0.025]}, remove: true}\n"
       "boundaries:\n  - face: right\n    traction: {x: 1}\n";
   Case c = test::block_case(b);
-  auto cloud = generate_points<2>(c);
+  auto cloud = generate_points<2>(c.grid());
   auto fam = build_family<2>(cloud, c.horizon);
   expect_matches_brute_force<2>(cloud, c.horizon, fam);
 }
@@ -50,7 +50,7 @@ TEST(Family, CellListMatchesBruteForce3D) {
   b.nz = 6;
   b.factor = 2.5;
   Case c = test::block_case(b);
-  auto cloud = generate_points<3>(c);
+  auto cloud = generate_points<3>(c.grid());
   auto fam = build_family<3>(cloud, c.horizon);
   expect_matches_brute_force<3>(cloud, c.horizon, fam);
 }
@@ -60,7 +60,7 @@ TEST(Family, InteriorFamilySizesOfAThreeSpacingHorizon) {
   test::Block b2;
   b2.nx = b2.ny = 11;
   Case c2 = test::block_case(b2);
-  auto cloud2 = generate_points<2>(c2);
+  auto cloud2 = generate_points<2>(c2.grid());
   auto fam2 = build_family<2>(cloud2, c2.horizon);
   const Index center2 = 5 * 11 + 5;
   EXPECT_EQ(fam2.end(center2) - fam2.begin(center2), 28);
@@ -69,7 +69,7 @@ TEST(Family, InteriorFamilySizesOfAThreeSpacingHorizon) {
   b3.dim = 3;
   b3.nx = b3.ny = b3.nz = 7;
   Case c3 = test::block_case(b3);
-  auto cloud3 = generate_points<3>(c3);
+  auto cloud3 = generate_points<3>(c3.grid());
   auto fam3 = build_family<3>(cloud3, c3.horizon);
   const Index center3 = (3 * 7 + 3) * 7 + 3;
   EXPECT_EQ(fam3.end(center3) - fam3.begin(center3), 122);
@@ -86,7 +86,7 @@ TEST(Family, BondsExactlyAHorizonLongOnSpacingsThatAreNotBinaryFractions) {
     b.factor = 3.0;
     b.extra = "boundaries:\n  - {face: left, traction: {x: 1}}\n  - {face: bottom, traction: {y: 1}}\n";
     Case c = test::block_case(b);
-    auto cloud = generate_points<2>(c);
+    auto cloud = generate_points<2>(c.grid());
     expect_matches_brute_force<2>(cloud, c.horizon, build_family<2>(cloud, c.horizon));
   }
 }

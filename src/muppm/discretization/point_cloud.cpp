@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <limits>
 #include <unordered_map>
+
+#include "muppm/core/error.hpp"
 
 namespace muppm {
 
@@ -15,7 +18,7 @@ namespace {
 // first, the image of a body point across all of them (formulation.md §7). Other corners are not
 // generated.
 template <int Dim>
-int layer_of(const std::array<long, 3>& k, const Case& c, long rows) {
+int layer_of(const std::array<long, 3>& k, const GridSpec& c, long rows) {
   int layer = -1, outside = 0;
   bool symmetric = false, rollers = true;
   for (int a = 0; a < Dim; ++a) {
@@ -24,14 +27,14 @@ int layer_of(const std::array<long, 3>& k, const Case& c, long rows) {
     const long depth = side < 0 ? -k[a] : k[a] - c.points[a] + 1;
     if (depth > rows) return -2;
     int found = -2;
-    for (std::size_t b = 0; b < c.boundaries.size(); ++b)
-      if (c.boundaries[b].face.axis == a && c.boundaries[b].face.side == side) found = static_cast<int>(b);
+    for (std::size_t b = 0; b < c.layers.size(); ++b)
+      if (c.layers[b].face.axis == a && c.layers[b].face.side == side) found = static_cast<int>(b);
     if (found < 0) return -2;
     ++outside;
-    const bool sym = c.boundaries[found].symmetry;
+    const bool sym = c.layers[found].symmetry;
     if (layer < 0 || (sym && !symmetric)) layer = found;
     symmetric = symmetric || sym;
-    rollers = rollers && c.boundaries[found].reflects_displacement();
+    rollers = rollers && c.layers[found].roller;
   }
   if (outside > 1 && !symmetric && !rollers) return -2;
   return layer;
@@ -40,13 +43,13 @@ int layer_of(const std::array<long, 3>& k, const Case& c, long rows) {
 }  // namespace
 
 template <int Dim>
-PointCloud<Dim> generate_points(const Case& c) {
+PointCloud<Dim> generate_points(const GridSpec& c) {
   PointCloud<Dim> cloud;
   cloud.spacing = c.spacing;
   cloud.thickness = (Dim == 2) ? c.thickness : 1.0;
   const double dx = c.spacing;
   const double vol = (Dim == 2) ? dx * dx * c.thickness : dx * dx * dx;
-  const long rows = c.layer_rows();
+  const long rows = c.layer_rows;
 
   std::array<long, 3> lo{0, 0, 0}, hi{1, 1, 1};
   for (int a = 0; a < Dim; ++a) {
@@ -71,8 +74,8 @@ PointCloud<Dim> generate_points(const Case& c) {
         for (int a = 0; a < Dim; ++a) x[a] = c.box.min[a] + (static_cast<double>(k[a]) + 0.5) * dx;
         if (layer == -1) {
           bool removed = false;
-          for (const auto& r : c.regions)
-            if (r.remove && r.box.contains(x.data(), Dim)) removed = true;
+          for (const auto& box : c.removed)
+            if (box.contains(x.data(), Dim)) removed = true;
           if (removed) continue;
         }
         index_of[key(k)] = static_cast<Index>(cloud.position.size());
@@ -85,10 +88,10 @@ PointCloud<Dim> generate_points(const Case& c) {
   // outside of (two faces at a corner).
   for (Index i = 0; i < static_cast<Index>(cloud.position.size()); ++i) {
     const int layer = cloud.layer[i];
-    if (layer < 0 || !c.boundaries[layer].symmetry) continue;
+    if (layer < 0 || !c.layers[layer].symmetry) continue;
     std::array<long, 3> image = cell_of_point[i];
     unsigned axes = 0;
-    for (const auto& b : c.boundaries) {
+    for (const auto& b : c.layers) {
       const int a = b.face.axis;
       const bool outside = b.face.side < 0 ? image[a] < 0 : image[a] >= c.points[a];
       if (!b.symmetry || !outside) continue;
@@ -97,12 +100,12 @@ PointCloud<Dim> generate_points(const Case& c) {
     }
     const auto found = index_of.find(key(image));
     const bool image_ok =
-        found != index_of.end() && (cloud.layer[found->second] < 0 || !c.boundaries[cloud.layer[found->second]].symmetry);
+        found != index_of.end() && (cloud.layer[found->second] < 0 || !c.layers[cloud.layer[found->second]].symmetry);
     if (!image_ok)
       throw Error(
           fmt::format("the symmetry face '{}' mirrors a point that is not generated (a removed region "
                       "within one horizon of the face?)",
-                      c.boundaries[layer].face.name));
+                      c.layers[layer].face.name));
     cloud.mirrors.push_back({i, found->second, axes, {}});
   }
   // Other layers: the image of each point across its own face (a body point, when the body is at
@@ -111,7 +114,7 @@ PointCloud<Dim> generate_points(const Case& c) {
   cloud.face_axes.assign(cloud.position.size(), 0u);
   for (Index i = 0; i < static_cast<Index>(cloud.position.size()); ++i) {
     const int layer = cloud.layer[i];
-    if (layer < 0 || c.boundaries[layer].symmetry) continue;
+    if (layer < 0 || c.layers[layer].symmetry) continue;
     std::array<long, 3> image = cell_of_point[i];
     unsigned axes = 0;
     for (int a = 0; a < Dim; ++a) {
@@ -138,7 +141,7 @@ std::string describe_point(const PointCloud<Dim>& cloud, Index i) {
 
 template std::string describe_point<2>(const PointCloud<2>&, Index);
 template std::string describe_point<3>(const PointCloud<3>&, Index);
-template PointCloud<2> generate_points<2>(const Case&);
-template PointCloud<3> generate_points<3>(const Case&);
+template PointCloud<2> generate_points<2>(const GridSpec&);
+template PointCloud<3> generate_points<3>(const GridSpec&);
 
 }  // namespace muppm

@@ -7,9 +7,29 @@
 #include <vector>
 
 #include "muppm/core/types.hpp"
-#include "muppm/io/case.hpp"
+#include "muppm/discretization/geometry.hpp"
 
 namespace muppm {
+
+class TimeFunction;
+
+// A face that carries a boundary layer, as the point generator needs it.
+struct LayerFace {
+  Face face;
+  bool symmetry = false;  // a symmetry layer: the mirror image of the body across the face
+  bool roller = false;    // a reflected roller (a moving mirror): corners between rollers are generated
+};
+
+// What the points are generated from (the case's domain, regions and boundaries, Case::grid()).
+struct GridSpec {
+  double spacing = 0.0;
+  std::array<long, 3> points{1, 1, 1};  // grid cells along each axis
+  Box box;
+  double thickness = 1.0;         // 2-D
+  long layer_rows = 0;            // rows of each boundary layer
+  std::vector<Box> removed;       // regions without body points
+  std::vector<LayerFace> layers;  // one per boundary entry, in the case's order
+};
 
 // A point of a symmetry layer and its mirror image in the body (formulation.md §7).
 struct MirrorPair {
@@ -25,7 +45,8 @@ template <int Dim>
 struct PointCloud {
   Array<Vec<Dim>> position;    // reference positions X
   std::vector<double> volume;  // V (2-D: spacing^2 * thickness)
-  // -1 for body points; otherwise the index into Case::boundaries of the layer the point belongs to.
+  // -1 for body points; otherwise the index into GridSpec::layers (the case's boundaries) of the
+  // layer the point belongs to.
   std::vector<int> layer;
   double spacing = 0.0;
   double thickness = 1.0;           // 2-D out-of-plane thickness (1 in 3-D)
@@ -41,7 +62,7 @@ struct PointCloud {
 };
 
 template <int Dim>
-PointCloud<Dim> generate_points(const Case& c);
+PointCloud<Dim> generate_points(const GridSpec& c);
 
 // Where point i lies, for messages: "(x, y) in the body" or "(x, y) in boundary layer k".
 template <int Dim>

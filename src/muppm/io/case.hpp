@@ -8,35 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "muppm/discretization/geometry.hpp"
+#include "muppm/discretization/point_cloud.hpp"
 #include "muppm/loads/time_function.hpp"
 #include "muppm/physics/material.hpp"
 #include "muppm/physics/pore_water.hpp"
 
 namespace muppm {
-
-using Triple = std::array<double, 3>;
-
-struct Box {
-  Triple min{0, 0, 0}, max{0, 0, 0};
-  bool contains(const double* x, int dim, double tol = 0.0) const {
-    for (int a = 0; a < dim; ++a)
-      if (x[a] < min[a] - tol || x[a] > max[a] + tol) return false;
-    return true;
-  }
-};
-
-struct Region {
-  std::string name;
-  Box box;
-  bool remove = false;   // points inside are not generated (holes, notches)
-  bool no_fail = false;  // bonds of points inside never break
-};
-
-// A pre-crack: a segment from `origin` to origin + edge_a (2-D), or the parallelogram
-// origin + s edge_a + t edge_b, s, t in [0, 1] (3-D). Bonds crossing it are broken at t = 0.
-struct Precrack {
-  Triple origin{0, 0, 0}, edge_a{0, 0, 0}, edge_b{0, 0, 0};
-};
 
 struct FractureSpec {
   bool enabled = false;
@@ -49,13 +27,6 @@ struct FractureSpec {
   bool crack_pressure_reference = false;
   bool contact = false;  // closed crack faces push each other apart (50), else pass through (the paper)
   std::vector<Precrack> precracks;
-};
-
-// A face of the domain box: axis 0..dim-1 and side -1 (min) or +1 (max).
-struct Face {
-  int axis = 0;
-  int side = -1;
-  std::string name;
 };
 
 enum class LoadKind { traction, displacement, velocity };
@@ -176,6 +147,8 @@ struct Case {
     return nullptr;
   }
   long layer_rows() const;  // rows of boundary-layer points: ceil(horizon / spacing)
+  // What the point cloud is generated from (discretization/point_cloud.hpp).
+  GridSpec grid() const;
 };
 
 // Reads and validates a case. Throws CaseError listing every problem found.

@@ -22,6 +22,19 @@ const std::vector<std::string> known_output_fields = {
 
 long Case::layer_rows() const { return std::max<long>(1, static_cast<long>(std::ceil(horizon / spacing - 1e-6))); }
 
+GridSpec Case::grid() const {
+  GridSpec g;
+  g.spacing = spacing;
+  g.points = points;
+  g.box = box;
+  g.thickness = thickness;
+  g.layer_rows = layer_rows();
+  for (const auto& r : regions)
+    if (r.remove) g.removed.push_back(r.box);
+  for (const auto& b : boundaries) g.layers.push_back({b.face, b.symmetry, b.reflects_displacement()});
+  return g;
+}
+
 namespace {
 
 const char* axis_names = "xyz";

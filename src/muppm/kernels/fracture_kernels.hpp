@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "muppm/io/case.hpp"
+#include "muppm/discretization/geometry.hpp"
 #include "muppm/kernels/solid_kernels.hpp"
 
 namespace muppm {

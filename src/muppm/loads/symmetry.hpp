@@ -11,7 +11,6 @@
 
 #include "muppm/discretization/point_cloud.hpp"
 #include "muppm/fields/solid_state.hpp"
-#include "muppm/loads/time_function.hpp"
 
 namespace muppm {
 

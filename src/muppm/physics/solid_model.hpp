@@ -9,10 +9,11 @@
 #include <string>
 
 #include "muppm/core/types.hpp"
-#include "muppm/io/node_reader.hpp"
 #include "muppm/physics/material.hpp"
 
 namespace muppm {
+
+class NodeReader;  // io/node_reader.hpp: a model reads its own keys through it (the case reader calls read_extra)
 
 template <int Dim>
 class SolidModel {

@@ -14,7 +14,7 @@ namespace muppm {
 template <int Dim>
 ExplicitDynamics<Dim>::ExplicitDynamics(const Case& c)
     : case_(c),
-      cloud_(generate_points<Dim>(c)),
+      cloud_(generate_points<Dim>(c.grid())),
       family_(build_family<Dim>(cloud_, c.horizon)),
       bonds_(family_, c.fracture.enabled),
       model_(make_solid_model<Dim>(c.material)),
