@@ -155,6 +155,4 @@ struct Case {
 Case read_case_file(const std::string& path);
 Case read_case_text(const std::string& text, const std::string& name = "<text>");
 
-extern const std::vector<std::string> known_output_fields;
-
 }  // namespace muppm

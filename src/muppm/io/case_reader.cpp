@@ -9,16 +9,10 @@
 #include <sstream>
 
 #include "muppm/io/case.hpp"
+#include "muppm/io/output_fields.hpp"
 #include "muppm/physics/solid_model.hpp"
 
 namespace muppm {
-
-const std::vector<std::string> known_output_fields = {
-    "displacement", "velocity",        "micro_rotation", "angular_velocity",
-    "stress",       "couple_stress",   "strain",         "strain_energy_density",
-    "volume",       "boundary_layer",  "damage",         "fractured",
-    "crack_width",  "bond_work_ratio", "pore_pressure",  "fracture_pressure",
-    "saturation"};
 
 long Case::layer_rows() const { return std::max<long>(1, static_cast<long>(std::ceil(horizon / spacing - 1e-6))); }
 
@@ -598,9 +592,7 @@ class CaseReader {
       r.node()["every"] = 100;
     }
     o.fields = r.strings("fields", {"displacement", "velocity", "micro_rotation", "stress", "strain_energy_density"});
-    for (const auto& f : o.fields)
-      if (std::find(known_output_fields.begin(), known_output_fields.end(), f) == known_output_fields.end())
-        r.error("fields", fmt::format("unknown field '{}'", f));
+    for (const auto& f : o.fields) check_output_field(r, f);
     o.series_every = r.integer("series_every", 10);
     r.require_positive("series_every", static_cast<double>(o.series_every));
     read_probes(r);
@@ -621,6 +613,22 @@ class CaseReader {
       r.mark_known("plot");
     }
     r.finish();
+  }
+
+  // A field of the registry (io/output_fields.hpp) that this run has.
+  void check_output_field(NodeReader& r, const std::string& name) {
+    const OutputFieldInfo* field = find_output_field(name);
+    if (!field) {
+      std::string known;
+      for (const auto& f : output_fields()) known += (known.empty() ? "" : ", ") + f.name;
+      r.error("fields", fmt::format("unknown field '{}' (the fields: {})", name, known));
+      return;
+    }
+    const bool present = field->owner == FieldOwner::skeleton || (field->owner == FieldOwner::fracture && c_.fracture.enabled) ||
+                         (field->owner == FieldOwner::pore_water && c_.fluid.enabled);
+    if (!present)
+      r.error("fields", fmt::format("the field '{}' needs a `{}` section, which this case does not have", name,
+                                    owner_section(field->owner)));
   }
 
   void read_probes(NodeReader& output) {

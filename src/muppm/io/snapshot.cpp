@@ -2,10 +2,28 @@
 
 #include <limits>
 
+#include "muppm/core/error.hpp"
+#include "muppm/io/output_fields.hpp"
+
 namespace muppm {
 
 namespace {
 
+template <int Dim>
+struct SnapshotSource {
+  const PointCloud<Dim>& cloud;
+  const SolidState<Dim>& s;
+  const SolidModel<Dim>& model;
+  const FluidState<Dim>* fluid;  // null in a dry run (no pore-water field is then registered for it)
+  Index size() const { return cloud.size(); }
+};
+
+struct SnapshotArrays {
+  std::vector<PointArray> reals;
+  std::vector<PointIntArray> ints;
+};
+
+// A vector as 3 components (z = 0 in 2-D).
 template <int Dim, class Get>
 PointArray vector3(const std::string& name, Index n, Get&& get) {
   PointArray a{name, 3, std::vector<double>(3 * static_cast<std::size_t>(n), 0.0)};
@@ -41,7 +59,144 @@ PointArray tensor9(const std::string& name, Index n, Get&& get, GetZZ&& zz) {
   return a;
 }
 
+template <int Dim>
+PointArray couple_stress(const std::string& name, const SolidState<Dim>& s) {
+  constexpr int r = DimTraits<Dim>::rot;
+  const auto n = static_cast<Index>(s.couple_stress.size());
+  PointArray a{name, r * Dim, std::vector<double>(static_cast<std::size_t>(r * Dim) * n)};
+  for (Index i = 0; i < n; ++i)
+    for (int p = 0; p < r; ++p)
+      for (int q = 0; q < Dim; ++q) a.values[(r * Dim) * i + Dim * p + q] = s.couple_stress[i](p, q);
+  return a;
+}
+
+template <int Dim>
+PointArray fracture_pressure(const std::string& name, const FluidState<Dim>& f) {
+  const auto n = static_cast<Index>(f.pressure.size());
+  PointArray a{name, 1, std::vector<double>(n, std::numeric_limits<double>::quiet_NaN())};  // NaN: no fracture space
+  for (Index i = 0; i < n; ++i)
+    if (f.has_fracture[i]) a.values[i] = f.fracture_pressure[i];
+  return a;
+}
+
+template <int Dim>
+using FieldWriter = void (*)(const std::string& name, const SnapshotSource<Dim>&, SnapshotArrays&);
+
+template <int Dim>
+struct FieldEntry {
+  OutputFieldInfo info;
+  FieldWriter<Dim> write;
+};
+
+constexpr int rot2 = DimTraits<2>::rot, rot3 = DimTraits<3>::rot;
+
+// The registry: one entry per field, in the order docs/case-format.md lists them.
+template <int Dim>
+const std::vector<FieldEntry<Dim>>& field_registry() {
+  using Src = SnapshotSource<Dim>;
+  using Out = SnapshotArrays;
+  using O = FieldOwner;
+  static const std::vector<FieldEntry<Dim>> registry = {
+      {{"displacement", O::skeleton, 3, 3},
+       [](const std::string& f, const Src& x, Out& o) {
+         o.reals.push_back(vector3<Dim>(f, x.size(), [&](Index i) { return x.s.displacement[i]; }));
+       }},
+      {{"velocity", O::skeleton, 3, 3},
+       [](const std::string& f, const Src& x, Out& o) {
+         o.reals.push_back(vector3<Dim>(f, x.size(), [&](Index i) { return x.s.velocity[i]; }));
+       }},
+      {{"micro_rotation", O::skeleton, rot2, rot3},
+       [](const std::string& f, const Src& x, Out& o) {
+         o.reals.push_back(rotation<Dim>(f, x.size(), [&](Index i) { return x.s.micro_rotation[i]; }));
+       }},
+      {{"angular_velocity", O::skeleton, rot2, rot3},
+       [](const std::string& f, const Src& x, Out& o) {
+         o.reals.push_back(rotation<Dim>(f, x.size(), [&](Index i) { return x.s.angular_velocity[i]; }));
+       }},
+      {{"stress", O::skeleton, 9, 9},
+       [](const std::string& f, const Src& x, Out& o) {
+         const auto& s = x.s;
+         o.reals.push_back(tensor9<Dim>(
+             f, x.size(), [&](Index i) { return s.stress[i]; },
+             [&](Index i) { return s.shape_ok[i] ? x.model.out_of_plane_stress(s.strain[i], s.initial_stress_zz[i]) : 0.0; }));
+       }},
+      {{"strain", O::skeleton, 9, 9},
+       [](const std::string& f, const Src& x, Out& o) {
+         o.reals.push_back(tensor9<Dim>(
+             f, x.size(), [&](Index i) { return x.s.strain[i]; }, [](Index) { return 0.0; }));
+       }},
+      {{"couple_stress", O::skeleton, rot2 * 2, rot3 * 3},
+       [](const std::string& f, const Src& x, Out& o) { o.reals.push_back(couple_stress(f, x.s)); }},
+      {{"strain_energy_density", O::skeleton, 1, 1},
+       [](const std::string& f, const Src& x, Out& o) {
+         o.reals.push_back({f, 1, x.s.energy_density});
+       }},
+      {{"volume", O::skeleton, 1, 1},
+       [](const std::string& f, const Src& x, Out& o) {
+         o.reals.push_back({f, 1, x.cloud.volume});
+       }},
+      {{"boundary_layer", O::skeleton, 1, 1},
+       [](const std::string& f, const Src& x, Out& o) {
+         o.ints.push_back({f, x.cloud.layer});
+       }},
+      {{"damage", O::fracture, 1, 1},
+       [](const std::string& f, const Src& x, Out& o) {
+         o.reals.push_back({f, 1, x.s.damage});
+       }},
+      {{"fractured", O::fracture, 1, 1},
+       [](const std::string& f, const Src& x, Out& o) {
+         o.ints.push_back({f, std::vector<int>(x.s.fractured.begin(), x.s.fractured.end())});
+       }},
+      {{"crack_width", O::fracture, 1, 1},
+       [](const std::string& f, const Src& x, Out& o) {
+         o.reals.push_back({f, 1, x.s.crack_width});
+       }},
+      {{"bond_work_ratio", O::fracture, 1, 1},
+       [](const std::string& f, const Src& x, Out& o) {
+         o.reals.push_back({f, 1, x.s.work_ratio});
+       }},
+      {{"pore_pressure", O::pore_water, 1, 1},
+       [](const std::string& f, const Src& x, Out& o) {
+         o.reals.push_back({f, 1, x.fluid->pressure});
+       }},
+      {{"fracture_pressure", O::pore_water, 1, 1},
+       [](const std::string& f, const Src& x, Out& o) { o.reals.push_back(fracture_pressure(f, *x.fluid)); }},
+      {{"saturation", O::pore_water, 1, 1},
+       [](const std::string& f, const Src& x, Out& o) {
+         o.reals.push_back({f, 1, x.fluid->saturation});
+       }},
+  };
+  return registry;
+}
+
 }  // namespace
+
+const std::vector<OutputFieldInfo>& output_fields() {
+  static const std::vector<OutputFieldInfo> infos = [] {
+    std::vector<OutputFieldInfo> v;
+    for (const auto& e : field_registry<2>()) v.push_back(e.info);
+    return v;
+  }();
+  return infos;
+}
+
+const OutputFieldInfo* find_output_field(const std::string& name) {
+  for (const auto& f : output_fields())
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+const char* owner_section(FieldOwner owner) {
+  switch (owner) {
+    case FieldOwner::fracture:
+      return "fracture";
+    case FieldOwner::pore_water:
+      return "fluid";
+    case FieldOwner::skeleton:
+      break;
+  }
+  return "";
+}
 
 template <int Dim>
 std::string snapshot_vtu(const PointCloud<Dim>& cloud, const SolidState<Dim>& s, const SolidModel<Dim>& model,
@@ -51,61 +206,19 @@ std::string snapshot_vtu(const PointCloud<Dim>& cloud, const SolidState<Dim>& s,
   for (Index i = 0; i < n; ++i)
     for (int c = 0; c < Dim; ++c) positions[3 * i + c] = cloud.position[i][c];
 
-  std::vector<PointArray> arrays;
-  std::vector<PointIntArray> ints;
+  SnapshotArrays out;
   PointIntArray ids{"point_id", std::vector<int>(n)};
   for (Index i = 0; i < n; ++i) ids.values[i] = i;
-  ints.push_back(std::move(ids));
-  auto no_zz = [](Index) { return 0.0; };
-
-  for (const auto& f : fields) {
-    if (f == "displacement")
-      arrays.push_back(vector3<Dim>(f, n, [&](Index i) { return s.displacement[i]; }));
-    else if (f == "velocity")
-      arrays.push_back(vector3<Dim>(f, n, [&](Index i) { return s.velocity[i]; }));
-    else if (f == "micro_rotation")
-      arrays.push_back(rotation<Dim>(f, n, [&](Index i) { return s.micro_rotation[i]; }));
-    else if (f == "angular_velocity")
-      arrays.push_back(rotation<Dim>(f, n, [&](Index i) { return s.angular_velocity[i]; }));
-    else if (f == "stress")
-      arrays.push_back(tensor9<Dim>(
-          f, n, [&](Index i) { return s.stress[i]; },
-          [&](Index i) { return s.shape_ok[i] ? model.out_of_plane_stress(s.strain[i], s.initial_stress_zz[i]) : 0.0; }));
-    else if (f == "strain")
-      arrays.push_back(tensor9<Dim>(
-          f, n, [&](Index i) { return s.strain[i]; }, no_zz));
-    else if (f == "couple_stress") {
-      constexpr int r = DimTraits<Dim>::rot;
-      PointArray a{f, r * Dim, std::vector<double>(static_cast<std::size_t>(r * Dim) * n)};
-      for (Index i = 0; i < n; ++i)
-        for (int p = 0; p < r; ++p)
-          for (int q = 0; q < Dim; ++q) a.values[(r * Dim) * i + Dim * p + q] = s.couple_stress[i](p, q);
-      arrays.push_back(std::move(a));
-    } else if (f == "strain_energy_density")
-      arrays.push_back(PointArray{f, 1, std::vector<double>(s.energy_density)});
-    else if (f == "volume")
-      arrays.push_back(PointArray{f, 1, std::vector<double>(cloud.volume)});
-    else if (f == "boundary_layer")
-      ints.push_back(PointIntArray{f, cloud.layer});
-    else if (f == "damage")
-      arrays.push_back(PointArray{f, 1, std::vector<double>(s.damage)});
-    else if (f == "crack_width")
-      arrays.push_back(PointArray{f, 1, std::vector<double>(s.crack_width)});
-    else if (f == "bond_work_ratio")
-      arrays.push_back(PointArray{f, 1, std::vector<double>(s.work_ratio)});
-    else if (fluid && f == "pore_pressure")
-      arrays.push_back(PointArray{f, 1, std::vector<double>(fluid->pressure)});
-    else if (fluid && f == "saturation")
-      arrays.push_back(PointArray{f, 1, std::vector<double>(fluid->saturation)});
-    else if (fluid && f == "fracture_pressure") {
-      PointArray a{f, 1, std::vector<double>(n, std::numeric_limits<double>::quiet_NaN())};  // NaN: no fracture space
-      for (Index i = 0; i < n; ++i)
-        if (fluid->has_fracture[i]) a.values[i] = fluid->fracture_pressure[i];
-      arrays.push_back(std::move(a));
-    } else if (f == "fractured")
-      ints.push_back(PointIntArray{f, std::vector<int>(s.fractured.begin(), s.fractured.end())});
-  }
-  return vtu_document(positions, arrays, ints);
+  out.ints.push_back(std::move(ids));
+  const SnapshotSource<Dim> source{cloud, s, model, fluid};
+  for (const auto& name : fields)
+    for (const auto& entry : field_registry<Dim>())
+      if (entry.info.name == name) {
+        if (entry.info.owner == FieldOwner::pore_water && !fluid)
+          throw Error("the field '" + name + "' needs `fluid` (the case reader refuses it in a dry case)");
+        entry.write(name, source, out);
+      }
+  return vtu_document(positions, out.reals, out.ints);
 }
 
 template std::string snapshot_vtu<2>(const PointCloud<2>&, const SolidState<2>&, const SolidModel<2>&,
