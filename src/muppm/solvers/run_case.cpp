@@ -12,15 +12,18 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <functional>
 #include <limits>
+#include <optional>
 #include <set>
 
 #include "muppm/analysis/crack_metrics.hpp"
 #include "muppm/analysis/crack_pressures.hpp"
-#include "muppm/analysis/kgd.hpp"
+#include "muppm/analysis/injection_monitor.hpp"
 #include "muppm/core/archive.hpp"
 #include "muppm/io/atomic_file.hpp"
 #include "muppm/io/checkpoint.hpp"
+#include "muppm/io/series_table.hpp"
 #include "muppm/io/snapshot.hpp"
 #include "muppm/io/vtu_writer.hpp"
 #include "muppm/solvers/explicit_dynamics.hpp"
@@ -128,10 +131,11 @@ template <int Dim>
 class Runner {
  public:
   Runner(const Case& c, const RunOptions& o) : case_(c), options_(o), sim_(c), dir_(o.out_dir) {
-    if (!sim_.fluid()) return;
-    substeps_column_ = sim_.fracture_enabled() ? 15 : 9;
-    for (const auto& probe : c.output.probes) probe_points_.push_back(nearest_body_point(probe.position));
-    if (c.injection) find_wellbore_faces();
+    if (sim_.fluid()) {
+      for (const auto& probe : c.output.probes) probe_points_.push_back(nearest_body_point(probe.position));
+      if (sim_.fluid()->injecting()) injection_.emplace(c, sim_.cloud());
+    }
+    define_series();
   }
 
   RunSummary run() {
@@ -218,33 +222,6 @@ class Runner {
   }
 
  private:
-  // The wellbore width (docs/hydraulic-fracture.md): the jump of the normal displacement between
-  // the body points nearest the injection point on either side of the first pre-crack (2-D).
-  void find_wellbore_faces() {
-    if (Dim != 2 || case_.fracture.precracks.empty()) return;
-    const Precrack& crack = case_.fracture.precracks.front();
-    const double length = std::hypot(crack.edge_a[0], crack.edge_a[1]);
-    if (!(length > 0.0)) return;
-    wellbore_normal_[0] = -crack.edge_a[1] / length;
-    wellbore_normal_[1] = crack.edge_a[0] / length;
-    const auto& at = case_.injection->at;
-    double best[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
-    for (Index i = 0; i < sim_.cloud().size(); ++i) {
-      if (!sim_.cloud().in_body(i)) continue;
-      const double dx = sim_.cloud().position[i][0] - at[0], dy = sim_.cloud().position[i][1] - at[1];
-      const double side = dx * wellbore_normal_[0] + dy * wellbore_normal_[1], d2 = dx * dx + dy * dy;
-      if (side == 0.0) continue;
-      const int k = side > 0.0 ? 0 : 1;
-      if (d2 < best[k]) best[k] = d2, wellbore_faces_[k] = i;
-    }
-  }
-  double wellbore_width() const {
-    if (wellbore_faces_[0] < 0 || wellbore_faces_[1] < 0) return std::numeric_limits<double>::quiet_NaN();
-    const auto& u = sim_.state().displacement;
-    const auto jump = u[wellbore_faces_[0]] - u[wellbore_faces_[1]];
-    return jump[0] * wellbore_normal_[0] + jump[1] * wellbore_normal_[1];
-  }
-
   Index nearest_body_point(const Triple& x) const {
     Index best = 0;
     double best_d2 = std::numeric_limits<double>::infinity();
@@ -255,35 +232,6 @@ class Runner {
       if (d2 < best_d2) best_d2 = d2, best = i;
     }
     return best;
-  }
-
-  // The KGD fracture of this injection (docs/kgd.md): the case's skeleton, water and G_cr, the
-  // rate at t; an injection point on a symmetry face feeds one wing of a fracture of twice the rate.
-  bool injection_at_symmetry_face() const {
-    const InjectionSpec& inj = *case_.injection;
-    for (const auto& b : case_.boundaries) {
-      if (!b.symmetry) continue;
-      const double face = b.face.side < 0 ? case_.box.min[b.face.axis] : case_.box.max[b.face.axis];
-      if (std::abs(inj.at[b.face.axis] - face) < 1e-9 * (1.0 + std::abs(face))) return true;
-    }
-    return false;
-  }
-  KgdInput kgd_input(double t) const {
-    const InjectionSpec& inj = *case_.injection;
-    const double wings = injection_at_symmetry_face() ? 2.0 : 1.0;
-    KgdInput in;
-    in.youngs_modulus = case_.material.youngs();
-    in.poissons_ratio = case_.material.poisson();
-    in.viscosity = case_.fluid.water.viscosity;
-    in.fracture_energy = case_.fracture.energy_release_rate;
-    in.total_rate = wings * inj.rate->value(t);
-    return in;
-  }
-  // A KGD vertex (kgd_toughness_vertex, kgd_viscosity_vertex) at t, NaN before it has a rate.
-  KgdFracture kgd_at(KgdFracture (*vertex)(const KgdInput&, double), double t) const {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    const KgdInput in = kgd_input(t);
-    return t > 0.0 && in.total_rate > 0.0 ? vertex(in, t) : KgdFracture{nan, nan, nan};
   }
 
   std::string resolved_case_text() const {
@@ -301,7 +249,7 @@ class Runner {
  public:
   template <class Archive>
   void checkpoint(Archive& ar) {
-    ar("solver", sim_), ar("log", log_), ar("series", series_), ar("snapshots", snapshots_);
+    ar("solver", sim_), ar("log", log_), ar("series", series_.rows()), ar("snapshots", snapshots_);
     ar("initial_energy", initial_energy_), ar("initial_stored", initial_stored_), ar("max_scale", max_scale_);
     ar("tip_history", tip_history_), ar("crack_profile", profile_);
   }
@@ -393,20 +341,7 @@ class Runner {
                                    : fmt::format(" (s_a {:.6g} Pa, n {:.4g}, m {:.4g})", fl.retention.air_entry_pressure,
                                                  fl.retention.n, fl.retention.m),
           fl.fluid_first ? "fluid_first" : "solid_first"));
-      if (fluid->injecting() && case_.fracture.enabled) {
-        const KgdInput in = kgd_input(0.0);
-        const bool one_wing = injection_at_symmetry_face();
-        std::string kgd = "no KGD comparison at t = 0 (zero rate)";
-        if (in.total_rate > 0.0) {
-          const KgdScales sc = kgd_scales(in);
-          kgd = fmt::format(
-              "KGD at t = 0: Q0 {:.6g} m^2/s, E' {:.6g} Pa, K_Ic {:.6g} Pa m^1/2, dimensionless toughness {:.4g} ({})",
-              in.total_rate, sc.plane_strain_modulus, sc.toughness, kgd_dimensionless_toughness(in), kgd_regime(in));
-        }
-        log_.push_back(fmt::format(
-            "injection into {} points ({}: the KGD columns are for {}); {}", fluid->injection_points().size(),
-            one_wing ? "one wing at a symmetry face" : "the whole fracture", one_wing ? "twice the rate" : "the rate", kgd));
-      }
+      if (injection_ && case_.fracture.enabled) log_.push_back(injection_->describe(fluid->injection_points().size()));
       const auto limits = fluid->stable_steps(sim_.mesh());
       if (!fl.bulk_water)
         log_.push_back(
@@ -450,76 +385,98 @@ class Runner {
     write_file_atomic(dir_ + "/run.log", text);
   }
 
+  // series.csv's columns (docs/case-format.md): each reads what record() measured for its row.
+  void define_series() {
+    using F = SeriesTable::Format;
+    auto real = [&](const char* name, std::function<double()> value) { series_.column(name, F::real, std::move(value)); };
+    auto count = [&](const char* name, std::function<double()> value) { series_.column(name, F::count, std::move(value)); };
+    const Energies& e = energies_;
+    real("time", [this] { return sim_.time(); });
+    count("step", [this] { return static_cast<double>(sim_.steps_done()); });
+    real("kinetic", [&e] { return e.kinetic; });
+    real("kinetic_rotation", [&e] { return e.kinetic_rotation; });
+    real("strain", [&e] { return e.strain; });
+    real("external_work", [&e] { return e.external_work; });
+    real("energy_balance", [this, &e] { return e.kinetic + e.strain - e.external_work - initial_energy_; });
+    real("dissipated", [&e] { return e.dissipated; });
+    count("broken_bonds", [this] { return static_cast<double>(sim_.broken_bonds()); });
+    if (sim_.fracture_enabled()) {
+      const CrackMetrics& cm = last_cracks_;
+      count("crack_tips", [&cm] { return static_cast<double>(cm.tips.size()); });
+      count("branch_count", [&cm] { return static_cast<double>(cm.branch_count); });
+      real("crack_length", [&cm] { return cm.length; });
+      real("tip_x", [&cm] { return cm.lead_x; });
+      real("tip_y", [&cm] { return cm.lead_y; });
+      real("tip_speed", [this] { return tip_speed_; });
+    }
+    const auto* fluid = sim_.fluid();
+    if (!fluid) return;
+    count("fluid_substeps", [fluid] { return static_cast<double>(fluid->last_substeps()); });
+    real("pore_work", [&e] { return e.pore_work; });
+    real("water_energy", [&e] { return e.water_energy; });
+    real("water_source_work", [&e] { return e.water_work; });
+    if (sim_.fracture_enabled()) {
+      const CrackPressures& cp = crack_pressures_;
+      real("p_tips", [&cp] { return cp.tips; });
+      real("p_crack_path", [&cp] { return cp.path; });
+      real("p_far_field", [&cp] { return cp.far; });
+    }
+    for (std::size_t k = 0; k < probe_points_.size(); ++k) {
+      const Index i = probe_points_[k];
+      const std::string& name = case_.output.probes[k].name;
+      series_.column("p_" + name, F::real, [fluid, i] { return fluid->state().pressure[i]; });
+      series_.column("pf_" + name, F::real, [fluid, i] {
+        const auto& f = fluid->state();
+        return f.has_fracture[i] ? f.fracture_pressure[i] : std::numeric_limits<double>::quiet_NaN();
+      });
+    }
+    if (!injection_) return;
+    const FractureWaterBudget& b = budget_;
+    real("injected_volume", [&b] { return b.injected; });
+    real("fracture_volume", [&b] { return b.fracture_volume; });
+    real("compression_storage", [&b] { return b.compression_storage; });
+    real("leaked_off", [&b] { return b.leaked_off; });
+    real("boundary_outflow", [&b] { return b.boundary_outflow; });
+    real("new_space_water", [&b] { return b.new_space_water; });
+    real("water_balance_error", [&b] { return b.relative_error(); });
+    real("crack_volume", [&b] { return b.crack_volume; });
+    real("wellbore_width", [this] { return injection_->wellbore_width(sim_.state()); });
+    const KgdFracture &k = kgd_k_, &m = kgd_m_;
+    real("kgd_k_length", [&k] { return k.half_length; });
+    real("kgd_k_width", [&k] { return k.wellbore_width; });
+    real("kgd_k_pressure", [&k] { return k.net_pressure; });
+    real("kgd_m_length", [&m] { return m.half_length; });
+    real("kgd_m_width", [&m] { return m.wellbore_width; });
+    real("kgd_m_pressure", [&m] { return m.net_pressure; });
+  }
+
+  // A series.csv row: what its columns read, measured once (energies, cracks, crack pressures, the
+  // fracture water budget, the KGD vertices).
   void record(const Energies& e) {
-    std::vector<double> row{sim_.time(),
-                            static_cast<double>(sim_.steps_done()),
-                            e.kinetic,
-                            e.kinetic_rotation,
-                            e.strain,
-                            e.external_work,
-                            e.kinetic + e.strain - e.external_work - initial_energy_,
-                            e.dissipated,
-                            static_cast<double>(sim_.broken_bonds())};
+    energies_ = e;
     if (sim_.fracture_enabled()) {
       last_cracks_ = measure_cracks(case_, sim_.cloud(), sim_.state());
-      const CrackMetrics& cm = last_cracks_;
       // Tip speed: the leading tip's advance over the last few series rows.
-      tip_history_.emplace_back(sim_.time(), cm.lead_x);
+      tip_history_.emplace_back(sim_.time(), last_cracks_.lead_x);
       if (tip_history_.size() > 6) tip_history_.erase(tip_history_.begin());
       const auto& [t0, x0] = tip_history_.front();
-      const double speed = sim_.time() > t0 ? (cm.lead_x - x0) / (sim_.time() - t0) : 0.0;
-      row.insert(row.end(), {static_cast<double>(cm.tips.size()), static_cast<double>(cm.branch_count), cm.length, cm.lead_x,
-                             cm.lead_y, speed});
+      tip_speed_ = sim_.time() > t0 ? (last_cracks_.lead_x - x0) / (sim_.time() - t0) : 0.0;
     }
     if (const auto* fluid = sim_.fluid()) {
-      row.push_back(static_cast<double>(fluid->last_substeps()));
-      row.insert(row.end(), {e.pore_work, e.water_energy, e.water_work});
-      if (sim_.fracture_enabled()) {
-        const CrackPressures cp = measure_crack_pressures(sim_.cloud(), sim_.state().fractured, fluid->state().pressure,
-                                                          last_cracks_.tips, case_.horizon);
-        row.insert(row.end(), {cp.tips, cp.path, cp.far});
-      }
-      const auto& f = fluid->state();
-      for (Index i : probe_points_) {
-        row.push_back(f.pressure[i]);
-        row.push_back(f.has_fracture[i] ? f.fracture_pressure[i] : std::numeric_limits<double>::quiet_NaN());
-      }
-      if (fluid->injecting()) {
-        const FractureWaterBudget b = fluid->fracture_budget(sim_.mesh());
-        row.insert(row.end(), {b.injected, b.fracture_volume, b.compression_storage, b.leaked_off, b.boundary_outflow,
-                               b.new_space_water, b.relative_error(), b.crack_volume, wellbore_width()});
-        const KgdFracture k = kgd_at(kgd_toughness_vertex, sim_.time()), m = kgd_at(kgd_viscosity_vertex, sim_.time());
-        row.insert(row.end(), {k.half_length, k.wellbore_width, k.net_pressure, m.half_length, m.wellbore_width, m.net_pressure});
+      if (sim_.fracture_enabled())
+        crack_pressures_ = measure_crack_pressures(sim_.cloud(), sim_.state().fractured, fluid->state().pressure,
+                                                   last_cracks_.tips, case_.horizon);
+      if (injection_) {
+        budget_ = fluid->fracture_budget(sim_.mesh());
+        kgd_k_ = injection_->toughness_vertex(sim_.time());
+        kgd_m_ = injection_->viscosity_vertex(sim_.time());
       }
     }
-    series_.push_back(std::move(row));
+    series_.record();
     max_scale_ = std::max(max_scale_, std::abs(initial_stored_) + std::abs(e.load_work) + e.water_work);
   }
 
-  void write_series() {
-    std::string csv = "time,step,kinetic,kinetic_rotation,strain,external_work,energy_balance,dissipated,broken_bonds";
-    if (sim_.fracture_enabled()) csv += ",crack_tips,branch_count,crack_length,tip_x,tip_y,tip_speed";
-    if (sim_.fluid()) {
-      csv += ",fluid_substeps,pore_work,water_energy,water_source_work";
-      if (sim_.fracture_enabled()) csv += ",p_tips,p_crack_path,p_far_field";
-      for (const auto& probe : case_.output.probes) csv += fmt::format(",p_{0},pf_{0}", probe.name);
-      if (sim_.fluid()->injecting())
-        csv +=
-            ",injected_volume,fracture_volume,compression_storage,leaked_off,boundary_outflow,new_space_water,water_balance_error"
-            ",crack_volume,wellbore_width"
-            ",kgd_k_length,kgd_k_width,kgd_k_pressure,kgd_m_length,kgd_m_width,kgd_m_pressure";
-    }
-    csv += "\n";
-    for (const auto& row : series_) {
-      csv += fmt::format("{:.9e},{:.0f}", row[0], row[1]);
-      for (std::size_t k = 2; k < row.size(); ++k) {
-        const bool count = k == 8 || (sim_.fracture_enabled() && (k == 9 || k == 10)) || k == substeps_column_;
-        csv += count ? fmt::format(",{:.0f}", row[k]) : fmt::format(",{:.9e}", row[k]);
-      }
-      csv += "\n";
-    }
-    write_file_atomic(dir_ + "/series.csv", csv);
-  }
+  void write_series() { write_file_atomic(dir_ + "/series.csv", series_.csv()); }
 
   void snapshot() {
     if (sim_.fracture_enabled()) sim_.update_fracture_output();
@@ -613,17 +570,21 @@ class Runner {
   ExplicitDynamics<Dim> sim_;
   std::string dir_;
   std::vector<std::string> log_;
-  std::vector<std::vector<double>> series_;
+  SeriesTable series_;
   std::vector<std::pair<double, std::string>> snapshots_;
   double initial_energy_ = 0.0;  // kinetic + strain at t = 0 (the energy_balance column's reference)
   double initial_stored_ = 0.0;  // and the bulk water's energy (the instability guard's)
   double max_scale_ = 0.0;
   const double round_off_energy_ = round_off_energy(case_, sim_.cloud());  // the guard's floor
-  CrackMetrics last_cracks_;
   std::vector<Index> probe_points_;
-  Index wellbore_faces_[2] = {-1, -1};  // above and below the pre-crack at the injection point
-  double wellbore_normal_[2] = {0.0, 0.0};
-  std::size_t substeps_column_ = static_cast<std::size_t>(-1);
+  std::optional<InjectionMonitor<Dim>> injection_;
+  // What the series columns read, measured by record() for each row.
+  Energies energies_;
+  CrackMetrics last_cracks_;
+  double tip_speed_ = 0.0;
+  CrackPressures crack_pressures_;
+  FractureWaterBudget budget_;
+  KgdFracture kgd_k_, kgd_m_;
   std::vector<std::pair<double, double>> tip_history_;
   std::string profile_;
   Clock::time_point last_checkpoint_ = Clock::now();
