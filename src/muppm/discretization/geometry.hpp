@@ -3,6 +3,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 namespace muppm {
 
@@ -17,11 +18,27 @@ struct Box {
   }
 };
 
+// A named part of the domain (docs/case-format.md, `regions`): initial conditions, loads and
+// boundary entries act on the points it holds.
 struct Region {
+  enum class Shape {
+    box,         // min <= x <= max
+    cylinder,    // within `radius` of the axis through `center` (2-D: a disc), |along the axis| <= length / 2
+    half_space,  // (x - point) . normal >= 0
+    points,      // the listed point ids (a snapshot's point_id)
+  };
   std::string name;
+  Shape shape = Shape::box;
   Box box;
-  bool remove = false;   // points inside are not generated (holes, notches)
-  bool no_fail = false;  // bonds of points inside never break
+  Triple center{0, 0, 0}, normal{0, 0, 0};  // cylinder: its centre; half-space: a point on its plane and its normal
+  int axis = 2;                             // cylinder: along x, y or z (2-D: z)
+  double radius = 0.0, length = 0.0;        // cylinder (length 0: unbounded)
+  std::vector<long> ids;                    // points: sorted
+  bool remove = false;                      // points inside are not generated (holes, notches)
+  bool no_fail = false;                     // bonds of points inside never break
+
+  // Whether the point `id` at x lies in the region, within `tol` (m) of its surface.
+  bool contains(const double* x, long id, int dim, double tol = 0.0) const;
 };
 
 // A pre-crack: a segment from `origin` to origin + edge_a (2-D), or the parallelogram

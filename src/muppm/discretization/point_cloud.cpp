@@ -17,8 +17,21 @@ namespace {
 // face's layer; or when all of them are reflected rollers (moving mirrors): it belongs to the
 // first, the image of a body point across all of them (formulation.md §7). Other corners are not
 // generated.
+// The entry of face (axis a, side) whose region holds the foot of x on the face (x moved along
+// the axis onto it), -2 if none.
 template <int Dim>
-int layer_of(const std::array<long, 3>& k, const GridSpec& c, long rows) {
+int face_entry(const GridSpec& c, int a, int side, Vec<Dim> x) {
+  x[a] = side < 0 ? c.box.min[a] : c.box.max[a];
+  for (std::size_t b = 0; b < c.layers.size(); ++b) {
+    const LayerFace& l = c.layers[b];
+    if (l.face.axis == a && l.face.side == side && (!l.region || l.region->contains(x.data(), -1, Dim, 1e-9 * c.spacing)))
+      return static_cast<int>(b);
+  }
+  return -2;
+}
+
+template <int Dim>
+int layer_of(const std::array<long, 3>& k, const Vec<Dim>& x, const GridSpec& c, long rows) {
   int layer = -1, outside = 0;
   bool symmetric = false, rollers = true;
   for (int a = 0; a < Dim; ++a) {
@@ -26,9 +39,7 @@ int layer_of(const std::array<long, 3>& k, const GridSpec& c, long rows) {
     const int side = k[a] < 0 ? -1 : +1;
     const long depth = side < 0 ? -k[a] : k[a] - c.points[a] + 1;
     if (depth > rows) return -2;
-    int found = -2;
-    for (std::size_t b = 0; b < c.layers.size(); ++b)
-      if (c.layers[b].face.axis == a && c.layers[b].face.side == side) found = static_cast<int>(b);
+    const int found = face_entry<Dim>(c, a, side, x);
     if (found < 0) return -2;
     ++outside;
     const bool sym = c.layers[found].symmetry;
@@ -68,14 +79,14 @@ PointCloud<Dim> generate_points(const GridSpec& c) {
   for (k[2] = lo[2]; k[2] < hi[2]; ++k[2])
     for (k[1] = lo[1]; k[1] < hi[1]; ++k[1])
       for (k[0] = lo[0]; k[0] < hi[0]; ++k[0]) {
-        int layer = layer_of<Dim>(k, c, rows);
-        if (layer == -2) continue;
         Vec<Dim> x;
         for (int a = 0; a < Dim; ++a) x[a] = c.box.min[a] + (static_cast<double>(k[a]) + 0.5) * dx;
+        const int layer = layer_of<Dim>(k, x, c, rows);
+        if (layer == -2) continue;
         if (layer == -1) {
           bool removed = false;
-          for (const auto& box : c.removed)
-            if (box.contains(x.data(), Dim)) removed = true;
+          for (const auto& r : c.removed)
+            if (r.contains(x.data(), -1, Dim)) removed = true;
           if (removed) continue;
         }
         index_of[key(k)] = static_cast<Index>(cloud.position.size());

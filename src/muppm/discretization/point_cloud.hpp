@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,9 @@ struct LayerFace {
   Face face;
   bool symmetry = false;  // a symmetry layer: the mirror image of the body across the face
   bool roller = false;    // a reflected roller (a moving mirror): corners between rollers are generated
+  // The part of the face the layer covers: a layer point is generated where its foot on the face
+  // lies in the region (none: the whole face). Entries of one face with regions share it.
+  std::optional<Region> region;
 };
 
 // What the points are generated from (the case's domain, regions and boundaries, Case::grid()).
@@ -27,7 +31,7 @@ struct GridSpec {
   Box box;
   double thickness = 1.0;         // 2-D
   long layer_rows = 0;            // rows of each boundary layer
-  std::vector<Box> removed;       // regions without body points
+  std::vector<Region> removed;    // regions without body points (shapes, not point lists)
   std::vector<LayerFace> layers;  // one per boundary entry, in the case's order
 };
 

@@ -29,7 +29,7 @@ struct FractureSpec {
   std::vector<Precrack> precracks;
 };
 
-enum class LoadKind { traction, displacement, velocity };
+enum class LoadKind { traction, displacement, velocity, body_force };
 
 struct ComponentLoad {
   LoadKind kind;
@@ -39,6 +39,7 @@ struct ComponentLoad {
 
 struct BoundarySpec {
   Face face;
+  std::string region;  // the part of the face the entry covers ("": all of it)
   std::vector<ComponentLoad> loads;
   TimeFunctionPtr pressure;  // prescribed pore pressure of the layer points (Pa), or null
   TimeFunctionPtr flux;      // water flux into the body through the face (m/s), or null
@@ -57,6 +58,14 @@ struct BoundarySpec {
   bool reflects_displacement() const {
     return reflected && loads.size() == 1 && loads[0].kind == LoadKind::displacement && loads[0].component == face.axis;
   }
+};
+
+// A load on the body points of a region (docs/case-format.md, `loads`): prescribed displacement or
+// velocity components, a body force (N/m^3), a prescribed pore pressure.
+struct RegionLoadSpec {
+  std::string region = "all";
+  std::vector<ComponentLoad> loads;
+  TimeFunctionPtr pressure;
 };
 
 struct InitialSpec {
@@ -130,6 +139,7 @@ struct Case {
   Triple gravity{0, 0, 0};
   std::vector<Region> regions;
   std::vector<BoundarySpec> boundaries;
+  std::vector<RegionLoadSpec> region_loads;
   std::vector<InitialSpec> initial;
   FractureSpec fracture;
   FluidSpec fluid;

@@ -24,8 +24,11 @@ GridSpec Case::grid() const {
   g.thickness = thickness;
   g.layer_rows = layer_rows();
   for (const auto& r : regions)
-    if (r.remove) g.removed.push_back(r.box);
-  for (const auto& b : boundaries) g.layers.push_back({b.face, b.symmetry, b.reflects_displacement()});
+    if (r.remove) g.removed.push_back(r);
+  for (const auto& b : boundaries) {
+    g.layers.push_back({b.face, b.symmetry, b.reflects_displacement(), std::nullopt});
+    if (!b.region.empty()) g.layers.back().region = *find_region(b.region);
+  }
   return g;
 }
 
@@ -66,6 +69,7 @@ class CaseReader {
       read_gravity();
       read_regions();
       read_boundaries();
+      read_region_loads();
       read_initial();
       read_fracture();
       read_time();
@@ -316,16 +320,78 @@ class CaseReader {
       NodeReader r = regions.child(name);
       Region region;
       region.name = name;
-      auto box = read_box(r, "box");
+      read_region_shape(r, region);
       region.remove = r.boolean("remove", false);
       region.no_fail = r.boolean("no_fail", false);
+      if (region.remove && region.shape == Region::Shape::points)
+        r.error("remove", "a list of points cannot be removed (their ids are given after the points are generated)");
       r.finish();
-      if (box) region.box = *box;
       c_.regions.push_back(region);
     }
   }
 
-  void read_component_loads(NodeReader& parent, const std::string& key, LoadKind kind, BoundarySpec& b,
+  // One of box, cylinder, half_space, points (docs/case-format.md, `regions`).
+  void read_region_shape(NodeReader& r, Region& region) {
+    const char* shapes[] = {"box", "cylinder", "half_space", "points"};
+    int given = 0;
+    for (const char* key : shapes) given += r.has(key) ? 1 : 0;
+    if (given != 1) {
+      for (const char* key : shapes) r.mark_known(key);
+      r.error(given == 0 ? "box" : "points",
+              fmt::format("a region has one shape: box, cylinder, half_space or points ({} given)", given));
+      return;
+    }
+    if (r.has("box")) {
+      if (auto box = read_box(r, "box")) region.box = *box;
+    } else if (r.has("cylinder")) {
+      region.shape = Region::Shape::cylinder;
+      NodeReader c = r.child("cylinder");
+      if (auto center = read_vector(c, "center"))
+        region.center = *center;
+      else if (!c.has("center"))
+        c.error("center", "required key is missing");
+      region.radius = c.required_number("radius");
+      c.require_positive("radius", region.radius);
+      const std::string axis = c.string("axis", "z");
+      const auto a = axis == "z" && dim() == 2 ? std::optional<int>(2) : component_index(axis, dim());
+      if (!a || (dim() == 2 && *a != 2))
+        c.error("axis", fmt::format("the cylinder's axis is x, y or z (in 2-D z: a disc), not '{}'", axis));
+      else
+        region.axis = *a;
+      region.length = c.number("length", 0.0);
+      c.require_non_negative("length", region.length);
+      c.finish();
+    } else if (r.has("half_space")) {
+      region.shape = Region::Shape::half_space;
+      NodeReader h = r.child("half_space");
+      if (auto point = read_vector(h, "point"))
+        region.center = *point;
+      else if (!h.has("point"))
+        h.error("point", "required key is missing");
+      const auto normal = read_vector(h, "normal");
+      const double norm =
+          normal ? std::sqrt((*normal)[0] * (*normal)[0] + (*normal)[1] * (*normal)[1] + (*normal)[2] * (*normal)[2]) : 0.0;
+      if (!(norm > 0.0))
+        h.error("normal", "required: a vector that is not zero (the side it points to is in the region)");
+      else
+        for (int a = 0; a < 3; ++a) region.normal[a] = (*normal)[a] / norm;
+      h.finish();
+    } else {
+      region.shape = Region::Shape::points;
+      const auto ids = r.maybe_numbers("points");
+      for (const double id : ids.value_or(std::vector<double>{})) {
+        if (!(id >= 0.0) || id != std::floor(id)) {
+          r.error("points", fmt::format("point ids are whole numbers from 0 (a snapshot's point_id), not {}", id));
+          break;
+        }
+        region.ids.push_back(static_cast<long>(id));
+      }
+      std::sort(region.ids.begin(), region.ids.end());
+      if (ids && ids->empty()) r.error("points", "the list of point ids is empty");
+    }
+  }
+
+  void read_component_loads(NodeReader& parent, const std::string& key, LoadKind kind, std::vector<ComponentLoad>& loads,
                             std::vector<int>& claimed) {
     if (!parent.has(key)) {
       parent.mark_known(key);
@@ -338,11 +404,11 @@ class CaseReader {
       if (!a) continue;  // reported by finish() as unknown
       TimeFunctionPtr fn = read_time_function(r, comp);
       if (claimed[*a]) {
-        r.error(comp, "this component of this face already has a load");
+        r.error(comp, "this component already has a load in this entry");
         continue;
       }
       claimed[*a] = 1;
-      b.loads.push_back({kind, *a, fn});
+      loads.push_back({kind, *a, fn});
     }
     r.finish();
   }
@@ -357,14 +423,20 @@ class CaseReader {
                 fmt::format("unknown face '{}' (left, right, bottom, top{})", face_name, dim() == 3 ? ", back, front" : ""));
       } else {
         b.face = *face;
-        for (const auto& other : c_.boundaries)
-          if (other.face.axis == face->axis && other.face.side == face->side)
-            r.error("face", fmt::format("face '{}' appears twice; list all its loads in one entry", face->name));
       }
+      r.mark_known("region");
+      if (r.has("region")) b.region = r.string("region", "");  // absent: the whole face
+      if (!b.region.empty() && !c_.find_region(b.region)) r.error("region", fmt::format("no region named '{}'", b.region));
+      if (face)
+        for (const auto& other : c_.boundaries)
+          if (other.face.axis == face->axis && other.face.side == face->side && (b.region.empty() || other.region.empty()))
+            r.error("face", fmt::format("face '{}' appears twice; list all its loads in one entry, or give each entry a "
+                                        "region (its part of the face)",
+                                        face->name));
       std::vector<int> claimed(3, 0);
-      read_component_loads(r, "traction", LoadKind::traction, b, claimed);
-      read_component_loads(r, "displacement", LoadKind::displacement, b, claimed);
-      read_component_loads(r, "velocity", LoadKind::velocity, b, claimed);
+      read_component_loads(r, "traction", LoadKind::traction, b.loads, claimed);
+      read_component_loads(r, "displacement", LoadKind::displacement, b.loads, claimed);
+      read_component_loads(r, "velocity", LoadKind::velocity, b.loads, claimed);
       r.mark_known("pressure");
       r.mark_known("flux");
       if (r.has("pressure")) b.pressure = read_time_function(r, "pressure");
@@ -375,11 +447,34 @@ class CaseReader {
       b.symmetry = r.boolean("symmetry", false);
       if (b.symmetry && (!b.loads.empty() || b.pressure || b.flux))
         r.error("symmetry", "a symmetry face takes no other load (its layer mirrors the body)");
+      if (b.symmetry && !b.region.empty()) r.error("region", "a symmetry plane is the whole face (no region)");
       if (b.loads.empty() && !b.pressure && !b.flux && !b.symmetry)
         r.error("face", "a boundary needs a traction, displacement, velocity, pressure, flux or symmetry: true");
       read_face_method(r, b);
       r.finish();
       if (face) c_.boundaries.push_back(b);
+    }
+  }
+
+  // Loads on the body points of a region (docs/case-format.md, `loads`).
+  void read_region_loads() {
+    for (NodeReader& r : root_.sequence("loads")) {
+      RegionLoadSpec l;
+      l.region = r.string("region", "all");
+      if (l.region != "all" && !c_.find_region(l.region)) r.error("region", fmt::format("no region named '{}'", l.region));
+      std::vector<int> claimed(3, 0), claimed_force(3, 0);
+      read_component_loads(r, "displacement", LoadKind::displacement, l.loads, claimed);
+      read_component_loads(r, "velocity", LoadKind::velocity, l.loads, claimed);
+      read_component_loads(r, "body_force", LoadKind::body_force, l.loads, claimed_force);
+      r.mark_known("pressure");
+      if (r.has("pressure")) {
+        l.pressure = read_time_function(r, "pressure");
+        if (!c_.fluid.enabled || !c_.fluid.bulk_water)
+          r.error("pressure", "a prescribed pore pressure needs the 'fluid' section with bulk water");
+      }
+      if (l.loads.empty() && !l.pressure) r.error("region", "a load needs a displacement, velocity, body_force or pressure");
+      r.finish();
+      c_.region_loads.push_back(std::move(l));
     }
   }
 

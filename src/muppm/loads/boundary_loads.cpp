@@ -17,6 +17,26 @@ BoundaryLoads<Dim>::BoundaryLoads(const Case& c, const PointCloud<Dim>& cloud) {
         prescribed_.push_back({i, load.component, load.kind, load.function.get()});
     }
   }
+  add_region_loads(c, cloud);
+}
+
+// The `loads` entries act on the body points of their regions (the layers are the faces'). A body
+// force b (N/m^3) is the force b V_i on each point.
+template <int Dim>
+void BoundaryLoads<Dim>::add_region_loads(const Case& c, const PointCloud<Dim>& cloud) {
+  for (const auto& l : c.region_loads) {
+    const Region* region = l.region == "all" ? nullptr : c.find_region(l.region);
+    for (const auto& load : l.loads) owned_.push_back(load.function);
+    for (Index i = 0; i < cloud.size(); ++i) {
+      if (!cloud.in_body(i) || (region && !region->contains(cloud.position[i].data(), i, Dim, 1e-12))) continue;
+      for (const auto& load : l.loads) {
+        if (load.kind == LoadKind::body_force)
+          tractions_.push_back({i, load.component, cloud.volume[i], load.function.get()});
+        else
+          prescribed_.push_back({i, load.component, load.kind, load.function.get()});
+      }
+    }
+  }
 }
 
 template <int Dim>

@@ -1,5 +1,6 @@
 // Boundary-layer loads (formulation.md §7): prescribed displacement or velocity components of the
-// layer points (essential), and tractions spread as a body force over the layer (natural).
+// layer points (essential), and tractions spread as a body force over the layer (natural); and the
+// `loads` on the body points of regions (prescribed components, body forces).
 #pragma once
 
 #include <vector>
@@ -36,6 +37,7 @@ class BoundaryLoads {
   std::size_t traction_count() const { return tractions_.size(); }
 
  private:
+  void add_region_loads(const Case& c, const PointCloud<Dim>& cloud);
   struct Prescribed {
     Index point;
     int component;
@@ -45,7 +47,7 @@ class BoundaryLoads {
   struct Traction {
     Index point;
     int component;
-    double scale;  // V_i / layer thickness
+    double scale;  // V_i / layer thickness (a traction), V_i (a body force)
     const TimeFunction* function;
   };
   std::vector<TimeFunctionPtr> owned_;

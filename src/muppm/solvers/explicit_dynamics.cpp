@@ -21,6 +21,7 @@ ExplicitDynamics<Dim>::ExplicitDynamics(const Case& c)
       stab_(stabilization_micromoduli(Dim, c.material, c.horizon, cloud_.thickness)),
       contact_micromodulus_(contact_micromodulus<Dim>(c.material.youngs(), c.horizon, cloud_.thickness)),
       loads_(c, cloud_) {
+  check_regions();
   const Index n = cloud_.size();
   state_.resize(n);
   for (Index i = 0; i < n; ++i) {
@@ -41,6 +42,37 @@ ExplicitDynamics<Dim>::ExplicitDynamics(const Case& c)
   if (c.fluid.enabled) set_up_fluid();
   refresh(true);
   choose_time_step();
+}
+
+// What the regions select, once the points exist: point ids within the cloud, a point or more for
+// every load and every face entry limited to a region (one that acts on nothing is a mistake).
+template <int Dim>
+void ExplicitDynamics<Dim>::check_regions() const {
+  const auto line_of = [&](const YAML::Node& node) { return node ? node.Mark().line + 1 : 0; };
+  std::vector<CaseIssue> issues;
+  for (const auto& r : case_.regions)
+    if (r.shape == Region::Shape::points && !r.ids.empty() && r.ids.back() >= cloud_.size())
+      issues.push_back({"regions." + r.name + ".points", line_of(case_.resolved["regions"][r.name]["points"]),
+                        fmt::format("point id {} is beyond the case's {} points (ids run from 0)", r.ids.back(), cloud_.size())});
+  for (std::size_t k = 0; k < case_.region_loads.size(); ++k) {
+    const RegionLoadSpec& l = case_.region_loads[k];
+    const Region* region = l.region == "all" ? nullptr : case_.find_region(l.region);
+    bool any = false;
+    for (Index i = 0; i < cloud_.size() && !any; ++i)
+      any = cloud_.in_body(i) && (!region || region->contains(cloud_.position[i].data(), i, Dim, 1e-12));
+    if (!any)
+      issues.push_back({fmt::format("loads[{}].region", k), line_of(case_.resolved["loads"][k]["region"]),
+                        fmt::format("the region '{}' holds no body point: the load would act on nothing", l.region)});
+  }
+  std::vector<int> layer_points(case_.boundaries.size(), 0);
+  for (Index i = 0; i < cloud_.size(); ++i)
+    if (cloud_.layer[i] >= 0) ++layer_points[cloud_.layer[i]];
+  for (std::size_t k = 0; k < case_.boundaries.size(); ++k)
+    if (!case_.boundaries[k].region.empty() && layer_points[k] == 0)
+      issues.push_back({fmt::format("boundaries[{}].region", k), line_of(case_.resolved["boundaries"][k]["region"]),
+                        fmt::format("the region '{}' holds no part of the face '{}'", case_.boundaries[k].region,
+                                    case_.boundaries[k].face.name)});
+  if (!issues.empty()) throw CaseError(case_.file, issues);
 }
 
 // The layer of a traction-free face (a drained face free of load, §7) carries pore water but no
@@ -116,7 +148,7 @@ void ExplicitDynamics<Dim>::set_up_fluid() {
     if (!init.effective_stress_balances_pressure) continue;
     const Region* region = init.region == "all" ? nullptr : case_.find_region(init.region);
     for (Index i = 0; i < cloud_.size(); ++i) {
-      if (region && !region->box.contains(cloud_.position[i].data(), Dim, 1e-12)) continue;
+      if (region && !region->contains(cloud_.position[i].data(), i, Dim, 1e-12)) continue;
       const double sp = f.saturation[i] * f.pressure[i];  // sigma = sigma_bar - S p 1 = 0
       state_.initial_stress[i] = sp * Mat<Dim>::Identity();
       state_.initial_stress_zz[i] = sp;
@@ -161,7 +193,7 @@ void ExplicitDynamics<Dim>::apply_initial_conditions() {
   for (const auto& init : case_.initial) {
     const Region* region = init.region == "all" ? nullptr : case_.find_region(init.region);
     for (Index i = 0; i < cloud_.size(); ++i) {
-      if (region && !region->box.contains(cloud_.position[i].data(), Dim, 1e-12)) continue;
+      if (region && !region->contains(cloud_.position[i].data(), i, Dim, 1e-12)) continue;
       for (int a = 0; a < Dim; ++a) {
         if (init.displacement) state_.displacement[i][a] = (*init.displacement)[a];
         if (init.velocity) state_.velocity[i][a] = (*init.velocity)[a];
@@ -207,7 +239,7 @@ void ExplicitDynamics<Dim>::set_up_fracture() {
     const int layer = cloud_.layer[i];
     bool fails = layer < 0 || (case_.boundaries[layer].loads.empty() && !case_.boundaries[layer].symmetry);
     for (const auto& r : case_.regions)
-      if (r.no_fail && r.box.contains(cloud_.position[i].data(), Dim, 1e-12)) fails = false;
+      if (r.no_fail && r.contains(cloud_.position[i].data(), i, Dim, 1e-12)) fails = false;
     state_.can_fail[i] = fails ? 1 : 0;
   }
   apply_precracks(cloud_, family_, bonds_, state_, case_.fracture.precracks);

@@ -118,6 +118,7 @@ class ExplicitDynamics {
   }
 
  private:
+  void check_regions() const;
   void detach_traction_free_layers();
   // A traction-free layer (no skeleton, §7) takes its image's fracture state and crack width, so
   // that a crack which reaches a drained face drains into its layer.

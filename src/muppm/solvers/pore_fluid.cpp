@@ -32,7 +32,7 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
   for (const auto& init : c.initial) {
     const Region* region = init.region == "all" ? nullptr : c.find_region(init.region);
     for (Index i = 0; i < n; ++i) {
-      if (region && !region->box.contains(cloud.position[i].data(), Dim, 1e-12)) continue;
+      if (region && !region->contains(cloud.position[i].data(), i, Dim, 1e-12)) continue;
       if (init.pressure) state_.pressure[i] = *init.pressure;
       if (init.fracture_pressure) initial_fracture_pressure_[i] = *init.fracture_pressure;
     }
@@ -64,6 +64,15 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
       mirrors_.push_back({i, image_of(i, b), cloud.face_axes[i], {}});
       state_.prescribed[i] = 1;
       state_.dry[i] = b.reflects_displacement() ? 0 : 1;
+    }
+  }
+  for (const auto& l : c.region_loads) {  // a region's prescribed pressure: on its body points
+    if (!l.pressure) continue;
+    const Region* region = l.region == "all" ? nullptr : c.find_region(l.region);
+    for (Index i = 0; i < n; ++i) {
+      if (!cloud.in_body(i) || (region && !region->contains(cloud.position[i].data(), i, Dim, 1e-12))) continue;
+      pressure_loads_.push_back({i, l.pressure.get(), Index{-1}, 0u, false});
+      state_.prescribed[i] = 1;
     }
   }
   if (!spec_.bulk_water) std::fill(state_.dry.begin(), state_.dry.end(), 1);  // no bulk pore-pressure force
