@@ -41,12 +41,12 @@ std::string case_error(const std::string& extra) {
 }  // namespace
 
 TEST(Regions, ShapesHoldTheirPoints) {
-  const Case c = test::block_case(block(
-      "regions:\n"
-      "  disc: {cylinder: {center: [0.1, 0.05], radius: 0.02}}\n"
-      "  right_half: {half_space: {point: [0.1, 0], normal: [2, 0]}}\n"
-      "  three: {points: [7, 3, 5]}\n"
-      "  strip: {box: {min: [0, 0.04], max: [0.2, 0.06]}}\n"));
+  const Case c =
+      test::block_case(block("regions:\n"
+                             "  disc: {cylinder: {center: [0.1, 0.05], radius: 0.02}}\n"
+                             "  right_half: {half_space: {point: [0.1, 0], normal: [2, 0]}}\n"
+                             "  three: {points: [7, 3, 5]}\n"
+                             "  strip: {box: {min: [0, 0.04], max: [0.2, 0.06]}}\n"));
   ExplicitDynamics<2> sim(c);
   const double dx = 0.005;
   // The disc's points: pi r^2 / dx^2 = 50.3 within a ring of cells.
@@ -95,7 +95,7 @@ TEST(Regions, FaceEntryCoversItsPartOfTheFace) {
     if (std::abs(x[0] - 0.0025) < 1e-9) aside = sim.state().displacement[i][1];
   }
   std::printf("top row after %.3g s: u_y under the pad %.4g m, at the far edge %.4g m\n", sim.time(), under, aside);
-  EXPECT_LT(under, -0.3 * sim.time());  // the pad moves at 1 m/s: the row under it follows
+  EXPECT_LT(under, -0.3 * sim.time());                 // the pad moves at 1 m/s: the row under it follows
   EXPECT_LT(std::abs(aside), 0.01 * std::abs(under));  // the wave has not reached the edge
 }
 
@@ -117,8 +117,9 @@ TEST(Regions, BodyForceOnAllIsGravity) {
 
 // A velocity on a region's body points: they move at it exactly, the rest of the body does not.
 TEST(Regions, PrescribedVelocityOnBodyPoints) {
-  test::Block b = block("regions:\n  core: {cylinder: {center: [0.1, 0.05], radius: 0.012}}\n"
-                        "loads:\n  - {region: core, velocity: {x: 2.0}}\n");
+  test::Block b = block(
+      "regions:\n  core: {cylinder: {center: [0.1, 0.05], radius: 0.012}}\n"
+      "loads:\n  - {region: core, velocity: {x: 2.0}}\n");
   b.end = 3e-5;  // the waves from the core do not reach the corners
   const Case c = test::block_case(b);
   ExplicitDynamics<2> sim(c);
@@ -151,12 +152,14 @@ TEST(Regions, PrescribedPressureOnBodyPoints) {
   double next = 0.0, far = 0.0;
   for (Index i = 0; i < sim.cloud().size(); ++i) {
     const auto& x = sim.cloud().position[i];
-    if (well.contains(x.data(), i, 2, 1e-12)) EXPECT_EQ(p[i], 1.0e5);
+    if (well.contains(x.data(), i, 2, 1e-12)) {
+      EXPECT_EQ(p[i], 1.0e5);
+    }
     if (std::abs(x[0] - 0.1125) < 1e-9 && std::abs(x[1] - 0.0525) < 1e-9) next = p[i];
     if (std::abs(x[0] - 0.0025) < 1e-9 && std::abs(x[1] - 0.0025) < 1e-9) far = p[i];
   }
   std::printf("pressure after %.3g s: beside the well %.4g Pa, in a far corner %.4g Pa\n", sim.time(), next, far);
-  EXPECT_GT(next, 1.0e3);  // the water flows out of the well (measured 3.3 kPa 4.7 mm from its edge)
+  EXPECT_GT(next, 1.0e3);                // the water flows out of the well (measured 3.3 kPa 4.7 mm from its edge)
   EXPECT_LT(std::abs(far), 0.1 * next);  // consolidation coefficient k M / mu ~ 0.1 m^2/s: 1 cm in 1e-3 s
 }
 

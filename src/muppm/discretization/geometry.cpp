@@ -13,8 +13,10 @@ bool Region::contains(const double* x, long id, int dim, double tol) const {
       double radial2 = 0.0, along = 0.0;
       for (int a = 0; a < dim; ++a) {
         const double d = x[a] - center[a];
-        if (a == axis) along = d;
-        else radial2 += d * d;
+        if (a == axis)
+          along = d;
+        else
+          radial2 += d * d;
       }
       return std::sqrt(radial2) <= radius + tol && (length <= 0.0 || std::abs(along) <= 0.5 * length + tol);
     }

@@ -227,10 +227,6 @@ void compute_fracture_rates(const SolidMesh<Dim>& mesh, const FluidContext<Dim>&
   }
 }
 
-namespace {
-
-// After the implicit step: the exchange (14) at the new p_f, and the water the prescribed
-// points take from the body.
 template <int Dim>
 void finish_fracture_step(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
                           FluidState<Dim>& f) {
@@ -253,193 +249,6 @@ void finish_fracture_step(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& c
     }
     f.fracture_boundary_inflow[i] = inflow;
   }
-}
-
-}  // namespace
-
-template <int Dim>
-void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx,
-                            const std::vector<Index>& points, double h, FractureSystem& sys, FluidState<Dim>& f,
-                            bool with_sources) {
-  const auto& X = mesh.cloud.position;
-  const auto& V = mesh.cloud.volume;
-  const Family& fam = mesh.family;
-  const double exchange_factor = with_sources ? 2.0 / (ctx.spacing * ctx.spacing) : 0.0;
-  const double injection = with_sources ? 1.0 : 0.0;
-  sys.unknown.assign(f.pressure.size(), -1);
-  Index count = 0;
-  for (Index i : points)
-    if (!f.prescribed[i]) sys.unknown[i] = count++;
-  sys.last_iterations = 0;
-  sys.last_factorizations = 0;
-  if (count == 0) return finish_fracture_step(mesh, ctx, points, f);
-  // A symmetry layer's point stands for its image (§7): its pressure is the image's unknown and
-  // its mobility and band normaliser the image's, so that the pair (i, j') and its reflection
-  // (j, i') carry opposite fluxes within the step and no water crosses the symmetry plane.
-  // Whether a layer point joins the fracture flow is its image's: a pre-crack drawn across the
-  // face may reach further into the layer than its reflection does into the body, and layers never
-  // break, so the layer's own fracture spaces differ from the reflection of the body's; a pair
-  // (i, j') must join exactly when its reflection (j, i') does, or water is made or lost.
-  constexpr Index detached = -2;
-  sys.image.assign(f.pressure.size(), -1);
-  for (const auto& m : mesh.cloud.mirrors)
-    sys.image[m.point] = f.has_fracture[m.image] && sys.unknown[m.image] >= 0 ? m.image : detached;
-  auto joins = [&](Index j) { return sys.image[j] >= 0 || (sys.image[j] == -1 && f.has_fracture[j]); };
-  auto stand_in = [&](Index j) { return sys.image[j] >= 0 ? sys.image[j] : j; };
-  auto unknown_of = [&](Index j) { return sys.unknown[stand_in(j)]; };
-  // k_ij = w V_i V_j 2 M_ij / lambda_ij: the pair conductance of the explicit form (mobilities of
-  // the start of the step), fracture_pair_conductivity with a layer point's stand-in; written out
-  // because that helper groups the product differently, and the stick-slip growth of V11 turns a
-  // round-off difference into a different sequence of advances.
-  auto conductance = [&](Index i, Index j, Index b) {
-    const Index jj = stand_in(j);
-    return V[i] * V[j] * fam.influence(b) * (f.fracture_mobility[i] + f.fracture_mobility[jj]) /
-           (0.5 * (f.fracture_norm[i] + f.fracture_norm[jj]));
-  };
-  // Backward Euler, row i times V_i (so the system is symmetric), theta the water content:
-  //   R_i(p) = V (theta(p_i) - theta(p^n_i)) / h + V e (p_i - p_bulk) + sum_j k_ij (p_i - p_j + rho_w g . xi) - V s_i = 0
-  // with s_i the injection per unit volume.
-  // R is the gradient of a strictly convex function (theta rises with p, k_ij >= 0), so Newton
-  // steps with an exact line search on that function converge from any start, also across the
-  // saturated / unsaturated switch where a fixed number of (modified Picard) iterations can
-  // overshoot by orders of magnitude; prescribed neighbours enter with their pressure.
-  // With the crack-compliance coupling theta_i(p) = A'_i(p) S_rf(p) (1 + p/K_w), the space the
-  // skeleton will give at p: A'_i = max(A_i + beta_i (p - p^n_i), A_min) ((13c), formulation.md §8), and
-  // the water of the step's start is the stored content; else A'_i = A_i.
-  const bool compliant = spec.crack_compliance > 0.0;
-  const double floor_fraction = fracture_fraction(spec.residual_aperture, ctx.spacing);
-  std::vector<double> water_start(points.size()), p_start(points.size());
-  Eigen::VectorXd p(count);
-  for (std::size_t m = 0; m < points.size(); ++m) {
-    const Index i = points[m];
-    p_start[m] = f.fracture_pressure[i];
-    water_start[m] =
-        compliant ? f.fracture_content[i] : fracture_water(spec, ctx.spacing, f.fracture_fraction[i], f.fracture_pressure[i]);
-    if (sys.unknown[i] >= 0) p[sys.unknown[i]] = f.fracture_pressure[i];
-  }
-  auto water = [&](std::size_t m, double q) {
-    const Index i = points[m];
-    const double fraction = f.fracture_fraction[i];
-    if (!compliant) return fracture_water(spec, ctx.spacing, fraction, q);
-    const double predicted = std::max(fraction + f.fracture_compliance[i] * (q - p_start[m]), floor_fraction);
-    return predicted / fraction * fracture_water(spec, ctx.spacing, fraction, q);
-  };
-  auto capacity = [&](std::size_t m, double q) {
-    const Index i = points[m];
-    const double fraction = f.fracture_fraction[i];
-    if (!compliant) return fracture_capacity(spec, ctx.spacing, fraction, q);
-    const double predicted = fraction + f.fracture_compliance[i] * (q - p_start[m]);
-    double slope = std::max(predicted, floor_fraction) / fraction * fracture_capacity(spec, ctx.spacing, fraction, q);
-    if (predicted > floor_fraction) slope += f.fracture_compliance[i] * fracture_water(spec, ctx.spacing, fraction, q) / fraction;
-    return slope;
-  };
-  auto pressure_of = [&](const Eigen::VectorXd& q, Index j) {
-    return unknown_of(j) >= 0 ? q[unknown_of(j)] : f.fracture_pressure[j];
-  };
-  auto residual = [&](const Eigen::VectorXd& q, Eigen::VectorXd& r, double& water_scale) {
-    water_scale = 0.0;
-    for (std::size_t m = 0; m < points.size(); ++m) {
-      const Index i = points[m], row = sys.unknown[i];
-      if (row < 0) continue;
-      const double fraction = f.fracture_fraction[i];
-      double value = V[i] * (water(m, q[row]) - water_start[m]) / h +
-                     exchange_factor * f.mobility[i] * V[i] * (q[row] - f.pressure[i]) - injection * V[i] * f.fracture_source[i];
-      for (Index b = fam.begin(i); b < fam.end(i); ++b) {
-        const Index j = fam.neighbor[b];
-        if (joins(j)) value += conductance(i, j, b) * (q[row] - pressure_of(q, j) + ctx.water_weight.dot(X[j] - X[i]));
-      }
-      r[row] = value;
-      water_scale = std::max(water_scale, V[i] * std::max(fraction, 1e-12) / h);
-    }
-  };
-  Eigen::VectorXd r(count), trial(count), r_trial(count), direction(count);
-  double water_scale = 0.0;
-  residual(p, r, water_scale);
-  // The Jacobian at q: storage slope / h + exchange on the diagonal, the pair conductances.
-  auto factorize_jacobian = [&](const Eigen::VectorXd& q) {
-    sys.entries.clear();
-    for (std::size_t m = 0; m < points.size(); ++m) {
-      const Index i = points[m], row = sys.unknown[i];
-      if (row < 0) continue;
-      double diagonal = V[i] * capacity(m, q[row]) / h + exchange_factor * f.mobility[i] * V[i];
-      for (Index b = fam.begin(i); b < fam.end(i); ++b) {
-        const Index j = fam.neighbor[b];
-        if (!joins(j)) continue;
-        const double k = conductance(i, j, b);
-        diagonal += k;
-        if (unknown_of(j) >= 0) sys.entries.emplace_back(row, unknown_of(j), -k);
-      }
-      sys.entries.emplace_back(row, row, diagonal);
-    }
-    sys.matrix.resize(count, count);
-    sys.matrix.setFromTriplets(sys.entries.begin(), sys.entries.end());
-    if (sys.analysed_points != points) {  // the pattern follows from the set of fracture points
-      sys.solver.analyzePattern(sys.matrix);
-      sys.analysed_points = points;
-    }
-    sys.solver.factorize(sys.matrix);
-    if (sys.solver.info() != Eigen::Success) throw InstabilityError("the implicit fracture-flow system could not be factorised");
-    ++sys.last_factorizations;
-  };
-  // Converged when no point's water content is off by more than 1e-9 of its fracture space.
-  const double tolerance = 1e-9 * water_scale;
-  constexpr int max_iterations = 200;
-  // The Jacobian is factorised again only when an iteration reduced the residual by less than
-  // half: any symmetric positive definite matrix gives a descent direction of the convex
-  // function, so the line search keeps the iteration convergent with an older factorisation,
-  // and a fragmented plate's fracture system (10^4 points) costs a factorisation per Newton
-  // step otherwise (83 % of the run time in Example 4).
-  bool refactor = true;
-  double previous_norm = r.lpNorm<Eigen::Infinity>();
-  int iteration = 0;
-  for (; iteration < max_iterations && previous_norm > tolerance; ++iteration) {
-    if (refactor) factorize_jacobian(p);
-    direction = -sys.solver.solve(r);
-    // Exact line search: the slope R(p + a d) . d rises with a; take a = 1 where it is still <= 0,
-    // else bisect for its zero.
-    auto slope = [&](double a) {
-      trial = p + a * direction;
-      residual(trial, r_trial, water_scale);
-      return r_trial.dot(direction);
-    };
-    double step = 1.0;
-    if (slope(1.0) > 0.0) {
-      double lo = 0.0, hi = 1.0;
-      for (int k = 0; k < 16; ++k) {
-        step = 0.5 * (lo + hi);
-        (slope(step) > 0.0 ? hi : lo) = step;
-      }
-      step = lo > 0.0 ? lo : hi;
-      slope(step);
-    }
-    p = trial;
-    r = r_trial;
-    const double norm = r.lpNorm<Eigen::Infinity>();
-    refactor = norm > 0.5 * previous_norm;
-    previous_norm = norm;
-  }
-  if (r.lpNorm<Eigen::Infinity>() > 1e-6 * water_scale)
-    throw InstabilityError(
-        fmt::format("the implicit fracture-flow step did not converge in {} iterations (water content "
-                    "residual {:.3g} of the fracture space)",
-                    max_iterations, r.lpNorm<Eigen::Infinity>() / std::max(water_scale, 1e-300)));
-  sys.last_iterations = iteration;
-  for (Index i : points)
-    if (sys.unknown[i] >= 0) f.fracture_pressure[i] = p[sys.unknown[i]];
-  if (compliant)
-    for (std::size_t m = 0; m < points.size(); ++m) {
-      const Index i = points[m];
-      f.fracture_content[i] = sys.unknown[i] >= 0
-                                  ? water(m, f.fracture_pressure[i])
-                                  : fracture_water(spec, ctx.spacing, f.fracture_fraction[i], f.fracture_pressure[i]);
-    }
-  finish_fracture_step(mesh, ctx, points, f);
-  for (const auto& m : mesh.cloud.mirrors) {  // a symmetry layer takes no water
-    if (sys.image[m.point] >= 0) f.fracture_pressure[m.point] = f.fracture_pressure[m.image];
-    f.fracture_boundary_inflow[m.point] = 0.0;
-  }
-  if (!with_sources)
-    for (Index i : points) f.exchange[i] = 0.0;
 }
 
 namespace {
@@ -601,10 +410,8 @@ template void compute_bulk_rates<2>(const SolidMesh<2>&, const FlowStabilization
 template void compute_bulk_rates<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, FluidState<3>&);
 template void compute_fracture_rates<2>(const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&, FluidState<2>&);
 template void compute_fracture_rates<3>(const SolidMesh<3>&, const FluidContext<3>&, const std::vector<Index>&, FluidState<3>&);
-template void implicit_fracture_step<2>(const FluidSpec&, const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&,
-                                        double, FractureSystem&, FluidState<2>&, bool);
-template void implicit_fracture_step<3>(const FluidSpec&, const SolidMesh<3>&, const FluidContext<3>&, const std::vector<Index>&,
-                                        double, FractureSystem&, FluidState<3>&, bool);
+template void finish_fracture_step<2>(const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&, FluidState<2>&);
+template void finish_fracture_step<3>(const SolidMesh<3>&, const FluidContext<3>&, const std::vector<Index>&, FluidState<3>&);
 template void update_fracture_constitutive<2>(const FluidSpec&, const FluidContext<2>&, const std::vector<double>&,
                                               const std::vector<Index>&, FluidState<2>&);
 template void update_fracture_constitutive<3>(const FluidSpec&, const FluidContext<3>&, const std::vector<double>&,

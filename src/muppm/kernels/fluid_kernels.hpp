@@ -5,7 +5,6 @@
 #pragma once
 
 #include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
 #include <vector>
 
 #include "muppm/discretization/point_cloud.hpp"
@@ -78,30 +77,11 @@ template <int Dim>
 void compute_fracture_rates(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
                             FluidState<Dim>& f);
 
-// One backward-Euler step of length h of the fracture spaces (13) at the listed points (Newton
-// iterations on the water content with an exact line search, to convergence, so the step
-// conserves water; mobilities and band normalisers of the start of the step), with the bulk
-// pressure held and the
-// exchange (14) implicit; prescribed points keep their pressure. Sets p_f, the exchange rate over
-// the step (`exchange`) and the inflow at prescribed points. Reuses `solver` between calls.
-// With `spec.crack_compliance` the fracture spaces also store water in their compliance
-// (`fracture_compliance`) and keep their content in `fracture_content`. `with_sources` false:
-// no injection and no exchange, the fracture water only redistributes (the relaxation
-// pseudo-steps of the quasi-static solid).
-struct FractureSystem {
-  std::vector<Eigen::Triplet<double>> entries;
-  std::vector<Index> unknown;  // point -> unknown, -1 when the point is not one
-  std::vector<Index> image;    // symmetry-layer point -> the body point it stands for, else -1
-  Eigen::SparseMatrix<double> matrix;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
-  int last_iterations = 0;             // Newton iterations of the last step
-  int last_factorizations = 0;         // of which refactorised the Jacobian
-  std::vector<Index> analysed_points;  // the points of the solver's symbolic analysis
-};
+// After an implicit fracture step (solvers/implicit_fracture.hpp): the exchange (14) at the new
+// p_f, and the water the prescribed points take from the body.
 template <int Dim>
-void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx,
-                            const std::vector<Index>& points, double h, FractureSystem& system, FluidState<Dim>& f,
-                            bool with_sources = true);
+void finish_fracture_step(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
+                          FluidState<Dim>& f);
 
 // S_rf, storage and mobility of the listed points' fracture spaces (the fracture sub-steps).
 template <int Dim>

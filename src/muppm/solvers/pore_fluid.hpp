@@ -12,6 +12,7 @@
 #include "muppm/io/case.hpp"
 #include "muppm/kernels/fluid_kernels.hpp"
 #include "muppm/kernels/implicit_bulk.hpp"
+#include "muppm/solvers/implicit_fracture.hpp"
 
 namespace muppm {
 

@@ -1,0 +1,250 @@
+#include "muppm/solvers/implicit_fracture.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "muppm/core/error.hpp"
+#include "muppm/core/newton.hpp"
+
+namespace muppm {
+
+namespace {
+
+// Backward Euler, row i times V_i (so the system is symmetric), theta the water content:
+//   R_i(p) = V (theta(p_i) - theta(p^n_i)) / h + V e (p_i - p_bulk) + sum_j k_ij (p_i - p_j + rho_w g . xi) - V s_i = 0
+// with s_i the injection per unit volume. R is the gradient of a strictly convex function (theta
+// rises with p, k_ij >= 0), so Newton steps with an exact line search on that function converge
+// from any start, also across the saturated / unsaturated switch where a fixed number of (modified
+// Picard) iterations can overshoot by orders of magnitude; prescribed neighbours enter with their
+// pressure. With the crack-compliance coupling theta_i(p) = A'_i(p) S_rf(p) (1 + p/K_w), the space
+// the skeleton will give at p: A'_i = max(A_i + beta_i (p - p^n_i), A_min) ((13c), formulation.md
+// §8), and the water of the step's start is the stored content; else A'_i = A_i.
+template <int Dim>
+class FractureStep {
+ public:
+  FractureStep(const FluidSpec& spec, const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
+               double h, FractureSystem& sys, FluidState<Dim>& f, bool with_sources)
+      : spec_(spec), mesh_(mesh), ctx_(ctx), points_(points), h_(h), sys_(sys), f_(f),
+        with_sources_(with_sources), exchange_factor_(with_sources ? 2.0 / (ctx.spacing * ctx.spacing) : 0.0),
+        injection_(with_sources ? 1.0 : 0.0),
+        compliant_(spec.crack_compliance > 0.0), floor_fraction_(fracture_fraction(spec.residual_aperture, ctx.spacing)) {}
+
+  void run();
+
+ private:
+  Index number_unknowns();
+  void stand_in_layers();
+  // A symmetry layer's point stands for its image; one that joins no flow is detached.
+  bool joins(Index j) const { return sys_.image[j] >= 0 || (sys_.image[j] == -1 && f_.has_fracture[j]); }
+  Index stand_in(Index j) const { return sys_.image[j] >= 0 ? sys_.image[j] : j; }
+  Index unknown_of(Index j) const { return sys_.unknown[stand_in(j)]; }
+  double conductance(Index i, Index j, Index b) const;
+  double start(Eigen::VectorXd& p);
+  double water(std::size_t m, double q) const;
+  double capacity(std::size_t m, double q) const;
+  double pressure_of(const Eigen::VectorXd& q, Index j) const { return unknown_of(j) >= 0 ? q[unknown_of(j)] : f_.fracture_pressure[j]; }
+  void residual(const Eigen::VectorXd& q, Eigen::VectorXd& r) const;
+  void factorize_jacobian(const Eigen::VectorXd& q);
+  void store(const Eigen::VectorXd& p);
+
+  static constexpr Index detached = -2;
+  const FluidSpec& spec_;
+  const SolidMesh<Dim>& mesh_;
+  const FluidContext<Dim>& ctx_;
+  const std::vector<Index>& points_;
+  const double h_;
+  FractureSystem& sys_;
+  FluidState<Dim>& f_;
+  const bool with_sources_;
+  const double exchange_factor_, injection_;
+  const bool compliant_;
+  const double floor_fraction_;
+  Index count_ = 0;
+  std::vector<double> water_start_, p_start_;
+};
+
+template <int Dim>
+Index FractureStep<Dim>::number_unknowns() {
+  sys_.unknown.assign(f_.pressure.size(), -1);
+  Index count = 0;
+  for (Index i : points_)
+    if (!f_.prescribed[i]) sys_.unknown[i] = count++;
+  return count;
+}
+
+// A symmetry layer's point stands for its image (§7): its pressure is the image's unknown and its
+// mobility and band normaliser the image's, so that the pair (i, j') and its reflection (j, i')
+// carry opposite fluxes within the step and no water crosses the symmetry plane. Whether a layer
+// point joins the fracture flow is its image's: a pre-crack drawn across the face may reach further
+// into the layer than its reflection does into the body, and layers never break, so the layer's own
+// fracture spaces differ from the reflection of the body's; a pair (i, j') must join exactly when
+// its reflection (j, i') does, or water is made or lost.
+template <int Dim>
+void FractureStep<Dim>::stand_in_layers() {
+  sys_.image.assign(f_.pressure.size(), -1);
+  for (const auto& m : mesh_.cloud.mirrors)
+    sys_.image[m.point] = f_.has_fracture[m.image] && sys_.unknown[m.image] >= 0 ? m.image : detached;
+}
+
+// k_ij = w V_i V_j 2 M_ij / lambda_ij: the pair conductance of the explicit form (mobilities of the
+// start of the step), fracture_pair_conductivity with a layer point's stand-in; written out because
+// that helper groups the product differently, and the stick-slip growth of V11 turns a round-off
+// difference into a different sequence of advances.
+template <int Dim>
+double FractureStep<Dim>::conductance(Index i, Index j, Index b) const {
+  const Index jj = stand_in(j);
+  const auto& V = mesh_.cloud.volume;
+  return V[i] * V[j] * mesh_.family.influence(b) * (f_.fracture_mobility[i] + f_.fracture_mobility[jj]) /
+         (0.5 * (f_.fracture_norm[i] + f_.fracture_norm[jj]));
+}
+
+// The pressures and water contents of the step's start; returns the water scale (the largest
+// fracture space's V A / h), which sets the tolerance.
+template <int Dim>
+double FractureStep<Dim>::start(Eigen::VectorXd& p) {
+  const auto& V = mesh_.cloud.volume;
+  water_start_.resize(points_.size());
+  p_start_.resize(points_.size());
+  double water_scale = 0.0;
+  for (std::size_t m = 0; m < points_.size(); ++m) {
+    const Index i = points_[m];
+    p_start_[m] = f_.fracture_pressure[i];
+    water_start_[m] = compliant_ ? f_.fracture_content[i]
+                                 : fracture_water(spec_, ctx_.spacing, f_.fracture_fraction[i], f_.fracture_pressure[i]);
+    if (sys_.unknown[i] < 0) continue;
+    p[sys_.unknown[i]] = f_.fracture_pressure[i];
+    water_scale = std::max(water_scale, V[i] * std::max(f_.fracture_fraction[i], 1e-12) / h_);
+  }
+  return water_scale;
+}
+
+template <int Dim>
+double FractureStep<Dim>::water(std::size_t m, double q) const {
+  const double fraction = f_.fracture_fraction[points_[m]];
+  if (!compliant_) return fracture_water(spec_, ctx_.spacing, fraction, q);
+  const double predicted = std::max(fraction + f_.fracture_compliance[points_[m]] * (q - p_start_[m]), floor_fraction_);
+  return predicted / fraction * fracture_water(spec_, ctx_.spacing, fraction, q);
+}
+
+template <int Dim>
+double FractureStep<Dim>::capacity(std::size_t m, double q) const {
+  const Index i = points_[m];
+  const double fraction = f_.fracture_fraction[i];
+  if (!compliant_) return fracture_capacity(spec_, ctx_.spacing, fraction, q);
+  const double predicted = fraction + f_.fracture_compliance[i] * (q - p_start_[m]);
+  double slope = std::max(predicted, floor_fraction_) / fraction * fracture_capacity(spec_, ctx_.spacing, fraction, q);
+  if (predicted > floor_fraction_) slope += f_.fracture_compliance[i] * fracture_water(spec_, ctx_.spacing, fraction, q) / fraction;
+  return slope;
+}
+
+template <int Dim>
+void FractureStep<Dim>::residual(const Eigen::VectorXd& q, Eigen::VectorXd& r) const {
+  const auto& X = mesh_.cloud.position;
+  const auto& V = mesh_.cloud.volume;
+  const Family& fam = mesh_.family;
+  for (std::size_t m = 0; m < points_.size(); ++m) {
+    const Index i = points_[m], row = sys_.unknown[i];
+    if (row < 0) continue;
+    double value = V[i] * (water(m, q[row]) - water_start_[m]) / h_ +
+                   exchange_factor_ * f_.mobility[i] * V[i] * (q[row] - f_.pressure[i]) - injection_ * V[i] * f_.fracture_source[i];
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Index j = fam.neighbor[b];
+      if (joins(j)) value += conductance(i, j, b) * (q[row] - pressure_of(q, j) + ctx_.water_weight.dot(X[j] - X[i]));
+    }
+    r[row] = value;
+  }
+}
+
+// The Jacobian at q: storage slope / h + exchange on the diagonal, the pair conductances.
+template <int Dim>
+void FractureStep<Dim>::factorize_jacobian(const Eigen::VectorXd& q) {
+  const auto& V = mesh_.cloud.volume;
+  const Family& fam = mesh_.family;
+  sys_.entries.clear();
+  for (std::size_t m = 0; m < points_.size(); ++m) {
+    const Index i = points_[m], row = sys_.unknown[i];
+    if (row < 0) continue;
+    double diagonal = V[i] * capacity(m, q[row]) / h_ + exchange_factor_ * f_.mobility[i] * V[i];
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Index j = fam.neighbor[b];
+      if (!joins(j)) continue;
+      const double k = conductance(i, j, b);
+      diagonal += k;
+      if (unknown_of(j) >= 0) sys_.entries.emplace_back(row, unknown_of(j), -k);
+    }
+    sys_.entries.emplace_back(row, row, diagonal);
+  }
+  sys_.matrix.resize(count_, count_);
+  sys_.matrix.setFromTriplets(sys_.entries.begin(), sys_.entries.end());
+  if (sys_.analysed_points != points_) {  // the pattern follows from the set of fracture points
+    sys_.solver.analyzePattern(sys_.matrix);
+    sys_.analysed_points = points_;
+  }
+  sys_.solver.factorize(sys_.matrix);
+  if (sys_.solver.info() != Eigen::Success) throw InstabilityError("the implicit fracture-flow system could not be factorised");
+  ++sys_.last_factorizations;
+}
+
+// The converged pressures and contents, the exchange and the prescribed points' inflow; a symmetry
+// layer takes its image's pressure and no water.
+template <int Dim>
+void FractureStep<Dim>::store(const Eigen::VectorXd& p) {
+  for (Index i : points_)
+    if (sys_.unknown[i] >= 0) f_.fracture_pressure[i] = p[sys_.unknown[i]];
+  if (compliant_)
+    for (std::size_t m = 0; m < points_.size(); ++m) {
+      const Index i = points_[m];
+      f_.fracture_content[i] = sys_.unknown[i] >= 0
+                                   ? water(m, f_.fracture_pressure[i])
+                                   : fracture_water(spec_, ctx_.spacing, f_.fracture_fraction[i], f_.fracture_pressure[i]);
+    }
+  finish_fracture_step(mesh_, ctx_, points_, f_);
+  for (const auto& m : mesh_.cloud.mirrors) {
+    if (sys_.image[m.point] >= 0) f_.fracture_pressure[m.point] = f_.fracture_pressure[m.image];
+    f_.fracture_boundary_inflow[m.point] = 0.0;
+  }
+  if (!with_sources_)
+    for (Index i : points_) f_.exchange[i] = 0.0;
+}
+
+template <int Dim>
+void FractureStep<Dim>::run() {
+  count_ = number_unknowns();
+  sys_.last_iterations = 0;
+  sys_.last_factorizations = 0;
+  if (count_ == 0) return finish_fracture_step(mesh_, ctx_, points_, f_);
+  stand_in_layers();
+  Eigen::VectorXd p(count_), r(count_);
+  const double water_scale = start(p);
+  residual(p, r);
+  // Converged when no point's water content is off by more than 1e-9 of its fracture space.
+  constexpr int max_iterations = 200;
+  const NewtonResult result = convex_newton(
+      p, r, [this](const Eigen::VectorXd& q, Eigen::VectorXd& out) { residual(q, out); },
+      [this](const Eigen::VectorXd& q) { factorize_jacobian(q); },
+      [this](const Eigen::VectorXd& rhs) -> Eigen::VectorXd { return sys_.solver.solve(rhs); }, 1e-9 * water_scale,
+      max_iterations);
+  if (result.residual > 1e-6 * water_scale)
+    throw InstabilityError(fmt::format("the implicit fracture-flow step did not converge in {} iterations (water content "
+                                       "residual {:.3g} of the fracture space)",
+                                       max_iterations, result.residual / std::max(water_scale, 1e-300)));
+  sys_.last_iterations = result.iterations;
+  store(p);
+}
+
+}  // namespace
+
+template <int Dim>
+void implicit_fracture_step(const FluidSpec& spec, const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx,
+                            const std::vector<Index>& points, double h, FractureSystem& system, FluidState<Dim>& f,
+                            bool with_sources) {
+  FractureStep<Dim>(spec, mesh, ctx, points, h, system, f, with_sources).run();
+}
+
+template void implicit_fracture_step<2>(const FluidSpec&, const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&,
+                                        double, FractureSystem&, FluidState<2>&, bool);
+template void implicit_fracture_step<3>(const FluidSpec&, const SolidMesh<3>&, const FluidContext<3>&, const std::vector<Index>&,
+                                        double, FractureSystem&, FluidState<3>&, bool);
+
+}  // namespace muppm
