@@ -53,6 +53,10 @@ struct SolidState {
   // The crack pressure's own state (46a)-(46b) from which the bond work is counted: its force
   // factor sigma^r K^-1, its strain eps^r and the strain's change over the last step.
   Array<M> reference_shape, reference_strain, reference_strain_change;
+  // The solid model's history variables (SolidModel::history_count per point, point-major): the
+  // values committed at the end of the last step, and those of the current state.
+  int history_count = 0;
+  std::vector<double> history, history_updated;
 
   // Every array, for checkpoint and restart (core/archive.hpp).
   template <class Archive>
@@ -69,7 +73,14 @@ struct SolidState {
     ar("pore_force", pore_force), ar("pore_moment", pore_moment), ar("energy_density", energy_density);
     ar("damage", damage), ar("crack_width", crack_width), ar("work_ratio", work_ratio), ar("fractured", fractured);
     ar("can_fail", can_fail), ar("reference_shape", reference_shape), ar("reference_strain", reference_strain);
-    ar("reference_strain_change", reference_strain_change);
+    ar("reference_strain_change", reference_strain_change), ar("history_count", history_count), ar("history", history);
+    ar("history_updated", history_updated);
+  }
+  // The solid model's history variables: `count` per point, zero at the start.
+  void set_history(int count) {
+    history_count = count;
+    history.assign(static_cast<std::size_t>(count) * mass.size(), 0.0);
+    history_updated = history;
   }
 
   void resize(Index n) {

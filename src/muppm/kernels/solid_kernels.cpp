@@ -87,7 +87,13 @@ void compute_stresses(const SolidModel<Dim>& model, SolidState<Dim>& s) {
       s.couple_shape[i].setZero();
       continue;
     }
-    model.stress(s.strain[i], s.wryness[i], s.initial_stress[i], s.stress[i], s.couple_stress[i]);  // (22)-(23)
+    if (s.history_count == 0) {
+      model.stress(s.strain[i], s.wryness[i], s.initial_stress[i], s.stress[i], s.couple_stress[i]);  // (22)-(23)
+    } else {
+      const std::size_t at = static_cast<std::size_t>(s.history_count) * i;
+      model.stress_with_history(s.strain[i], s.wryness[i], s.initial_stress[i], &s.history[at], &s.history_updated[at],
+                                s.stress[i], s.couple_stress[i]);
+    }
     s.stress_shape[i] = (s.stress[i] - s.stab_stress[i]) * s.shape_inv[i];
     s.couple_shape[i] = (s.couple_stress[i] - s.stab_couple[i]) * s.shape_inv[i];
   }

@@ -1,20 +1,22 @@
 // The skeleton's material parameters as read from a case, and the quantities derived from them.
 #pragma once
 
+#include <map>
 #include <string>
 
 namespace muppm {
 
 struct MaterialSpec {
   std::string model = "micropolar_elastic";
-  double lambda = 0.0;                // Lame's first constant (Pa); plane strain uses the 3-D value
-  double shear = 0.0;                 // mu (Pa)
-  double cosserat_shear = 0.0;        // mu_c (Pa)
-  double cosserat_length = 0.0;       // l (m)
-  double stabilization = 0.5;         // G, dimensionless (formulation.md §4)
-  double solid_density = 0.0;         // rho_s, intrinsic (kg/m^3)
-  double porosity = 0.0;              // phi
-  double micro_inertia_length = 0.0;  // l_I (m), I = (1 - phi) rho_s l_I^2 (formulation.md §5)
+  double lambda = 0.0;                       // Lame's first constant (Pa); plane strain uses the 3-D value
+  double shear = 0.0;                        // mu (Pa)
+  double cosserat_shear = 0.0;               // mu_c (Pa)
+  double cosserat_length = 0.0;              // l (m)
+  double stabilization = 0.5;                // G, dimensionless (formulation.md §4)
+  double solid_density = 0.0;                // rho_s, intrinsic (kg/m^3)
+  double porosity = 0.0;                     // phi
+  double micro_inertia_length = 0.0;         // l_I (m), I = (1 - phi) rho_s l_I^2 (formulation.md §5)
+  std::map<std::string, double> parameters;  // a registered model's own keys (SolidModelEntry::read_extra)
 
   double bulk_3d() const { return lambda + 2.0 * shear / 3.0; }
   double youngs() const { return shear * (3.0 * lambda + 2.0 * shear) / (lambda + shear); }

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "muppm/core/types.hpp"
 #include "muppm/physics/material.hpp"
@@ -27,6 +28,19 @@ class SolidModel {
   virtual double energy_density(const Mat<Dim>& eps, const RotMat<Dim>& kappa, const Mat<Dim>& sigma0) const = 0;
   // Out-of-plane normal stress in plane strain (2-D output only).
   virtual double out_of_plane_stress(const Mat<Dim>& eps, double sigma0_zz) const = 0;
+
+  // Per-point history variables of a law with memory (plastic strain, damage, ...): the model
+  // declares how many it keeps, and their names; each point's are stored in SolidState::history
+  // (the values committed at the end of the last step) and checkpointed. The elastic model keeps none.
+  virtual int history_count() const { return 0; }
+  virtual std::vector<std::string> history_names() const { return {}; }
+  // With history: the stresses at (eps, kappa) from the committed values `history`, and the values
+  // at this state in `updated` (committed when the step ends, so that a state evaluated twice in a
+  // step, or a rejected one, leaves the history as it was).
+  virtual void stress_with_history(const Mat<Dim>& eps, const RotMat<Dim>& kappa, const Mat<Dim>& sigma0,
+                                   const double* /*history*/, double* /*updated*/, Mat<Dim>& sigma, RotMat<Dim>& couple) const {
+    stress(eps, kappa, sigma0, sigma, couple);
+  }
 };
 
 struct SolidModelEntry {

@@ -24,6 +24,7 @@ ExplicitDynamics<Dim>::ExplicitDynamics(const Case& c)
   check_regions();
   const Index n = cloud_.size();
   state_.resize(n);
+  state_.set_history(model_->history_count());
   for (Index i = 0; i < n; ++i) {
     state_.mass[i] = c.material.dry_density() * cloud_.volume[i];
     state_.inertia[i] = c.material.micro_inertia() * cloud_.volume[i];
@@ -351,9 +352,11 @@ void ExplicitDynamics<Dim>::step(bool with_energy) {
     update_accelerations();
   }
   verlet_step(with_energy, true);
-  if (!case_.fracture.enabled) return;
-  fracture_update();
-  if (case_.time.quasi_static) relax_after_breakage(with_energy);
+  if (case_.fracture.enabled) {
+    fracture_update();
+    if (case_.time.quasi_static) relax_after_breakage(with_energy);
+  }
+  if (state_.history_count > 0) state_.history = state_.history_updated;  // the step's end commits the model's history
 }
 
 // Quasi-static solid: bonds that broke change the equilibrium; relax at the frozen load (and

@@ -25,10 +25,18 @@ class FractureStep {
  public:
   FractureStep(const FluidSpec& spec, const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
                double h, FractureSystem& sys, FluidState<Dim>& f, bool with_sources)
-      : spec_(spec), mesh_(mesh), ctx_(ctx), points_(points), h_(h), sys_(sys), f_(f),
-        with_sources_(with_sources), exchange_factor_(with_sources ? 2.0 / (ctx.spacing * ctx.spacing) : 0.0),
+      : spec_(spec),
+        mesh_(mesh),
+        ctx_(ctx),
+        points_(points),
+        h_(h),
+        sys_(sys),
+        f_(f),
+        with_sources_(with_sources),
+        exchange_factor_(with_sources ? 2.0 / (ctx.spacing * ctx.spacing) : 0.0),
         injection_(with_sources ? 1.0 : 0.0),
-        compliant_(spec.crack_compliance > 0.0), floor_fraction_(fracture_fraction(spec.residual_aperture, ctx.spacing)) {}
+        compliant_(spec.crack_compliance > 0.0),
+        floor_fraction_(fracture_fraction(spec.residual_aperture, ctx.spacing)) {}
 
   void run();
 
@@ -43,7 +51,9 @@ class FractureStep {
   double start(Eigen::VectorXd& p);
   double water(std::size_t m, double q) const;
   double capacity(std::size_t m, double q) const;
-  double pressure_of(const Eigen::VectorXd& q, Index j) const { return unknown_of(j) >= 0 ? q[unknown_of(j)] : f_.fracture_pressure[j]; }
+  double pressure_of(const Eigen::VectorXd& q, Index j) const {
+    return unknown_of(j) >= 0 ? q[unknown_of(j)] : f_.fracture_pressure[j];
+  }
   void residual(const Eigen::VectorXd& q, Eigen::VectorXd& r) const;
   void factorize_jacobian(const Eigen::VectorXd& q);
   void store(const Eigen::VectorXd& p);
@@ -134,7 +144,8 @@ double FractureStep<Dim>::capacity(std::size_t m, double q) const {
   if (!compliant_) return fracture_capacity(spec_, ctx_.spacing, fraction, q);
   const double predicted = fraction + f_.fracture_compliance[i] * (q - p_start_[m]);
   double slope = std::max(predicted, floor_fraction_) / fraction * fracture_capacity(spec_, ctx_.spacing, fraction, q);
-  if (predicted > floor_fraction_) slope += f_.fracture_compliance[i] * fracture_water(spec_, ctx_.spacing, fraction, q) / fraction;
+  if (predicted > floor_fraction_)
+    slope += f_.fracture_compliance[i] * fracture_water(spec_, ctx_.spacing, fraction, q) / fraction;
   return slope;
 }
 
@@ -147,7 +158,8 @@ void FractureStep<Dim>::residual(const Eigen::VectorXd& q, Eigen::VectorXd& r) c
     const Index i = points_[m], row = sys_.unknown[i];
     if (row < 0) continue;
     double value = V[i] * (water(m, q[row]) - water_start_[m]) / h_ +
-                   exchange_factor_ * f_.mobility[i] * V[i] * (q[row] - f_.pressure[i]) - injection_ * V[i] * f_.fracture_source[i];
+                   exchange_factor_ * f_.mobility[i] * V[i] * (q[row] - f_.pressure[i]) -
+                   injection_ * V[i] * f_.fracture_source[i];
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       const Index j = fam.neighbor[b];
       if (joins(j)) value += conductance(i, j, b) * (q[row] - pressure_of(q, j) + ctx_.water_weight.dot(X[j] - X[i]));
@@ -226,9 +238,10 @@ void FractureStep<Dim>::run() {
       [this](const Eigen::VectorXd& rhs) -> Eigen::VectorXd { return sys_.solver.solve(rhs); }, 1e-9 * water_scale,
       max_iterations);
   if (result.residual > 1e-6 * water_scale)
-    throw InstabilityError(fmt::format("the implicit fracture-flow step did not converge in {} iterations (water content "
-                                       "residual {:.3g} of the fracture space)",
-                                       max_iterations, result.residual / std::max(water_scale, 1e-300)));
+    throw InstabilityError(
+        fmt::format("the implicit fracture-flow step did not converge in {} iterations (water content "
+                    "residual {:.3g} of the fracture space)",
+                    max_iterations, result.residual / std::max(water_scale, 1e-300)));
   sys_.last_iterations = result.iterations;
   store(p);
 }
