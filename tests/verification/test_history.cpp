@@ -96,8 +96,8 @@ TEST(SolidHistory, IsStoredCommittedAndActs) {
     difference = std::max(difference, (sim.state().displacement[i] - elastic.state().displacement[i]).norm());
     moved = std::max(moved, elastic.state().displacement[i].norm());
   }
-  std::printf("largest |tr eps| seen %.3g, now %.3g; displacement differs from the elastic plate's by %.3g of its %.3g m\n",
-              most, now, difference / moved, moved);
+  std::printf("largest |tr eps| seen %.3g, now %.3g; displacement differs from the elastic plate's by %.3g of its %.3g m\n", most,
+              now, difference / moved, moved);
   EXPECT_GT(most, 1e-5);
   EXPECT_GT(difference, 0.05 * moved);  // the softened plate moves otherwise
 }

@@ -155,7 +155,7 @@ std::pair<double, double> undrained(const std::string& fluid, double p0, double 
 }  // namespace
 
 TEST(PorePressure, V9UndrainedCompressionOfAnUnsaturatedBlock) {
-  const RetentionSpec r{"van_genuchten", 5e5, 1.8, 1.0 - 1.0 / 1.8};
+  const RetentionSpec r{RetentionSpec::Model::van_genuchten, 5e5, 1.8, 1.0 - 1.0 / 1.8};
   const WaterSpec w;
   const double phi = 0.2, p0 = -5e4, dv = -2e-4;
   // The exact undrained path dp/d(eps_v) = -S(p) / C(p), by a fine Runge-Kutta integration.

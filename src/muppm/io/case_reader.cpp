@@ -858,13 +858,14 @@ class CaseReader {
 
   void read_retention(NodeReader& fluid, RetentionSpec& ret) {
     NodeReader r = fluid.child("retention");
-    ret.model = r.string("model", "van_genuchten");
-    if (ret.model == "saturated") {
+    const std::string model = r.string("model", "van_genuchten");
+    if (model == "saturated") {
+      ret.model = RetentionSpec::Model::saturated;
       r.finish();
       return;
     }
-    if (ret.model != "van_genuchten") {
-      r.error("model", fmt::format("unknown retention model '{}' (van_genuchten or saturated)", ret.model));
+    if (model != "van_genuchten") {
+      r.error("model", fmt::format("unknown retention model '{}' (van_genuchten or saturated)", model));
       r.finish();
       return;
     }

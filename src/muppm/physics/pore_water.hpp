@@ -22,8 +22,10 @@ struct WaterSpec {
 // Soil-water retention (10), van Genuchten, suction s = -p: S_r = [1 + (s/s_a)^n]^(-m) for p < 0,
 // 1 for p >= 0. The `saturated` model keeps S_r = 1 at every pressure.
 struct RetentionSpec {
-  std::string model = "van_genuchten";  // or "saturated"
-  double air_entry_pressure = 0.0;      // s_a (Pa)
+  enum class Model { van_genuchten, saturated };
+  Model model = Model::van_genuchten;
+  const char* model_name() const { return model == Model::saturated ? "saturated" : "van_genuchten"; }
+  double air_entry_pressure = 0.0;  // s_a (Pa)
   double n = 2.0;
   double m = 0.5;  // default 1 - 1/n
   // A fracture space whose water would be saturated at every pressure cavitates below this
@@ -31,7 +33,7 @@ struct RetentionSpec {
   // -inf (the bulk's retention): never.
   double cavitation_pressure = -std::numeric_limits<double>::infinity();
 
-  bool saturated() const { return model == "saturated"; }
+  bool saturated() const { return model == Model::saturated; }
 
   // The retention of a crack of aperture a (formulation.md §5): the same curve shape, with the
   // air-entry suction of a slot, 2 sigma_w / a. An open crack drains at a few hundred pascals of

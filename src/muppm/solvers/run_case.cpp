@@ -336,7 +336,7 @@ class Runner {
           fl.bulk_water ? "pore water" : "fracture water only", fl.water.density, fl.water.viscosity, fl.water.bulk_modulus,
           fl.permeability.kind == PermeabilitySpec::Kind::intrinsic ? "permeability" : "hydraulic conductivity",
           fl.permeability.value, fl.permeability.kind == PermeabilitySpec::Kind::intrinsic ? "m^2" : "m/s",
-          fl.permeability.mobility(fl.water), fl.retention.model,
+          fl.permeability.mobility(fl.water), fl.retention.model_name(),
           fl.retention.saturated() ? ""
                                    : fmt::format(" (s_a {:.6g} Pa, n {:.4g}, m {:.4g})", fl.retention.air_entry_pressure,
                                                  fl.retention.n, fl.retention.m),
