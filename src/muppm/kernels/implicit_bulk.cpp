@@ -42,87 +42,120 @@ std::vector<Owner> owners(Index n, const std::vector<MirrorPair>& mirrors) {
   return own;
 }
 
+// One row of the bulk operator (12) at a time: the terms merged per column, the known pressures
+// (prescribed points, layers) into the row's constant.
+template <int Dim>
+class RowAssembly {
+ public:
+  RowAssembly(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx, const FluidState<Dim>& f,
+              const std::vector<Owner>& own, const std::vector<Index>& unknown)
+      : mesh_(mesh), stab_(stab), ctx_(ctx), f_(f), own_(own), unknown_(unknown) {}
+
+  // (38)-(40) as compute_bulk_rates evaluates them, with q = -M grad Phi, sorted by what they
+  // multiply: grad Phi_i, grad Phi_j and Phi_j - Phi_i.
+  void assemble(Index i, BulkRows& rows, std::vector<Index>& slot) {
+    const auto& X = mesh_.cloud.position;
+    const auto& V = mesh_.cloud.volume;
+    const Family& fam = mesh_.family;
+    const Index r = unknown_[i];
+    columns_ = &rows.columns[r], coefficients_ = &rows.coefficients[r], constant_ = &rows.constant[r], slot_ = &slot;
+    const double half_g = 0.5 * stab_.G, c_i = stab_.factor * f_.mobility[i];
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Index j = fam.neighbor[b];
+      const Vec<Dim> xi = X[j] - X[i];
+      const double w = fam.influence(b);
+      const double c_j = stab_.factor * f_.mobility[j];
+      const double spring = half_g * w / xi.norm();
+      const double flux_mobility_j =
+          f_.mobility[own_[j].point];  // a mirror's flux is its image's, reflected (a reflected face's point's own)
+      add_gradient(i, V[j] * (-w * f_.mobility[i] * (f_.shape_inv[i] * xi) + spring * c_i * xi));
+      add_gradient(j, V[j] * (-w * flux_mobility_j * (f_.shape_inv[j] * xi) + spring * c_j * xi));
+      const double potential = -V[j] * spring * (c_i + c_j);
+      add_pressure(j, potential);
+      add_pressure(i, -potential);
+      *constant_ -= potential * ctx_.water_weight.dot(xi);
+    }
+    for (Index col : *columns_) slot[col] = -1;
+  }
+
+ private:
+  // coef x p_k, merged into the row's term of p_k.
+  void add_pressure(Index k, double coef) {
+    const Index o = own_[k].point;
+    const Index col = unknown_[o];
+    auto& slot = *slot_;
+    if (col < 0) {
+      *constant_ += coef * f_.pressure[o];
+    } else if (slot[col] < 0) {
+      slot[col] = static_cast<Index>(columns_->size());
+      columns_->push_back(col);
+      coefficients_->push_back(coef);
+    } else {
+      (*coefficients_)[slot[col]] += coef;
+    }
+  }
+  // u . grad Phi_k, (20) expanded.
+  void add_gradient(Index k, const Vec<Dim>& u) {
+    const auto& X = mesh_.cloud.position;
+    const auto& V = mesh_.cloud.volume;
+    const Family& fam = mesh_.family;
+    Index o = own_[k].point;
+    Vec<Dim> v = reflect<Dim>(u, own_[k].axes);  // u . R g_o = (R u) . g_o
+    if (f_.pressure_image[o] >= 0) {             // a reflected pressure face's point: g_o = -R (g_image + w) - w
+      const Vec<Dim> rv = reflect<Dim>(v, f_.image_axes[o]);
+      *constant_ -= rv.dot(ctx_.water_weight) + v.dot(ctx_.water_weight);
+      v = -rv;
+      o = f_.pressure_image[o];
+    }
+    const Vec<Dim> su = f_.shape_inv[o] * v;
+    for (Index b = fam.begin(o); b < fam.end(o); ++b) {
+      const Index m = fam.neighbor[b];
+      const Vec<Dim> xi = X[m] - X[o];
+      const double c = fam.influence(b) * V[m] * su.dot(xi);
+      add_pressure(m, c);
+      add_pressure(o, -c);
+      *constant_ -= c * ctx_.water_weight.dot(xi);
+    }
+  }
+
+  const SolidMesh<Dim>& mesh_;
+  const FlowStabilization& stab_;
+  const FluidContext<Dim>& ctx_;
+  const FluidState<Dim>& f_;
+  const std::vector<Owner>& own_;
+  const std::vector<Index>& unknown_;
+  std::vector<Index>* columns_ = nullptr;
+  std::vector<double>* coefficients_ = nullptr;
+  double* constant_ = nullptr;
+  std::vector<Index>* slot_ = nullptr;
+};
+
 }  // namespace
 
 template <int Dim>
 void assemble_bulk_rows(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
                         const FluidState<Dim>& f, const std::vector<MirrorPair>& mirrors, const std::vector<Index>& unknown,
                         BulkRows& rows) {
-  const auto& X = mesh.cloud.position;
-  const auto& V = mesh.cloud.volume;
-  const Family& fam = mesh.family;
   const Index n = mesh.cloud.size();
   const std::vector<Owner> own = owners(n, mirrors);
   Index count = 0;
   for (Index i = 0; i < n; ++i) count = std::max(count, unknown[i] + 1);
-  const double half_g = 0.5 * stab.G;
   rows.columns.resize(count);
   rows.coefficients.resize(count);
   rows.constant.assign(count, 0.0);
   rows.slots.resize(static_cast<std::size_t>(thread_count()));
   for (auto& slot : rows.slots) slot.resize(count, -1);
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    if (unknown[i] < 0) continue;
-    const Index r = unknown[i];
-    auto& columns = rows.columns[r];
-    auto& coefficients = rows.coefficients[r];
-    columns.clear();  // keeps its capacity
-    coefficients.clear();
-    if (f.prescribed[i]) continue;  // a prescribed unknown's row is its face's condition
-    double& constant = rows.constant[r];
-    std::vector<Index>& slot = rows.slots[static_cast<std::size_t>(thread_index())];
-    auto add_pressure = [&](Index k, double coef) {  // coef x p_k, merged into the row's term of p_k
-      const Index o = own[k].point;
-      const Index col = unknown[o];
-      if (col < 0) {
-        constant += coef * f.pressure[o];
-      } else if (slot[col] < 0) {
-        slot[col] = static_cast<Index>(columns.size());
-        columns.push_back(col);
-        coefficients.push_back(coef);
-      } else {
-        coefficients[slot[col]] += coef;
-      }
-    };
-    auto add_gradient = [&](Index k, const Vec<Dim>& u) {  // u . grad Phi_k, (20) expanded
-      Index o = own[k].point;
-      Vec<Dim> v = reflect<Dim>(u, own[k].axes);  // u . R g_o = (R u) . g_o
-      if (f.pressure_image[o] >= 0) {             // a reflected pressure face's point: g_o = -R (g_image + w) - w
-        const Vec<Dim> rv = reflect<Dim>(v, f.image_axes[o]);
-        constant -= rv.dot(ctx.water_weight) + v.dot(ctx.water_weight);
-        v = -rv;
-        o = f.pressure_image[o];
-      }
-      const Vec<Dim> su = f.shape_inv[o] * v;
-      for (Index b = fam.begin(o); b < fam.end(o); ++b) {
-        const Index m = fam.neighbor[b];
-        const Vec<Dim> xi = X[m] - X[o];
-        const double c = fam.influence(b) * V[m] * su.dot(xi);
-        add_pressure(m, c);
-        add_pressure(o, -c);
-        constant -= c * ctx.water_weight.dot(xi);
-      }
-    };
-    // (38)-(40) as compute_bulk_rates evaluates them, with q = -M grad Phi, sorted by what they
-    // multiply: grad Phi_i, grad Phi_j and Phi_j - Phi_i.
-    const double c_i = stab.factor * f.mobility[i];
-    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
-      const Index j = fam.neighbor[b];
-      const Vec<Dim> xi = X[j] - X[i];
-      const double w = fam.influence(b);
-      const double c_j = stab.factor * f.mobility[j];
-      const double spring = half_g * w / xi.norm();
-      const double flux_mobility_j =
-          f.mobility[own[j].point];  // a mirror's flux is its image's, reflected (a reflected face's point's own)
-      add_gradient(i, V[j] * (-w * f.mobility[i] * (f.shape_inv[i] * xi) + spring * c_i * xi));
-      add_gradient(j, V[j] * (-w * flux_mobility_j * (f.shape_inv[j] * xi) + spring * c_j * xi));
-      const double potential = -V[j] * spring * (c_i + c_j);
-      add_pressure(j, potential);
-      add_pressure(i, -potential);
-      constant -= potential * ctx.water_weight.dot(xi);
+#pragma omp parallel
+  {
+    RowAssembly<Dim> assembly(mesh, stab, ctx, f, own, unknown);
+#pragma omp for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+      if (unknown[i] < 0) continue;
+      rows.columns[unknown[i]].clear();  // keeps its capacity
+      rows.coefficients[unknown[i]].clear();
+      if (f.prescribed[i]) continue;  // a prescribed unknown's row is its face's condition
+      assembly.assemble(i, rows, rows.slots[static_cast<std::size_t>(thread_index())]);
     }
-    for (Index col : columns) slot[col] = -1;
   }
 }
 

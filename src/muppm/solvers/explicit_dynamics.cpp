@@ -376,13 +376,25 @@ void ExplicitDynamics<Dim>::relax_after_breakage(bool with_energy) {
 
 // One velocity-Verlet step of the skeleton; `advance` false: a relaxation pseudo-step at the
 // current time (prescribed motions held, no fluid step; with the crack-compliance coupling the
-// fracture water redistributes over the new openings).
+// fracture water redistributes over the new openings). The stages in order (formulation.md §8):
 template <int Dim>
 void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
-  auto& s = state_;
-  const Index n = cloud_.size();
-  const double dt = dt_;
-  previous_velocity_ = s.velocity;  // copies into buffers kept from the previous step
+  keep_previous_step();
+  first_kick(advance);
+  drift(advance);
+  skeleton_forces(with_energy);
+  if (fluid_) couple_fluid(advance);
+  update_accelerations();
+  second_kick();
+  account_work(dt_);
+  if (case_.time.quasi_static && case_.time.damping < 0.0) update_adaptive_damping();
+}
+
+// The buffers of the work account: the state the step starts from (copies into kept storage).
+template <int Dim>
+void ExplicitDynamics<Dim>::keep_previous_step() {
+  const auto& s = state_;
+  previous_velocity_ = s.velocity;
   previous_force_ = s.force;
   previous_angular_velocity_ = s.angular_velocity;
   previous_moment_ = s.moment;
@@ -391,11 +403,16 @@ void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
     previous_pore_force_ = s.pore_force;
     previous_pore_moment_ = s.pore_moment;
   }
+}
 
-  // Half-step velocities; prescribed components take the load's motion over the step.
-  // Viscous damping (quasi-static solid only, c = 0 otherwise): a = F/m' - c v, the second kick
-  // implicit in v so that any c is stable.
-  const double c = damping_;
+// Half-step velocities; prescribed components take the load's motion over the step, mirrors their
+// images'. Viscous damping (quasi-static solid only, c = 0 otherwise): a = F/m' - c v, the second
+// kick implicit in v so that any c is stable.
+template <int Dim>
+void ExplicitDynamics<Dim>::first_kick(bool advance) {
+  auto& s = state_;
+  const Index n = cloud_.size();
+  const double dt = dt_, c = damping_;
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     s.velocity[i] += 0.5 * dt * (s.acceleration[i] - c * s.velocity[i]);
@@ -409,6 +426,14 @@ void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
                      [&](const TimeFunction& u) { return (u.value(plane_to_) - u.value(plane_from_)) / dt; });
   half_velocity_ = s.velocity;
   half_angular_velocity_ = s.angular_velocity;
+}
+
+// The positions at the step's end (and the clock, unless a pseudo-step holds it).
+template <int Dim>
+void ExplicitDynamics<Dim>::drift(bool advance) {
+  auto& s = state_;
+  const Index n = cloud_.size();
+  const double dt = dt_;
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     s.displacement[i] += dt * s.velocity[i];
@@ -419,7 +444,13 @@ void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
     ++steps_done_;
   }
   mirror_motion(time_);
+}
 
+// Deformation, stresses and the skeleton's forces at the new positions; with fracture the bond
+// work (44) of the step in the same pass, from the crack pressure's own state (46) when asked.
+template <int Dim>
+void ExplicitDynamics<Dim>::skeleton_forces(bool with_energy) {
+  auto& s = state_;
   compute_deformation(mesh(), stab_, s);
   compute_stresses(*model_, s);
   mirror_solid_state(mirrors_, s);
@@ -430,26 +461,40 @@ void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
       update_crack_reference(mesh(), crack_excess_, case_.material.lambda, case_.material.shear, s, !reference_started_);
       reference_started_ = true;
     }
-    const BondWorkStep<Dim> work_step{half_velocity_, half_angular_velocity_, dt, bonds_.work, from_reference};
+    const BondWorkStep<Dim> work_step{half_velocity_, half_angular_velocity_, dt_, bonds_.work, from_reference};
     compute_internal_forces(mesh(), stab_, s, with_energy, &work_step);
   } else {
     compute_internal_forces(mesh(), stab_, s, with_energy);
   }
   add_crack_contact(with_energy);
   if (with_energy) store_energy_density();
-  if (advance && fluid_ && !case_.fluid.fluid_first) fluid_update(time_ - dt);  // with this step's volume change
-  if (advance && fluid_ && case_.fluid.fluid_first) {  // the bulk's undrained response to this step's volume change
-    fluid_->follow_volume_change(time_, dt, mesh(), s);
+}
+
+// The pore water's part of the step: solid_first, the fluid step with this step's volume change;
+// fluid_first, the bulk's undrained response to it (the flow ran before the step); a pseudo-step,
+// the crack's water following the new openings.
+template <int Dim>
+void ExplicitDynamics<Dim>::couple_fluid(bool advance) {
+  auto& s = state_;
+  if (advance && !case_.fluid.fluid_first) fluid_update(time_ - dt_);
+  if (advance && case_.fluid.fluid_first) {
+    fluid_->follow_volume_change(time_, dt_, mesh(), s);
     fluid_->update_masses(mesh(), s, mass_scale_);
     fluid_->pore_forces(mesh(), s);
   }
-  if (!advance && fluid_ && fluid_->follows_openings()) {  // the crack's water follows the pseudo-step's opening
+  if (!advance && fluid_->follows_openings()) {
     update_crack_width();
-    fluid_->redistribute(time_, dt, mesh(), s);
+    fluid_->redistribute(time_, dt_, mesh(), s);
     fluid_->pore_forces(mesh(), s);
   }
-  update_accelerations();
-  const double damped = 1.0 / (1.0 + 0.5 * c * dt);
+}
+
+// The velocities at the step's end (damped implicitly), prescribed and mirrored components set.
+template <int Dim>
+void ExplicitDynamics<Dim>::second_kick() {
+  auto& s = state_;
+  const Index n = cloud_.size();
+  const double dt = dt_, damped = 1.0 / (1.0 + 0.5 * damping_ * dt);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     s.velocity[i] = damped * (half_velocity_[i] + 0.5 * dt * s.acceleration[i]);
@@ -457,9 +502,6 @@ void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
   }
   loads_.prescribe_velocity(time_, s.velocity);
   mirror_velocity(time_);
-
-  account_work(dt);
-  if (case_.time.quasi_static && case_.time.damping < 0.0) update_adaptive_damping();
 }
 
 // The work of the step, each force's impulse over the two half-kicks times v_half. External

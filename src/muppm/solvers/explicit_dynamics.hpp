@@ -136,6 +136,13 @@ class ExplicitDynamics {
   void set_up_fluid();
   void fluid_update(double t_start);
   void verlet_step(bool with_energy, bool advance);
+  // verlet_step's stages, in order.
+  void keep_previous_step();
+  void first_kick(bool advance);
+  void drift(bool advance);
+  void skeleton_forces(bool with_energy);
+  void couple_fluid(bool advance);
+  void second_kick();
   void relax_after_breakage(bool with_energy);
   void update_adaptive_damping();
   void account_work(double dt);

@@ -29,6 +29,18 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
   // undrained modulus K_w / phi) means the update diverged.
   pressure_limit_ = 10.0 * (c.material.p_wave_modulus() +
                             (std::isinf(spec_.water.bulk_modulus) ? 0.0 : spec_.water.bulk_modulus / c.material.porosity));
+  set_initial_pressures(cloud);
+  set_up_faces(cloud);
+  set_up_region_pressures(cloud);
+  set_up_mirrors(cloud);
+  apply_boundary(0.0);
+}
+
+// The case's initial pressures (`initial`), in order.
+template <int Dim>
+void PoreFluid<Dim>::set_initial_pressures(const PointCloud<Dim>& cloud) {
+  const Index n = cloud.size();
+  const Case& c = case_;
   for (const auto& init : c.initial) {
     const Region* region = init.region == "all" ? nullptr : c.find_region(init.region);
     for (Index i = 0; i < n; ++i) {
@@ -37,6 +49,12 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
       if (init.fracture_pressure) initial_fracture_pressure_[i] = *init.fracture_pressure;
     }
   }
+}
+
+template <int Dim>
+void PoreFluid<Dim>::set_up_faces(const PointCloud<Dim>& cloud) {
+  const Index n = cloud.size();
+  const Case& c = case_;
   // The faces (formulation.md §7): a pressure face's layer holds the pressure prescribed on its
   // points or, reflected, the body's pressure reflected odd about it; an impermeable face's layer
   // mirrors the body's water (no flow crosses it) and carries no pore-pressure force; symmetry
@@ -66,7 +84,14 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
       state_.dry[i] = b.reflects_displacement() ? 0 : 1;
     }
   }
-  for (const auto& l : c.region_loads) {  // a region's prescribed pressure: on its body points
+}
+
+// A region's prescribed pressure (`loads`): on its body points.
+template <int Dim>
+void PoreFluid<Dim>::set_up_region_pressures(const PointCloud<Dim>& cloud) {
+  const Index n = cloud.size();
+  const Case& c = case_;
+  for (const auto& l : c.region_loads) {
     if (!l.pressure) continue;
     const Region* region = l.region == "all" ? nullptr : c.find_region(l.region);
     for (Index i = 0; i < n; ++i) {
@@ -75,6 +100,12 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
       state_.prescribed[i] = 1;
     }
   }
+}
+
+// The water's mirrors: impermeable faces' layers (set by set_up_faces), then the symmetry layers;
+// a dry bulk and dry layers carry no pore-pressure force; mirrors take their images' shape tensors.
+template <int Dim>
+void PoreFluid<Dim>::set_up_mirrors(const PointCloud<Dim>& cloud) {
   if (!spec_.bulk_water) std::fill(state_.dry.begin(), state_.dry.end(), 1);  // no bulk pore-pressure force
   for (const auto& m : cloud.mirrors) state_.prescribed[m.point] = 1;         // takes its image's pressure
   mirrors_.insert(mirrors_.end(), cloud.mirrors.begin(), cloud.mirrors.end());
@@ -82,7 +113,6 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
   for (const auto& load : pressure_loads_)
     if (load.image >= 0) state_.shape_inv[load.point] = reflect<Dim>(state_.shape_inv[load.image], load.axes);
   for (const auto& m : mirrors_) state_.shape_inv[m.point] = reflect<Dim>(state_.shape_inv[m.image], m.axes);
-  apply_boundary(0.0);
 }
 
 template <int Dim>

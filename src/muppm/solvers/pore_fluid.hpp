@@ -121,6 +121,11 @@ class PoreFluid {
   }
 
  private:
+  // The constructor's parts, in order.
+  void set_initial_pressures(const PointCloud<Dim>& cloud);
+  void set_up_faces(const PointCloud<Dim>& cloud);
+  void set_up_region_pressures(const PointCloud<Dim>& cloud);
+  void set_up_mirrors(const PointCloud<Dim>& cloud);
   void apply_boundary(double t);
   void measure_volume_change(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid, double dt);
   void add_water_work(const SolidMesh<Dim>& mesh, double h);

@@ -187,34 +187,7 @@ class Runner {
     }
     progress.update(total, sim_.time(), true);
     progress.finish();
-    RunSummary summary;
-    summary.steps = total - first + 1;
-    summary.loop_seconds = seconds_since(t0);
-    summary.points = static_cast<std::size_t>(sim_.cloud().size());
-    summary.bonds = sim_.family().bonds();
-    summary.bond_steps_per_second = summary.bonds * static_cast<double>(summary.steps) / std::max(summary.loop_seconds, 1e-12);
-    log_.push_back(fmt::format("time loop: {} steps in {:.3f} s ({:.1f} steps/s)", summary.steps, summary.loop_seconds,
-                               summary.steps / std::max(summary.loop_seconds, 1e-12)));
-    log_.push_back(
-        fmt::format("bond-steps per second: {:.4e} ({} directed bonds)", summary.bond_steps_per_second, summary.bonds));
-    summary.peak_memory_bytes = peak_resident_bytes();
-    log_.push_back(fmt::format("peak memory: {:.1f} MiB ({:.1f} B per directed bond, points and output included)",
-                               summary.peak_memory_bytes / 1048576.0,
-                               summary.peak_memory_bytes / std::max<double>(1.0, static_cast<double>(summary.bonds))));
-    if (const auto* fluid = sim_.fluid(); fluid && explicit_fluid_steps())
-      log_.push_back(
-          fmt::format("fluid: at most {} explicit sub-steps per coupling step (last step {}; stable fluid step then {:.6g} s)",
-                      fluid->max_substeps(), fluid->last_substeps(), fluid->last_stable_step()));
-    if (const auto* fluid = sim_.fluid(); fluid && case_.fluid.fracture_implicit && fluid->fracture_iterations() > 0)
-      log_.push_back(
-          fmt::format("implicit fracture flow: {} Newton iterations in all ({} factorisations), at most {} in one step",
-                      fluid->fracture_iterations(), fluid->fracture_factorizations(), fluid->max_fracture_iterations()));
-    if (case_.time.quasi_static && sim_.fracture_enabled())
-      log_.push_back(
-          fmt::format("quasi-static breakage: {} relaxation pseudo-steps in all, at most {} after one step; "
-                      "{} step(s) still breaking bonds after {}",
-                      sim_.relaxation_steps(), sim_.max_relaxation_in_step(), sim_.relaxation_capped(),
-                      ExplicitDynamics<Dim>::max_relaxation));
+    const RunSummary summary = summarise(total - first + 1, seconds_since(t0));
     log_.push_back("finished");
     write_log();
     write_series();
@@ -295,7 +268,14 @@ class Runner {
     if (sim_.fracture_enabled()) write_crack_profile_file();
   }
 
+  // run.log's description of the run: the skeleton and its step, the water, the quasi-static mode.
   void describe() {
+    describe_skeleton();
+    if (const auto* fluid = sim_.fluid()) describe_fluid(*fluid);
+    describe_quasi_static();
+  }
+
+  void describe_skeleton() {
     const auto& m = case_.material;
     const auto& st = sim_.stable_step();
     const auto& stab = sim_.stabilization();
@@ -328,41 +308,46 @@ class Runner {
         "time step {:.6g} s ({}; {:.3f} of the stable limit), {} steps to t = {:.6g} s", sim_.dt(),
         case_.time.step ? "given, evened to land on time.end" : fmt::format("automatic, safety {}", case_.time.safety),
         sim_.dt() / st.value(), sim_.total_steps(), case_.time.end));
-    if (const auto* fluid = sim_.fluid()) {
-      const auto& fl = case_.fluid;
-      log_.push_back(fmt::format(
-          "{}: rho_w {:.6g} kg/m^3, mu_w {:.6g} Pa s, K_w {:.6g} Pa; {} {:.6g} {} "
-          "(saturated mobility {:.6g} m^2/(Pa s)); retention {}{}; order {}",
-          fl.bulk_water ? "pore water" : "fracture water only", fl.water.density, fl.water.viscosity, fl.water.bulk_modulus,
-          fl.permeability.kind == PermeabilitySpec::Kind::intrinsic ? "permeability" : "hydraulic conductivity",
-          fl.permeability.value, fl.permeability.kind == PermeabilitySpec::Kind::intrinsic ? "m^2" : "m/s",
-          fl.permeability.mobility(fl.water), fl.retention.model_name(),
-          fl.retention.saturated() ? ""
-                                   : fmt::format(" (s_a {:.6g} Pa, n {:.4g}, m {:.4g})", fl.retention.air_entry_pressure,
-                                                 fl.retention.n, fl.retention.m),
-          fl.fluid_first ? "fluid_first" : "solid_first"));
-      if (injection_ && case_.fracture.enabled) log_.push_back(injection_->describe(fluid->injection_points().size()));
-      const auto limits = fluid->stable_steps(sim_.mesh());
-      if (!fl.bulk_water)
-        log_.push_back(
-            "bulk pressure: none (bulk_water: false: a dry skeleton, only the fracture spaces carry water, no leak-off)");
-      else if (fl.bulk_implicit)
-        log_.push_back("bulk pressure: implicit (backward Euler, one sparse solve per coupling step)");
-      else
-        log_.push_back(
-            fmt::format("bulk pressure: explicit (forward Euler), stable step at t = 0 {:.6g} s; sub-stepped at {} of "
-                        "it, the count chosen every coupling step",
-                        limits.bulk, fl.safety));
-      if (case_.crack_pressure)
-        log_.push_back("fracture spaces: the pressure prescribed (fluid.crack_pressure), no fracture flow");
-      else if (sim_.fracture_enabled() && fl.fracture_implicit)
-        log_.push_back("fracture spaces: implicit (backward Euler, Newton to convergence, one solve per bulk step)");
-      else if (sim_.fracture_enabled())
-        log_.push_back(
-            fmt::format("fracture spaces: explicit (forward Euler), stable step at t = 0 {:.6g} s; sub-stepped at {} "
-                        "of it inside each bulk step",
-                        limits.fracture, fl.safety));
-    }
+  }
+
+  void describe_fluid(const PoreFluid<Dim>& fluid) {
+    const auto& fl = case_.fluid;
+    log_.push_back(fmt::format(
+        "{}: rho_w {:.6g} kg/m^3, mu_w {:.6g} Pa s, K_w {:.6g} Pa; {} {:.6g} {} "
+        "(saturated mobility {:.6g} m^2/(Pa s)); retention {}{}; order {}",
+        fl.bulk_water ? "pore water" : "fracture water only", fl.water.density, fl.water.viscosity, fl.water.bulk_modulus,
+        fl.permeability.kind == PermeabilitySpec::Kind::intrinsic ? "permeability" : "hydraulic conductivity",
+        fl.permeability.value, fl.permeability.kind == PermeabilitySpec::Kind::intrinsic ? "m^2" : "m/s",
+        fl.permeability.mobility(fl.water), fl.retention.model_name(),
+        fl.retention.saturated() ? ""
+                                 : fmt::format(" (s_a {:.6g} Pa, n {:.4g}, m {:.4g})", fl.retention.air_entry_pressure,
+                                               fl.retention.n, fl.retention.m),
+        fl.fluid_first ? "fluid_first" : "solid_first"));
+    if (injection_ && case_.fracture.enabled) log_.push_back(injection_->describe(fluid.injection_points().size()));
+    const auto limits = fluid.stable_steps(sim_.mesh());
+    if (!fl.bulk_water)
+      log_.push_back(
+          "bulk pressure: none (bulk_water: false: a dry skeleton, only the fracture spaces carry water, no leak-off)");
+    else if (fl.bulk_implicit)
+      log_.push_back("bulk pressure: implicit (backward Euler, one sparse solve per coupling step)");
+    else
+      log_.push_back(
+          fmt::format("bulk pressure: explicit (forward Euler), stable step at t = 0 {:.6g} s; sub-stepped at {} of "
+                      "it, the count chosen every coupling step",
+                      limits.bulk, fl.safety));
+    if (case_.crack_pressure)
+      log_.push_back("fracture spaces: the pressure prescribed (fluid.crack_pressure), no fracture flow");
+    else if (sim_.fracture_enabled() && fl.fracture_implicit)
+      log_.push_back("fracture spaces: implicit (backward Euler, Newton to convergence, one solve per bulk step)");
+    else if (sim_.fracture_enabled())
+      log_.push_back(
+          fmt::format("fracture spaces: explicit (forward Euler), stable step at t = 0 {:.6g} s; sub-stepped at {} "
+                      "of it inside each bulk step",
+                      limits.fracture, fl.safety));
+  }
+
+  void describe_quasi_static() {
+    const auto& st = sim_.stable_step();
     if (case_.time.quasi_static)
       log_.push_back(
           fmt::format("quasi-static solid: masses and micro-inertias x {:.6g} (the step is {:.3f} of the scaled stable "
@@ -372,6 +357,39 @@ class Runner {
                                                 : std::string("adaptive (Kilic-Madenci), from the last step's stiffness")));
     else if (sim_.dt() > st.value())
       log_.push_back("WARNING: time.override_stable_limit lets the step exceed the stable limit; the run may go unstable");
+  }
+
+  // The time loop's figures (steps, rate, memory) and the solvers' counters, into run.log.
+  RunSummary summarise(long steps, double loop_seconds) {
+    RunSummary summary;
+    summary.steps = steps;
+    summary.loop_seconds = loop_seconds;
+    summary.points = static_cast<std::size_t>(sim_.cloud().size());
+    summary.bonds = sim_.family().bonds();
+    summary.bond_steps_per_second = summary.bonds * static_cast<double>(summary.steps) / std::max(summary.loop_seconds, 1e-12);
+    log_.push_back(fmt::format("time loop: {} steps in {:.3f} s ({:.1f} steps/s)", summary.steps, summary.loop_seconds,
+                               summary.steps / std::max(summary.loop_seconds, 1e-12)));
+    log_.push_back(
+        fmt::format("bond-steps per second: {:.4e} ({} directed bonds)", summary.bond_steps_per_second, summary.bonds));
+    summary.peak_memory_bytes = peak_resident_bytes();
+    log_.push_back(fmt::format("peak memory: {:.1f} MiB ({:.1f} B per directed bond, points and output included)",
+                               summary.peak_memory_bytes / 1048576.0,
+                               summary.peak_memory_bytes / std::max<double>(1.0, static_cast<double>(summary.bonds))));
+    if (const auto* fluid = sim_.fluid(); fluid && explicit_fluid_steps())
+      log_.push_back(
+          fmt::format("fluid: at most {} explicit sub-steps per coupling step (last step {}; stable fluid step then {:.6g} s)",
+                      fluid->max_substeps(), fluid->last_substeps(), fluid->last_stable_step()));
+    if (const auto* fluid = sim_.fluid(); fluid && case_.fluid.fracture_implicit && fluid->fracture_iterations() > 0)
+      log_.push_back(
+          fmt::format("implicit fracture flow: {} Newton iterations in all ({} factorisations), at most {} in one step",
+                      fluid->fracture_iterations(), fluid->fracture_factorizations(), fluid->max_fracture_iterations()));
+    if (case_.time.quasi_static && sim_.fracture_enabled())
+      log_.push_back(
+          fmt::format("quasi-static breakage: {} relaxation pseudo-steps in all, at most {} after one step; "
+                      "{} step(s) still breaking bonds after {}",
+                      sim_.relaxation_steps(), sim_.max_relaxation_in_step(), sim_.relaxation_capped(),
+                      ExplicitDynamics<Dim>::max_relaxation));
+    return summary;
   }
 
   // Whether the fluid takes explicit sub-steps at all (the bulk's, or the fracture spaces').
