@@ -9,8 +9,8 @@
 #include <cmath>
 
 #include "muppm/kernels/fluid_kernels.hpp"
-#include "muppm/kernels/implicit_bulk.hpp"
 #include "muppm/loads/symmetry.hpp"
+#include "muppm/solvers/implicit_bulk.hpp"
 #include "support/fields.hpp"
 #include "support/test_cases.hpp"
 

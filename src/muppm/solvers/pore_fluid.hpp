@@ -11,7 +11,7 @@
 #include "muppm/fields/solid_state.hpp"
 #include "muppm/io/case.hpp"
 #include "muppm/kernels/fluid_kernels.hpp"
-#include "muppm/kernels/implicit_bulk.hpp"
+#include "muppm/solvers/implicit_bulk.hpp"
 #include "muppm/solvers/implicit_fracture.hpp"
 
 namespace muppm {

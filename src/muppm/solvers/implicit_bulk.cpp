@@ -1,4 +1,4 @@
-#include "muppm/kernels/implicit_bulk.hpp"
+#include "muppm/solvers/implicit_bulk.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
