@@ -6,7 +6,7 @@ set -u
 root=$1
 doc="$root/docs/case-format.md"
 readers="$root/src/muppm/io/case_reader.cpp $root/src/muppm/loads/time_function.cpp"
-lookup='(number|required_number|maybe_number|maybe_numbers|numbers|string|strings|boolean|integer|child|has|mark_known|read_vector|read_box|read_time_function|positive_length)'
+lookup='(number|required_number|maybe_number|maybe_numbers|numbers|string|strings|boolean|integer|child|has|mark_known|read_vector|read_required_vector|read_box|read_time_function|positive_length)'
 keys=$(grep -ohE "\b$lookup\(([a-z_]+, )?\"[a-z_0-9]+\"" $readers | grep -oE '"[a-z_0-9]+"' | tr -d '"' | sort -u)
 count=0; fail=0
 for key in $keys; do

@@ -9,7 +9,6 @@
 
 #include "muppm/core/archive.hpp"
 #include "muppm/io/node_reader.hpp"
-#include "muppm/physics/micropolar_elastic.hpp"
 #include "muppm/solvers/explicit_dynamics.hpp"
 #include "support/test_cases.hpp"
 
@@ -21,20 +20,18 @@ template <int Dim>
 class RememberingModel final : public SolidModel<Dim> {
  public:
   explicit RememberingModel(const MaterialSpec& s)
-      : law_{s.lambda, s.shear, s.cosserat_shear, s.cosserat_length}, reference_(s.parameters.at("reference_strain")) {}
+      : elastic_(make_solid_model<Dim>(elastic_spec(s))), reference_(s.parameters.at("reference_strain")) {}
   void stress(const Mat<Dim>& eps, const RotMat<Dim>& kappa, const Mat<Dim>& sigma0, Mat<Dim>& sigma,
               RotMat<Dim>& couple) const override {
-    sigma = law_.stress<Dim>(eps, sigma0);
-    couple = law_.couple<Dim>(kappa);
+    elastic_->stress(eps, kappa, sigma0, sigma, couple);
   }
   double energy_density(const Mat<Dim>& eps, const RotMat<Dim>& kappa, const Mat<Dim>& sigma0) const override {
-    return law_.energy<Dim>(eps, kappa, sigma0);
+    return elastic_->energy_density(eps, kappa, sigma0);
   }
   double out_of_plane_stress(const Mat<Dim>& eps, double sigma0_zz) const override {
-    return sigma0_zz + law_.lambda * eps.trace();
+    return elastic_->out_of_plane_stress(eps, sigma0_zz);
   }
   int history_count() const override { return 1; }
-  std::vector<std::string> history_names() const override { return {"largest_volumetric_strain"}; }
   void stress_with_history(const Mat<Dim>& eps, const RotMat<Dim>& kappa, const Mat<Dim>& sigma0, const double* history,
                            double* updated, Mat<Dim>& sigma, RotMat<Dim>& couple) const override {
     updated[0] = std::max(history[0], std::abs(eps.trace()));
@@ -43,7 +40,11 @@ class RememberingModel final : public SolidModel<Dim> {
   }
 
  private:
-  MicropolarElastic law_;
+  static MaterialSpec elastic_spec(MaterialSpec s) {
+    s.model = "micropolar_elastic";
+    return s;
+  }
+  std::unique_ptr<SolidModel<Dim>> elastic_;  // the law it softens
   double reference_;
 };
 

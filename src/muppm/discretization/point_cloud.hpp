@@ -68,6 +68,12 @@ struct PointCloud {
 template <int Dim>
 PointCloud<Dim> generate_points(const GridSpec& c);
 
+// Whether point i lies in `region` (null: every point), within 1e-12 m of its surface.
+template <int Dim>
+bool in_region(const Region* region, const PointCloud<Dim>& cloud, Index i) {
+  return !region || region->contains(cloud.position[i].data(), i, Dim, 1e-12);
+}
+
 // Where point i lies, for messages: "(x, y) in the body" or "(x, y) in boundary layer k".
 template <int Dim>
 std::string describe_point(const PointCloud<Dim>& cloud, Index i);

@@ -156,6 +156,10 @@ struct Case {
       if (r.name == region_name) return &r;
     return nullptr;
   }
+  // The region an entry names, null for `all` (every point: in_region's convention).
+  const Region* region_or_all(const std::string& region_name) const {
+    return region_name == "all" ? nullptr : find_region(region_name);
+  }
   long layer_rows() const;  // rows of boundary-layer points: ceil(horizon / spacing)
   // What the point cloud is generated from (discretization/point_cloud.hpp).
   GridSpec grid() const;

@@ -107,6 +107,14 @@ class CaseReader {
     return t;
   }
 
+  // A vector that must be given (an error names the key when it is missing).
+  void read_required_vector(NodeReader& r, const std::string& key, Triple& out) {
+    if (auto v = read_vector(r, key))
+      out = *v;
+    else if (!r.has(key))
+      r.error(key, "required key is missing");
+  }
+
   // A rotation: a number in 2-D (about z), a list of 3 in 3-D.
   std::optional<Triple> read_rotation(NodeReader& r, const std::string& key) {
     if (!r.has(key)) {
@@ -346,10 +354,7 @@ class CaseReader {
     } else if (r.has("cylinder")) {
       region.shape = Region::Shape::cylinder;
       NodeReader c = r.child("cylinder");
-      if (auto center = read_vector(c, "center"))
-        region.center = *center;
-      else if (!c.has("center"))
-        c.error("center", "required key is missing");
+      read_required_vector(c, "center", region.center);
       region.radius = c.required_number("radius");
       c.require_positive("radius", region.radius);
       const std::string axis = c.string("axis", "z");
@@ -364,10 +369,7 @@ class CaseReader {
     } else if (r.has("half_space")) {
       region.shape = Region::Shape::half_space;
       NodeReader h = r.child("half_space");
-      if (auto point = read_vector(h, "point"))
-        region.center = *point;
-      else if (!h.has("point"))
-        h.error("point", "required key is missing");
+      read_required_vector(h, "point", region.center);
       const auto normal = read_vector(h, "normal");
       const double norm =
           normal ? std::sqrt((*normal)[0] * (*normal)[0] + (*normal)[1] * (*normal)[1] + (*normal)[2] * (*normal)[2]) : 0.0;

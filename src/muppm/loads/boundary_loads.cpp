@@ -25,10 +25,10 @@ BoundaryLoads<Dim>::BoundaryLoads(const Case& c, const PointCloud<Dim>& cloud) {
 template <int Dim>
 void BoundaryLoads<Dim>::add_region_loads(const Case& c, const PointCloud<Dim>& cloud) {
   for (const auto& l : c.region_loads) {
-    const Region* region = l.region == "all" ? nullptr : c.find_region(l.region);
+    const Region* region = c.region_or_all(l.region);
     for (const auto& load : l.loads) owned_.push_back(load.function);
     for (Index i = 0; i < cloud.size(); ++i) {
-      if (!cloud.in_body(i) || (region && !region->contains(cloud.position[i].data(), i, Dim, 1e-12))) continue;
+      if (!cloud.in_body(i) || !in_region(region, cloud, i)) continue;
       for (const auto& load : l.loads) {
         if (load.kind == LoadKind::body_force)
           tractions_.push_back({i, load.component, cloud.volume[i], load.function.get()});

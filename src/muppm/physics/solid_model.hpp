@@ -7,7 +7,6 @@
 #include <map>
 #include <memory>
 #include <string>
-#include <vector>
 
 #include "muppm/core/types.hpp"
 #include "muppm/physics/material.hpp"
@@ -30,10 +29,9 @@ class SolidModel {
   virtual double out_of_plane_stress(const Mat<Dim>& eps, double sigma0_zz) const = 0;
 
   // Per-point history variables of a law with memory (plastic strain, damage, ...): the model
-  // declares how many it keeps, and their names; each point's are stored in SolidState::history
-  // (the values committed at the end of the last step) and checkpointed. The elastic model keeps none.
+  // declares how many it keeps; each point's are stored in SolidState::history (the values
+  // committed at the end of the last step) and checkpointed. The elastic model keeps none.
   virtual int history_count() const { return 0; }
-  virtual std::vector<std::string> history_names() const { return {}; }
   // With history: the stresses at (eps, kappa) from the committed values `history`, and the values
   // at this state in `updated` (committed when the step ends, so that a state evaluated twice in a
   // step, or a rejected one, leaves the history as it was).

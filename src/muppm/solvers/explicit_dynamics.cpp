@@ -57,10 +57,9 @@ void ExplicitDynamics<Dim>::check_regions() const {
                         fmt::format("point id {} is beyond the case's {} points (ids run from 0)", r.ids.back(), cloud_.size())});
   for (std::size_t k = 0; k < case_.region_loads.size(); ++k) {
     const RegionLoadSpec& l = case_.region_loads[k];
-    const Region* region = l.region == "all" ? nullptr : case_.find_region(l.region);
+    const Region* region = case_.region_or_all(l.region);
     bool any = false;
-    for (Index i = 0; i < cloud_.size() && !any; ++i)
-      any = cloud_.in_body(i) && (!region || region->contains(cloud_.position[i].data(), i, Dim, 1e-12));
+    for (Index i = 0; i < cloud_.size() && !any; ++i) any = cloud_.in_body(i) && in_region(region, cloud_, i);
     if (!any)
       issues.push_back({fmt::format("loads[{}].region", k), line_of(case_.resolved["loads"][k]["region"]),
                         fmt::format("the region '{}' holds no body point: the load would act on nothing", l.region)});
@@ -147,9 +146,9 @@ void ExplicitDynamics<Dim>::set_up_fluid() {
   const auto& f = fluid_->state();
   for (const auto& init : case_.initial) {
     if (!init.effective_stress_balances_pressure) continue;
-    const Region* region = init.region == "all" ? nullptr : case_.find_region(init.region);
+    const Region* region = case_.region_or_all(init.region);
     for (Index i = 0; i < cloud_.size(); ++i) {
-      if (region && !region->contains(cloud_.position[i].data(), i, Dim, 1e-12)) continue;
+      if (!in_region(region, cloud_, i)) continue;
       const double sp = f.saturation[i] * f.pressure[i];  // sigma = sigma_bar - S p 1 = 0
       state_.initial_stress[i] = sp * Mat<Dim>::Identity();
       state_.initial_stress_zz[i] = sp;
@@ -192,9 +191,9 @@ void ExplicitDynamics<Dim>::update_adaptive_damping() {
 template <int Dim>
 void ExplicitDynamics<Dim>::apply_initial_conditions() {
   for (const auto& init : case_.initial) {
-    const Region* region = init.region == "all" ? nullptr : case_.find_region(init.region);
+    const Region* region = case_.region_or_all(init.region);
     for (Index i = 0; i < cloud_.size(); ++i) {
-      if (region && !region->contains(cloud_.position[i].data(), i, Dim, 1e-12)) continue;
+      if (!in_region(region, cloud_, i)) continue;
       for (int a = 0; a < Dim; ++a) {
         if (init.displacement) state_.displacement[i][a] = (*init.displacement)[a];
         if (init.velocity) state_.velocity[i][a] = (*init.velocity)[a];
@@ -240,7 +239,7 @@ void ExplicitDynamics<Dim>::set_up_fracture() {
     const int layer = cloud_.layer[i];
     bool fails = layer < 0 || (case_.boundaries[layer].loads.empty() && !case_.boundaries[layer].symmetry);
     for (const auto& r : case_.regions)
-      if (r.no_fail && r.contains(cloud_.position[i].data(), i, Dim, 1e-12)) fails = false;
+      if (r.no_fail && in_region(&r, cloud_, i)) fails = false;
     state_.can_fail[i] = fails ? 1 : 0;
   }
   apply_precracks(cloud_, family_, bonds_, state_, case_.fracture.precracks);

@@ -34,7 +34,6 @@ class FractureStep {
         f_(f),
         with_sources_(with_sources),
         exchange_factor_(with_sources ? 2.0 / (ctx.spacing * ctx.spacing) : 0.0),
-        injection_(with_sources ? 1.0 : 0.0),
         compliant_(spec.crack_compliance > 0.0),
         floor_fraction_(fracture_fraction(spec.residual_aperture, ctx.spacing)) {}
 
@@ -67,7 +66,7 @@ class FractureStep {
   FractureSystem& sys_;
   FluidState<Dim>& f_;
   const bool with_sources_;
-  const double exchange_factor_, injection_;
+  const double exchange_factor_;  // 2 / d^2 of the exchange (14), 0 without sources
   const bool compliant_;
   const double floor_fraction_;
   Index count_ = 0;
@@ -159,7 +158,7 @@ void FractureStep<Dim>::residual(const Eigen::VectorXd& q, Eigen::VectorXd& r) c
     if (row < 0) continue;
     double value = V[i] * (water(m, q[row]) - water_start_[m]) / h_ +
                    exchange_factor_ * f_.mobility[i] * V[i] * (q[row] - f_.pressure[i]) -
-                   injection_ * V[i] * f_.fracture_source[i];
+                   (with_sources_ ? V[i] * f_.fracture_source[i] : 0.0);
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       const Index j = fam.neighbor[b];
       if (joins(j)) value += conductance(i, j, b) * (q[row] - pressure_of(q, j) + ctx_.water_weight.dot(X[j] - X[i]));

@@ -42,9 +42,9 @@ void PoreFluid<Dim>::set_initial_pressures(const PointCloud<Dim>& cloud) {
   const Index n = cloud.size();
   const Case& c = case_;
   for (const auto& init : c.initial) {
-    const Region* region = init.region == "all" ? nullptr : c.find_region(init.region);
+    const Region* region = c.region_or_all(init.region);
     for (Index i = 0; i < n; ++i) {
-      if (region && !region->contains(cloud.position[i].data(), i, Dim, 1e-12)) continue;
+      if (!in_region(region, cloud, i)) continue;
       if (init.pressure) state_.pressure[i] = *init.pressure;
       if (init.fracture_pressure) initial_fracture_pressure_[i] = *init.fracture_pressure;
     }
@@ -93,9 +93,9 @@ void PoreFluid<Dim>::set_up_region_pressures(const PointCloud<Dim>& cloud) {
   const Case& c = case_;
   for (const auto& l : c.region_loads) {
     if (!l.pressure) continue;
-    const Region* region = l.region == "all" ? nullptr : c.find_region(l.region);
+    const Region* region = c.region_or_all(l.region);
     for (Index i = 0; i < n; ++i) {
-      if (!cloud.in_body(i) || (region && !region->contains(cloud.position[i].data(), i, Dim, 1e-12))) continue;
+      if (!cloud.in_body(i) || !in_region(region, cloud, i)) continue;
       pressure_loads_.push_back({i, l.pressure.get(), Index{-1}, 0u, false});
       state_.prescribed[i] = 1;
     }

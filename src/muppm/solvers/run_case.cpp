@@ -146,22 +146,7 @@ class Runner {
     const long first = sim_.steps_done() + 1, total = sim_.total_steps();
     SnapshotSchedule schedule(case_.output, total, sim_.dt());
     Progress progress(options_.progress, total);
-    if (options_.restart) {
-      schedule.skip_to(sim_.time());
-      remove_files_after_checkpoint();
-      log_.push_back(fmt::format("RESTARTED from {} at step {} (t = {:.6g} s); {} steps to t = {:.6g} s", checkpoint_path(dir_),
-                                 sim_.steps_done(), sim_.time(), total, case_.time.end));
-      write_log();
-      write_series();
-    } else {
-      describe();
-      write_log();
-      const Energies e0 = sim_.energies();
-      initial_energy_ = e0.kinetic + e0.strain;
-      initial_stored_ = initial_energy_ + e0.water_energy;
-      record(e0);
-      if (schedule.due(0, 0.0)) snapshot();
-    }
+    options_.restart ? resume(schedule) : begin(schedule);
     const auto t0 = Clock::now();
     last_checkpoint_ = t0;
     for (long k = first; k <= total; ++k) {
@@ -390,6 +375,26 @@ class Runner {
                       sim_.relaxation_steps(), sim_.max_relaxation_in_step(), sim_.relaxation_capped(),
                       ExplicitDynamics<Dim>::max_relaxation));
     return summary;
+  }
+
+  // A new run: run.log's description, the first series row and snapshot.
+  void begin(SnapshotSchedule& schedule) {
+    describe();
+    write_log();
+    const Energies e0 = sim_.energies();
+    initial_energy_ = e0.kinetic + e0.strain;
+    initial_stored_ = initial_energy_ + e0.water_energy;
+    record(e0);
+    if (schedule.due(0, 0.0)) snapshot();
+  }
+  // A restarted run (restore() has read the checkpoint): the outputs as they were at it.
+  void resume(SnapshotSchedule& schedule) {
+    schedule.skip_to(sim_.time());
+    remove_files_after_checkpoint();
+    log_.push_back(fmt::format("RESTARTED from {} at step {} (t = {:.6g} s); on to step {} (t = {:.6g} s)", checkpoint_path(dir_),
+                               sim_.steps_done(), sim_.time(), sim_.total_steps(), case_.time.end));
+    write_log();
+    write_series();
   }
 
   // Whether the fluid takes explicit sub-steps at all (the bulk's, or the fracture spaces').
