@@ -11,8 +11,8 @@
 #include "muppm/io/case.hpp"
 #include "muppm/kernels/fracture_kernels.hpp"
 #include "muppm/kernels/solid_kernels.hpp"
-#include "muppm/solvers/explicit_dynamics.hpp"
 #include "muppm/solvers/pore_fluid.hpp"
+#include "muppm/solvers/simulation.hpp"
 
 using namespace muppm;
 
@@ -40,17 +40,17 @@ output: {{every: 100000}}
 }
 
 // One simulation per size, a few steps in so that the fields are not trivial.
-ExplicitDynamics<3>& block(int n, bool coupled) {
-  static std::map<std::pair<int, bool>, std::unique_ptr<ExplicitDynamics<3>>> made;
+Simulation<3>& block(int n, bool coupled) {
+  static std::map<std::pair<int, bool>, std::unique_ptr<Simulation<3>>> made;
   auto& sim = made[{n, coupled}];
   if (!sim) {
-    sim = std::make_unique<ExplicitDynamics<3>>(read_case_text(block_yaml(n, coupled), "bench-block.yaml"));
+    sim = std::make_unique<Simulation<3>>(read_case_text(block_yaml(n, coupled), "bench-block.yaml"));
     for (int k = 0; k < 3; ++k) sim->step(false);
   }
   return *sim;
 }
 
-void count_bonds(benchmark::State& state, const ExplicitDynamics<3>& sim) {
+void count_bonds(benchmark::State& state, const Simulation<3>& sim) {
   const double bonds = static_cast<double>(sim.family().bonds());
   state.counters["bonds/s"] = benchmark::Counter(bonds, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["points"] = static_cast<double>(sim.cloud().size());

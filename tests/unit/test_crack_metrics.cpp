@@ -13,7 +13,7 @@ using namespace muppm;
 namespace {
 
 struct Plate {
-  ExplicitDynamics<2> sim;
+  Simulation<2> sim;
   explicit Plate(const test::Block& b) : sim(test::block_case(b)) {}
   // Marks fractured the points within half a spacing of the path y = f(x) for x in [x0, x1].
   template <class F>

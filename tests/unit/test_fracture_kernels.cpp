@@ -43,7 +43,7 @@ test::Block cracked_block(const std::string& extra = "") {
 }  // namespace
 
 TEST(Precrack, BreaksExactlyTheBondsCrossingIt) {
-  ExplicitDynamics<2> sim(test::block_case(cracked_block()));
+  Simulation<2> sim(test::block_case(cracked_block()));
   const auto& X = sim.cloud().position;
   const auto& fam = sim.family();
   long broken = 0;
@@ -74,7 +74,7 @@ TEST(Precrack, BreaksExactlyTheBondsCrossingIt) {
 TEST(Breakage, BothEndsBreakTogetherAndLayersNeverFail) {
   auto b = cracked_block("regions:\n  keep: {box: {min: [0.08, 0], max: [0.1, 0.06]}, no_fail: true}\n");
   b.extra += "boundaries:\n  - face: top\n    traction: {y: 1.0e5}\n";
-  ExplicitDynamics<2> sim(test::block_case(b));
+  Simulation<2> sim(test::block_case(b));
   auto& bonds = const_cast<BondState&>(sim.bonds());
   const auto& fam = sim.family();
   // Work above W_cr on one direction of every bond only.
@@ -104,7 +104,7 @@ TEST(Damage, IsTheBrokenShareOfTheFamily) {
   test::Block b;
   b.nx = b.ny = 11;
   b.extra = "fracture: {energy_release_rate: 100}\n";
-  ExplicitDynamics<2> sim(test::block_case(b));
+  Simulation<2> sim(test::block_case(b));
   auto& bonds = const_cast<BondState&>(sim.bonds());
   const auto& fam = sim.family();
   const Index c = test::nearest_point(sim, test::box_center(sim));
@@ -121,7 +121,7 @@ TEST(Damage, IsTheBrokenShareOfTheFamily) {
 }
 
 TEST(CrackWidth, BondMeanOpeningIsTheJumpTimesTheMeanCosine) {
-  ExplicitDynamics<2> sim(test::block_case(cracked_block()));
+  Simulation<2> sim(test::block_case(cracked_block()));
   const double jump = 1e-4;
   for (Index i = 0; i < sim.cloud().size(); ++i)
     if (sim.cloud().position[i][1] > 0.03) sim.state().displacement[i][1] = jump;
@@ -146,8 +146,8 @@ TEST(CrackWidth, NormalOpeningIsTheJumpAcrossTheCrack) {
   // normal. Away from the pre-crack's ends and the free left face (a horizon from each) the broken
   // bonds are symmetric about the normal and the width is the jump; everywhere it is at most the
   // jump, and at least (48)'s.
-  ExplicitDynamics<2> paper(test::block_case(cracked_block()));
-  ExplicitDynamics<2> sim(test::block_case(cracked_block("  crack_width: normal\n")));
+  Simulation<2> paper(test::block_case(cracked_block()));
+  Simulation<2> sim(test::block_case(cracked_block("  crack_width: normal\n")));
   const double jump = 1e-4, delta = 0.015;
   for (auto* s : {&paper, &sim}) {
     for (Index i = 0; i < s->cloud().size(); ++i)

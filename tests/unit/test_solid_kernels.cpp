@@ -32,7 +32,7 @@ Linear<Dim> sample_field(bool symmetric_h) {
 }
 
 template <int Dim>
-void set_linear(ExplicitDynamics<Dim>& sim, const Linear<Dim>& f) {
+void set_linear(Simulation<Dim>& sim, const Linear<Dim>& f) {
   auto& s = sim.state();
   for (Index i = 0; i < sim.cloud().size(); ++i) {
     const Vec<Dim>& x = sim.cloud().position[i];
@@ -53,13 +53,13 @@ test::Block block(double mu_c) {
 
 // Scale of one point's force: |sigma| V / dx, summed over ~bonds terms.
 template <int Dim>
-double force_scale(const ExplicitDynamics<Dim>& sim, Index i) {
+double force_scale(const Simulation<Dim>& sim, Index i) {
   return sim.state().stress[i].norm() * sim.cloud().volume[i] / sim.spec().spacing;
 }
 
 template <int Dim>
 void patch_test(double mu_c) {
-  ExplicitDynamics<Dim> sim(test::block_case(block<Dim>(mu_c)));
+  Simulation<Dim> sim(test::block_case(block<Dim>(mu_c)));
   const auto f = sample_field<Dim>(true);
   set_linear(sim, f);
   const auto& s = sim.state();
@@ -99,7 +99,7 @@ TEST(V1PatchTest, CosseratForceIsDivergenceOfStress2D) { patch_test<2>(1e9); }
 TEST(V1PatchTest, CosseratForceIsDivergenceOfStress3D) { patch_test<3>(1e9); }
 
 TEST(V1PatchTest, NonSymmetricGradientWithMatchingRotation) {
-  ExplicitDynamics<2> sim(test::block_case(block<2>(1e9)));
+  Simulation<2> sim(test::block_case(block<2>(1e9)));
   auto f = sample_field<2>(false);
   f.g.setZero();
   f.theta0[0] = 0.5 * (f.H(1, 0) - f.H(0, 1));  // the rotation of the skew part of H
@@ -116,7 +116,7 @@ TEST(V1PatchTest, NonSymmetricGradientWithMatchingRotation) {
 
 template <int Dim>
 void rigid_motion_test() {
-  ExplicitDynamics<Dim> sim(test::block_case(block<Dim>(1e9)));
+  Simulation<Dim> sim(test::block_case(block<Dim>(1e9)));
   Linear<Dim> f;
   f.c.setConstant(1e-3);
   for (int k = 0; k < DimTraits<Dim>::rot; ++k) f.theta0[k] = 2e-4 * (k + 1);
@@ -140,7 +140,7 @@ TEST(V2RigidMotion, TranslationAndRotationAreStressFree3D) { rigid_motion_test<3
 namespace {
 
 template <int Dim>
-int parity(const ExplicitDynamics<Dim>& sim, Index i) {
+int parity(const Simulation<Dim>& sim, Index i) {
   int p = 0;
   for (int a = 0; a < Dim; ++a) p += static_cast<int>(std::lround(sim.cloud().position[i][a] / sim.spec().spacing - 0.5));
   return p % 2 == 0 ? 1 : -1;
@@ -155,7 +155,7 @@ template <int Dim>
 CheckerboardResult checkerboard(double G, double mu_c, bool rotation) {
   auto b = block<Dim>(mu_c);
   b.G = G;
-  ExplicitDynamics<Dim> sim(test::block_case(b));
+  Simulation<Dim> sim(test::block_case(b));
   auto& s = sim.state();
   for (Index i = 0; i < sim.cloud().size(); ++i) {
     if (rotation)
@@ -200,7 +200,7 @@ TEST(ShapeTensor, PointsWithCollinearFamiliesCarryNoCorrespondenceStress) {
   test::Block b;
   b.nx = 10;
   b.ny = 1;
-  ExplicitDynamics<2> sim(test::block_case(b));
+  Simulation<2> sim(test::block_case(b));
   for (Index i = 0; i < sim.cloud().size(); ++i) {
     EXPECT_EQ(sim.state().shape_ok[i], 0);
     sim.state().displacement[i][0] = 1e-4 * sim.cloud().position[i][0];
@@ -214,7 +214,7 @@ TEST(ShapeTensor, PointsWithCollinearFamiliesCarryNoCorrespondenceStress) {
   EXPECT_GT(sim.state().force[0][0], 0.0);
   // A two-dimensional block is well conditioned everywhere, corners included.
   test::Block full;
-  ExplicitDynamics<2> block_sim(test::block_case(full));
+  Simulation<2> block_sim(test::block_case(full));
   for (Index i = 0; i < block_sim.cloud().size(); ++i) EXPECT_EQ(block_sim.state().shape_ok[i], 1);
 }
 
@@ -224,7 +224,7 @@ TEST(InitialStress, UniformInitialStressIsCarriedAndBalancedInside) {
   test::Block b;
   b.nx = b.ny = 14;
   b.extra = "initial:\n  - effective_stress: -5.0e4\n";
-  ExplicitDynamics<2> sim(test::block_case(b));
+  Simulation<2> sim(test::block_case(b));
   const auto& s = sim.state();
   const double scale = 5.0e4 * sim.cloud().volume[0] / sim.spec().spacing;
   for (Index i = 0; i < sim.cloud().size(); ++i) {

@@ -29,7 +29,7 @@ test::Block soft_block(double mu_c) {
 
 template <int Dim>
 void oscillation_frequency() {
-  ExplicitDynamics<Dim> sim(test::block_case(soft_block<Dim>(1e9)));
+  Simulation<Dim> sim(test::block_case(soft_block<Dim>(1e9)));
   const double theta0 = 1e-3;
   for (Index i = 0; i < sim.cloud().size(); ++i) sim.state().micro_rotation[i].setConstant(theta0);
   sim.refresh(true);
@@ -57,7 +57,7 @@ void oscillation_frequency() {
 
 template <int Dim>
 void no_cosserat_no_restoring() {
-  ExplicitDynamics<Dim> sim(test::block_case(soft_block<Dim>(0.0)));
+  Simulation<Dim> sim(test::block_case(soft_block<Dim>(0.0)));
   const double theta0 = 1e-3;
   for (Index i = 0; i < sim.cloud().size(); ++i) sim.state().micro_rotation[i].setConstant(theta0);
   sim.refresh(true);
@@ -70,7 +70,7 @@ void no_cosserat_no_restoring() {
 
 template <int Dim>
 void rigid_rotation_stays_stress_free() {
-  ExplicitDynamics<Dim> sim(test::block_case(soft_block<Dim>(1e9)));
+  Simulation<Dim> sim(test::block_case(soft_block<Dim>(1e9)));
   Rot<Dim> theta;
   theta.setConstant(1e-4);
   for (Index i = 0; i < sim.cloud().size(); ++i) {

@@ -12,7 +12,7 @@
 #include <cstdio>
 
 #include "muppm/loads/symmetry.hpp"
-#include "muppm/solvers/explicit_dynamics.hpp"
+#include "muppm/solvers/simulation.hpp"
 #include "support/test_cases.hpp"
 
 using namespace muppm;
@@ -49,7 +49,7 @@ test::Block patch_block(const Patch& p) {
 Case patch_case(const Patch& p) {
   test::Block b = patch_block(p);
   if (p.step_factor > 0.0) {
-    const double limit = ExplicitDynamics<2>(test::block_case(b)).stable_step().value();
+    const double limit = Simulation<2>(test::block_case(b)).stable_step().value();
     const double step = p.step_factor * limit;
     b.end = 1000.0 * step;  // a whole number of steps: the step is not evened
     b.time_extra = fmt::format(", step: {:.17g}, override_stable_limit: true", step);
@@ -139,7 +139,7 @@ class StepMap {
     return y;
   }
 
-  ExplicitDynamics<2> sim_;
+  Simulation<2> sim_;
   std::vector<Index> moving_, draining_;
   std::array<double, 6> scale_{};
 };

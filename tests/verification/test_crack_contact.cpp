@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "muppm/solvers/explicit_dynamics.hpp"
+#include "muppm/solvers/simulation.hpp"
 #include "support/test_cases.hpp"
 
 using namespace muppm;
@@ -25,7 +25,7 @@ test::Block plate(double traction, bool cut, bool contact) {
 
 // The mean u_x of the last body column after the run.
 double edge_displacement(const test::Block& b) {
-  ExplicitDynamics<2> sim(test::block_case(b));
+  Simulation<2> sim(test::block_case(b));
   for (long k = 0; k < sim.total_steps(); ++k) sim.step(false);
   double sum = 0.0;
   int count = 0;

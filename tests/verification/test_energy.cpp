@@ -13,7 +13,7 @@ using namespace muppm;
 namespace {
 
 template <int Dim>
-void smooth_velocity(ExplicitDynamics<Dim>& sim) {
+void smooth_velocity(Simulation<Dim>& sim) {
   const double pi = std::numbers::pi;
   for (Index i = 0; i < sim.cloud().size(); ++i) {
     const auto& x = sim.cloud().position[i];
@@ -33,7 +33,7 @@ struct Balance {
 };
 
 template <int Dim>
-Balance energy_balance(ExplicitDynamics<Dim>& sim, long steps) {
+Balance energy_balance(Simulation<Dim>& sim, long steps) {
   const Energies e0 = sim.energies();
   const double E0 = e0.kinetic + e0.strain;
   double scale = std::abs(E0);
@@ -62,7 +62,7 @@ void free_body(int n) {
   b.dim = Dim;
   b.nx = b.ny = b.nz = n;
   b.end = 1.0;  // long enough for 5000 steps at the automatic step
-  ExplicitDynamics<Dim> sim(test::block_case(b));
+  Simulation<Dim> sim(test::block_case(b));
   smooth_velocity(sim);
   sim.refresh(true);
   ASSERT_GT(sim.total_steps(), 5000);
@@ -91,7 +91,7 @@ TEST(V5EnergyBalance, WorkOfTractionsAndPrescribedVelocityIsAccounted2D) {
   - face: left
     displacement: {x: 0.0}
 )";
-  ExplicitDynamics<2> sim(test::block_case(b));
+  Simulation<2> sim(test::block_case(b));
   const Balance b5 = energy_balance(sim, 5000);
   const Energies e = sim.energies();
   std::printf("2-D loaded body, 5000 steps: drift %.3e, largest error %.3e (W = %.4g J)\n", b5.drift, b5.max_error,
@@ -112,7 +112,7 @@ TEST(V5EnergyBalance, WorkOfTractionsIsAccounted3D) {
   - face: bottom
     displacement: {x: 0, y: 0, z: 0}
 )";
-  ExplicitDynamics<3> sim(test::block_case(b));
+  Simulation<3> sim(test::block_case(b));
   const Balance b5 = energy_balance(sim, 5000);
   std::printf("3-D loaded body, 5000 steps: drift %.3e, largest error %.3e\n", b5.drift, b5.max_error);
   EXPECT_GT(sim.energies().external_work, 0.0);

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <functional>
 
-#include "muppm/solvers/explicit_dynamics.hpp"
+#include "muppm/solvers/simulation.hpp"
 #include "support/test_cases.hpp"
 
 using namespace muppm;
@@ -27,7 +27,7 @@ test::Block column(int rows) {
 
 // The largest |value - exact(y)| over the body points, over `scale`.
 template <typename Value>
-double largest_error(const ExplicitDynamics<2>& sim, Value&& value, const std::function<double(double)>& exact, double scale) {
+double largest_error(const Simulation<2>& sim, Value&& value, const std::function<double(double)>& exact, double scale) {
   double worst = 0.0;
   for (Index i = 0; i < sim.cloud().size(); ++i)
     if (sim.cloud().in_body(i)) worst = std::max(worst, std::abs(value(i) - exact(sim.cloud().position[i][1])));
@@ -49,7 +49,7 @@ double steady_pressure_error(int rows, const std::string& method, const std::str
       fmt::format("  - {{face: bottom, pressure: {}, method: {}}}\n  - {{face: top, pressure: {}, method: {}}}\n", p_bottom,
                   method, p_top, method) +
       fmt::format("initial:\n  - {{pressure: {}}}\n", 0.5 * (p_bottom + p_top));
-  ExplicitDynamics<2> sim(test::block_case(b));
+  Simulation<2> sim(test::block_case(b));
   auto& fluid = *sim.fluid();
   const auto& p = fluid.state().pressure;
   for (int k = 0; k < 400; ++k) {
@@ -141,7 +141,7 @@ double gravity_column_error(int rows, const std::string& method) {
       fmt::format(
           "  - {{face: bottom, displacement: {{y: 0}}, method: {0}}}\n  - {{face: top, displacement: {{y: 0}}, method: {0}}}\n",
           method);
-  ExplicitDynamics<2> sim(test::block_case(b));
+  Simulation<2> sim(test::block_case(b));
   for (long k = 0; k < sim.total_steps(); ++k) sim.step(false);
   const auto& m = sim.spec().material;
   const double rho = m.dry_density(), modulus = m.lambda + 2.0 * m.shear;
@@ -182,7 +182,7 @@ TEST(Faces, BlockCompressedThroughItsFacesCarriesAUniformTotalStress) {
       "boundaries:\n  - {face: left, symmetry: true}\n  - {face: bottom, symmetry: true}\n"
       "  - {face: right, displacement: {x: 0}}\n"
       "  - {face: top, displacement: {y: {function: ramp_hold, value: -2.0e-5, ramp_time: 0.3}}}\n";
-  ExplicitDynamics<2> sim(test::block_case(b));
+  Simulation<2> sim(test::block_case(b));
   for (long k = 0; k < sim.total_steps(); ++k) sim.step(false);
   sim.refresh(false);
   const auto& s = sim.state();

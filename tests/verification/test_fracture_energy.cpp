@@ -14,7 +14,7 @@ using namespace muppm;
 namespace {
 
 template <int Dim>
-bool separated(const ExplicitDynamics<Dim>& sim, double x_mid) {
+bool separated(const Simulation<Dim>& sim, double x_mid) {
   const auto& fam = sim.family();
   const auto& X = sim.cloud().position;
   for (Index i = 0; i < sim.cloud().size(); ++i)
@@ -61,7 +61,7 @@ fracture:
     velocity: {{x: {{function: ramp_hold, value: 0.1, ramp_time: 2.0e-4}}}}
 )",
                         Dim == 3 ? ", -1" : "", x_mid - band - 1e-9, Dim == 3 ? ", 1" : "", x_mid + band + 1e-9, g_cr, cracks);
-  ExplicitDynamics<Dim> sim(test::block_case(b));
+  Simulation<Dim> sim(test::block_case(b));
   const long precut = sim.broken_bonds();
   EXPECT_GT(precut, 0);
   EXPECT_FALSE(separated(sim, x_mid));

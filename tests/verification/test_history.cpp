@@ -9,7 +9,7 @@
 
 #include "muppm/core/archive.hpp"
 #include "muppm/io/node_reader.hpp"
-#include "muppm/solvers/explicit_dynamics.hpp"
+#include "muppm/solvers/simulation.hpp"
 #include "support/test_cases.hpp"
 
 using namespace muppm;
@@ -70,7 +70,7 @@ test::Block pulled_plate(const std::string& model) {
 }  // namespace
 
 TEST(SolidHistory, TheElasticModelKeepsNone) {
-  ExplicitDynamics<2> sim(test::block_case(pulled_plate("micropolar_elastic")));
+  Simulation<2> sim(test::block_case(pulled_plate("micropolar_elastic")));
   EXPECT_EQ(sim.model().history_count(), 0);
   EXPECT_TRUE(sim.state().history.empty());
 }
@@ -79,8 +79,8 @@ TEST(SolidHistory, TheElasticModelKeepsNone) {
 // and after the plate is let go well above it; and it changes the response (the plate softens).
 TEST(SolidHistory, IsStoredCommittedAndActs) {
   ASSERT_TRUE(registered);
-  ExplicitDynamics<2> sim(test::block_case(pulled_plate("test_remembering")));
-  ExplicitDynamics<2> elastic(test::block_case(pulled_plate("micropolar_elastic")));
+  Simulation<2> sim(test::block_case(pulled_plate("test_remembering")));
+  Simulation<2> elastic(test::block_case(pulled_plate("micropolar_elastic")));
   ASSERT_EQ(sim.state().history.size(), static_cast<std::size_t>(sim.cloud().size()));
   std::vector<double> largest(sim.cloud().size(), 0.0);
   for (long k = 0; k < sim.total_steps(); ++k) {
@@ -103,11 +103,11 @@ TEST(SolidHistory, IsStoredCommittedAndActs) {
   EXPECT_GT(difference, 0.05 * moved);  // the softened plate moves otherwise
 }
 
-// A run checkpointed halfway (the archive of ExplicitDynamics) and restored into a new solver goes
+// A run checkpointed halfway (the archive of Simulation) and restored into a new solver goes
 // on exactly as the uninterrupted one: the history is part of the state.
 TEST(SolidHistory, RestartsExactly) {
   const Case c = test::block_case(pulled_plate("test_remembering"));
-  ExplicitDynamics<2> whole(c), first(c), second(c);
+  Simulation<2> whole(c), first(c), second(c);
   const long half = whole.total_steps() / 2;
   for (long k = 0; k < whole.total_steps(); ++k) whole.step(false);
   for (long k = 0; k < half; ++k) first.step(false);

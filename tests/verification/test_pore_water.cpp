@@ -35,7 +35,7 @@ test::Block fluid_block(const std::string& fluid, int n = 12, double G = 0.5) {
 
 // The fluid pieces of a case, driven by hand.
 struct FluidRig {
-  ExplicitDynamics<2> sim;
+  Simulation<2> sim;
   PoreFluid<2> fluid;
   FluidContext<2> ctx;
   FlowStabilization stab;
@@ -188,7 +188,7 @@ TEST(PoreForces, ZeroTotalStressBalancesTheInitialSuction) {
   for (bool balanced : {true, false}) {
     test::Block b = fluid_block(unsaturated_fluid, 14);
     b.extra += std::string("initial:\n  - {pressure: -5.0e4") + (balanced ? ", effective_stress: zero_total_stress" : "") + "}\n";
-    ExplicitDynamics<2> sim(test::block_case(b));
+    Simulation<2> sim(test::block_case(b));
     const auto& s = sim.state();
     const double face_force = 5e4 * sim.spec().spacing;  // order of a face point's push (per unit thickness)
     Vec<2> net = Vec<2>::Zero();
@@ -218,7 +218,7 @@ TEST(PoreForces, ZeroTotalStressBalancesTheInitialSuction) {
 TEST(PoreForces, AreTheWorkConjugatesOfTheVolumeChangeNextToACrack) {
   test::Block b = fluid_block(unsaturated_fluid, 14);
   b.extra += "fracture:\n  energy_release_rate: 1.0e6\n  precracks:\n    - {from: [-0.01, 0.035], to: [0.04, 0.035]}\n";
-  ExplicitDynamics<2> sim(test::block_case(b));
+  Simulation<2> sim(test::block_case(b));
   PoreFluid<2> fluid(sim.spec(), sim.mesh());
   fluid.start(sim.mesh(), sim.state());
   auto& f = fluid.state();
@@ -274,7 +274,7 @@ TEST(PoreForces, CrackPressurePushesTheFacesWithItsTraction) {
     test::Block b = fluid_block(saturated_fluid, 24);
     b.factor = factor;
     b.extra += "fracture:\n  energy_release_rate: 1.0e6\n  precracks:\n    - {from: [-0.01, 0.06], to: [0.13, 0.06]}\n";
-    ExplicitDynamics<2> sim(test::block_case(b));
+    Simulation<2> sim(test::block_case(b));
     PoreFluid<2> fluid(sim.spec(), sim.mesh());
     fluid.start(sim.mesh(), sim.state());
     auto& f = fluid.state();
@@ -374,7 +374,7 @@ namespace {
 // compute_bulk_rates, for a rough pressure field (mobility varying point to point) with the
 // skeleton at rest: the largest difference and the largest value.
 template <int Dim>
-std::pair<double, double> assembled_vs_explicit_divergence(const ExplicitDynamics<Dim>& sim, PoreFluid<Dim>& fluid,
+std::pair<double, double> assembled_vs_explicit_divergence(const Simulation<Dim>& sim, PoreFluid<Dim>& fluid,
                                                            const FluidContext<Dim>& ctx, const FlowStabilization& stab) {
   auto& f = fluid.state();
   const auto& cloud = sim.cloud();
@@ -482,7 +482,7 @@ TEST(ImplicitBulk, AssembledOperatorIsTheExplicitDivergence3D) {
       "  hydraulic_conductivity: 1.0e-7\n  retention: {air_entry_pressure: 5.0e4, n: 1.8}\n"
       "boundaries:\n  - {face: left, symmetry: true}\n  - {face: front, symmetry: true}\n"
       "  - {face: top, pressure: -2.0e4}\n";
-  ExplicitDynamics<3> sim(test::block_case(b));
+  Simulation<3> sim(test::block_case(b));
   PoreFluid<3> fluid(sim.spec(), sim.mesh());
   FluidContext<3> ctx{Vec<3>(0.0, -9810.0, 0.0), sim.spec().spacing, sim.spec().material.porosity};
   const FlowStabilization stab = flow_stabilization(3, sim.spec().fluid.stabilization, sim.spec().horizon, 1.0);

@@ -4,7 +4,7 @@
 // step 1 before the masses were scaled ahead of the first step's accelerations).
 #include <gtest/gtest.h>
 
-#include "muppm/solvers/explicit_dynamics.hpp"
+#include "muppm/solvers/simulation.hpp"
 #include "support/test_cases.hpp"
 
 using namespace muppm;
@@ -12,7 +12,7 @@ using namespace muppm;
 namespace {
 
 // The mean u_x of the points whose x lies in [lo, hi].
-double mean_ux(const ExplicitDynamics<2>& sim, double lo, double hi) {
+double mean_ux(const Simulation<2>& sim, double lo, double hi) {
   double sum = 0.0;
   int count = 0;
   for (Index i = 0; i < sim.cloud().size(); ++i) {
@@ -27,7 +27,7 @@ double mean_ux(const ExplicitDynamics<2>& sim, double lo, double hi) {
 }  // namespace
 
 TEST(QuasiStatic, StepLoadNeverOvershootsTheStaticAnswer) {
-  ExplicitDynamics<2> sim(test::block_case(test::loaded_plate(1.0e6)));
+  Simulation<2> sim(test::block_case(test::loaded_plate(1.0e6)));
   const double sigma = 1.0e6, E = 2.0e10, nu = 0.2;
   const double edge_static = sigma * (1 - nu * nu) / E * 0.1975;  // u_x = eps_xx x at the last body column
   std::vector<double> edge, layer;

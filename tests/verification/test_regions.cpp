@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "muppm/solvers/explicit_dynamics.hpp"
+#include "muppm/solvers/simulation.hpp"
 #include "support/test_cases.hpp"
 
 using namespace muppm;
@@ -22,7 +22,7 @@ test::Block block(const std::string& extra) {
   return b;
 }
 
-Index count_in(const Case& c, const ExplicitDynamics<2>& sim, const std::string& name) {
+Index count_in(const Case& c, const Simulation<2>& sim, const std::string& name) {
   const Region* r = c.find_region(name);
   Index n = 0;
   for (Index i = 0; i < sim.cloud().size(); ++i) n += r->contains(sim.cloud().position[i].data(), i, 2, 1e-12) ? 1 : 0;
@@ -31,7 +31,7 @@ Index count_in(const Case& c, const ExplicitDynamics<2>& sim, const std::string&
 
 std::string case_error(const std::string& extra) {
   try {
-    ExplicitDynamics<2> sim(test::block_case(block(extra)));
+    Simulation<2> sim(test::block_case(block(extra)));
   } catch (const CaseError& e) {
     return e.what();
   }
@@ -47,7 +47,7 @@ TEST(Regions, ShapesHoldTheirPoints) {
                              "  right_half: {half_space: {point: [0.1, 0], normal: [2, 0]}}\n"
                              "  three: {points: [7, 3, 5]}\n"
                              "  strip: {box: {min: [0, 0.04], max: [0.2, 0.06]}}\n"));
-  ExplicitDynamics<2> sim(c);
+  Simulation<2> sim(c);
   const double dx = 0.005;
   // The disc's points: pi r^2 / dx^2 = 50.3 within a ring of cells.
   const double disc = std::numbers::pi * 0.02 * 0.02 / (dx * dx);
@@ -77,7 +77,7 @@ TEST(Regions, FaceEntryCoversItsPartOfTheFace) {
       "boundaries:\n  - {face: top, region: pad, velocity: {y: -1.0}}\n  - {face: bottom, displacement: {x: 0, y: 0}}\n");
   b.end = 3e-5;  // the P wave (about 1600 m/s) runs 0.05 m: not to the far edge, 0.08 m from the pad
   const Case c = test::block_case(b);
-  ExplicitDynamics<2> sim(c);
+  Simulation<2> sim(c);
   Index top_layer = 0;
   for (Index i = 0; i < sim.cloud().size(); ++i) {
     if (sim.cloud().layer[i] != 0) continue;
@@ -104,7 +104,7 @@ TEST(Regions, BodyForceOnAllIsGravity) {
   const double g = -9.81e4;  // large, for a displacement far above round-off in 1e-4 s
   test::Block with_gravity = block(fmt::format("gravity: [0, {}]\n", g));
   test::Block with_load = block(fmt::format("loads:\n  - {{body_force: {{y: {}}}}}\n", 2000 * (1 - 0.2) * g));
-  ExplicitDynamics<2> a(test::block_case(with_gravity)), b(test::block_case(with_load));
+  Simulation<2> a(test::block_case(with_gravity)), b(test::block_case(with_load));
   for (long k = 0; k < a.total_steps(); ++k) a.step(false), b.step(false);
   double largest = 0.0, difference = 0.0;
   for (Index i = 0; i < a.cloud().size(); ++i) {
@@ -122,7 +122,7 @@ TEST(Regions, PrescribedVelocityOnBodyPoints) {
       "loads:\n  - {region: core, velocity: {x: 2.0}}\n");
   b.end = 3e-5;  // the waves from the core do not reach the corners
   const Case c = test::block_case(b);
-  ExplicitDynamics<2> sim(c);
+  Simulation<2> sim(c);
   for (long k = 0; k < sim.total_steps(); ++k) sim.step(false);
   const Region& core = *c.find_region("core");
   int inside = 0;
@@ -145,7 +145,7 @@ TEST(Regions, PrescribedPressureOnBodyPoints) {
       "loads:\n  - {region: well, pressure: 1.0e5}\n");
   b.end = 1e-3;
   const Case c = test::block_case(b);
-  ExplicitDynamics<2> sim(c);
+  Simulation<2> sim(c);
   for (long k = 0; k < sim.total_steps(); ++k) sim.step(false);
   const auto& p = sim.fluid()->state().pressure;
   const Region& well = *c.find_region("well");

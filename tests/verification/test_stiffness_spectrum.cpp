@@ -30,7 +30,7 @@ double generalized_force(const SolidState<Dim>& s, Index i, int d) {
 
 // K = -dF/dq by central differences (exact for the linear part; the quadratic term of Y cancels).
 template <int Dim>
-Eigen::MatrixXd stiffness(ExplicitDynamics<Dim>& sim) {
+Eigen::MatrixXd stiffness(Simulation<Dim>& sim) {
   const Index n = sim.cloud().size();
   const int p = dofs_per_point<Dim>;
   const int size = n * p;
@@ -69,7 +69,7 @@ struct Spectrum {
 
 template <int Dim>
 Spectrum spectrum(double G, int n) {
-  ExplicitDynamics<Dim> sim(test::block_case(patch<Dim>(G, n)));
+  Simulation<Dim> sim(test::block_case(patch<Dim>(G, n)));
   Eigen::MatrixXd K = stiffness(sim);
   // Make the rotational DOFs comparable with the translational ones (scale by the spacing).
   const int p = dofs_per_point<Dim>;
@@ -91,7 +91,7 @@ template <int Dim>
 void stable_step_is_conservative(double G, double mu_c, int n) {
   auto b = patch<Dim>(G, n);
   b.mu_c = mu_c;
-  ExplicitDynamics<Dim> sim(test::block_case(b));
+  Simulation<Dim> sim(test::block_case(b));
   Eigen::MatrixXd K = stiffness(sim);
   const int p = dofs_per_point<Dim>;
   Eigen::VectorXd inv_sqrt_mass(K.rows());

@@ -22,7 +22,7 @@ void set_dof(SolidState<2>& s, Index i, int d, double value) {
 }
 
 // -dF/dq over the body points' degrees of freedom, the layer points slaved to their images.
-Eigen::MatrixXd body_stiffness(ExplicitDynamics<2>& sim, std::vector<Index>& body) {
+Eigen::MatrixXd body_stiffness(Simulation<2>& sim, std::vector<Index>& body) {
   for (Index i = 0; i < sim.cloud().size(); ++i)
     if (sim.cloud().in_body(i)) body.push_back(i);
   const int size = 3 * static_cast<int>(body.size());
@@ -59,7 +59,7 @@ TEST(SymmetryLayers, StiffnessStaysSymmetricAndPositive) {
   b.extra =
       "boundaries:\n  - {face: left, symmetry: true}\n  - {face: right, symmetry: true}\n"
       "  - {face: bottom, symmetry: true}\n  - {face: top, traction: {y: 0}}\n";
-  ExplicitDynamics<2> sim(test::block_case(b));
+  Simulation<2> sim(test::block_case(b));
   EXPECT_GT(sim.cloud().mirrors.size(), 0u);
   std::vector<Index> body;
   Eigen::MatrixXd K = body_stiffness(sim, body);

@@ -32,7 +32,7 @@ double pulse_speed(int polarization, const WaveSetup& w) {
   for (std::string face :
        Dim == 2 ? std::vector<std::string>{"bottom", "top"} : std::vector<std::string>{"bottom", "top", "back", "front"})
     b.extra += fmt::format("  - face: {}\n    displacement: {{{}}}\n", face, holds);
-  ExplicitDynamics<Dim> sim(test::block_case(b));
+  Simulation<Dim> sim(test::block_case(b));
   for (Index i = 0; i < sim.cloud().size(); ++i) {
     const double s = (sim.cloud().position[i][0] - w.x0) / w.width;
     sim.state().velocity[i][polarization] = 0.01 * std::exp(-s * s);
@@ -97,7 +97,7 @@ double stress_behind_front(const std::string& load, double y_lo, double y_hi) {
   b.ny = 60;   // 0.3 m tall
   b.end = 1.0e-4;
   b.extra = "boundaries:\n" + load;
-  ExplicitDynamics<2> sim(test::block_case(b));
+  Simulation<2> sim(test::block_case(b));
   while (sim.steps_done() < sim.total_steps()) sim.step(false);
   double sum = 0.0;
   int count = 0;

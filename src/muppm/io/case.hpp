@@ -13,6 +13,7 @@
 #include "muppm/loads/time_function.hpp"
 #include "muppm/physics/material.hpp"
 #include "muppm/physics/pore_water.hpp"
+#include "muppm/solvers/fluid_numerics.hpp"
 
 namespace muppm {
 
@@ -143,6 +144,7 @@ struct Case {
   std::vector<InitialSpec> initial;
   FractureSpec fracture;
   FluidSpec fluid;
+  FluidNumerics fluid_numerics;            // fluid.order, fracture_flow, bulk_flow, safety
   std::optional<InjectionSpec> injection;  // in the fluid section
   // fluid.crack_pressure: every fracture space's pressure prescribed as a function of time (Pa), no
   // fracture flow (static checks of a pressurised crack); null: the fracture flow (13).

@@ -794,17 +794,17 @@ class CaseReader {
     const std::string order = r.string("order", "solid_first");
     if (order != "solid_first" && order != "fluid_first")
       r.error("order", fmt::format("unknown order '{}' (solid_first or fluid_first)", order));
-    f.fluid_first = order == "fluid_first";
+    c_.fluid_numerics.fluid_first = order == "fluid_first";
     const std::string fracture_flow = r.string("fracture_flow", "implicit");
     if (fracture_flow != "implicit" && fracture_flow != "explicit")
       r.error("fracture_flow", fmt::format("unknown fracture_flow '{}' (implicit or explicit)", fracture_flow));
-    f.fracture_implicit = fracture_flow == "implicit";
+    c_.fluid_numerics.fracture_implicit = fracture_flow == "implicit";
     const std::string bulk_flow = r.string("bulk_flow", "explicit");
     if (bulk_flow != "implicit" && bulk_flow != "explicit")
       r.error("bulk_flow", fmt::format("unknown bulk_flow '{}' (explicit or implicit)", bulk_flow));
-    f.bulk_implicit = bulk_flow == "implicit";
-    f.safety = r.number("safety", 0.5);
-    r.require_range("safety", f.safety, 1e-6, 1.0);
+    c_.fluid_numerics.bulk_implicit = bulk_flow == "implicit";
+    c_.fluid_numerics.safety = r.number("safety", 0.5);
+    r.require_range("safety", c_.fluid_numerics.safety, 1e-6, 1.0);
     read_crack_compliance(r, f);
     read_injection(r);
     r.mark_known("crack_pressure");
@@ -834,7 +834,7 @@ class CaseReader {
         f.crack_compliance = factor;
     }
     r.mark_known("crack_compliance");
-    if (f.crack_compliance > 0.0 && !f.fracture_implicit)
+    if (f.crack_compliance > 0.0 && !c_.fluid_numerics.fracture_implicit)
       r.error("crack_compliance", "the crack-compliance coupling needs fracture_flow: implicit");
   }
 
@@ -922,7 +922,8 @@ class CaseReader {
   void check_dry_bulk_keys() {
     if (!c_.fluid.enabled || c_.fluid.bulk_water) return;
     NodeReader f = root_.child("fluid");
-    if (c_.fluid.bulk_implicit) f.error("bulk_flow", "the bulk holds no pore water (bulk_water: false): no bulk flow to solve");
+    if (c_.fluid_numerics.bulk_implicit)
+      f.error("bulk_flow", "the bulk holds no pore water (bulk_water: false): no bulk flow to solve");
     for (const auto& init : c_.initial)
       if (init.pressure)
         f.error("bulk_water", "an initial pore pressure needs pore water in the bulk (bulk_water: true); use fracture_pressure");

@@ -20,10 +20,7 @@ FlowStabilization flow_stabilization(int dim, double G, double horizon, double t
 
 template <int Dim>
 void compute_fluid_shape(const SolidMesh<Dim>& mesh, FluidState<Dim>& f) {
-  const auto& X = mesh.cloud.position;
-  const auto& V = mesh.cloud.volume;
-  const Family& fam = mesh.family;
-  const Index n = mesh.cloud.size();
+  const auto [X, V, fam, n] = point_loop(mesh);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     Mat<Dim> K = Mat<Dim>::Zero();
@@ -95,10 +92,7 @@ void update_fracture_constitutive(const FluidSpec& spec, const FluidContext<Dim>
 
 template <int Dim>
 void compute_fracture_norm(const SolidMesh<Dim>& mesh, FluidState<Dim>& f) {
-  const auto& X = mesh.cloud.position;
-  const auto& V = mesh.cloud.volume;
-  const Family& fam = mesh.family;
-  const Index n = mesh.cloud.size();
+  const auto [X, V, fam, n] = point_loop(mesh);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     if (!f.has_fracture[i]) {
@@ -120,10 +114,7 @@ void compute_fracture_norm(const SolidMesh<Dim>& mesh, FluidState<Dim>& f) {
 
 template <int Dim>
 void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, FluidState<Dim>& f) {
-  const auto& X = mesh.cloud.position;
-  const auto& V = mesh.cloud.volume;
-  const Family& fam = mesh.family;
-  const Index n = mesh.cloud.size();
+  const auto [X, V, fam, n] = point_loop(mesh);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     Vec<Dim> sum = Vec<Dim>::Zero();
@@ -157,10 +148,7 @@ void complete_layer_gradients(const FluidContext<Dim>& ctx, const std::vector<Mi
 template <int Dim>
 void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
                         FluidState<Dim>& f) {
-  const auto& X = mesh.cloud.position;
-  const auto& V = mesh.cloud.volume;
-  const Family& fam = mesh.family;
-  const Index n = mesh.cloud.size();
+  const auto [X, V, fam, n] = point_loop(mesh);
   const double half_g = 0.5 * stab.G;
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
@@ -202,7 +190,7 @@ void compute_fracture_rates(const SolidMesh<Dim>& mesh, const FluidContext<Dim>&
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
   const Index count = static_cast<Index>(points.size());
-  const double exchange_factor = 2.0 / (ctx.spacing * ctx.spacing);  // (14): 2 M (p_f - p) / d^2
+  const double exchange_factor = ctx.exchange_factor();  // (14): 2 M (p_f - p) / d^2
 #pragma omp parallel for schedule(static)
   for (Index k = 0; k < count; ++k) {
     const Index i = points[k];
@@ -233,7 +221,7 @@ void finish_fracture_step(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& c
   const auto& X = mesh.cloud.position;
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
-  const double exchange_factor = 2.0 / (ctx.spacing * ctx.spacing);
+  const double exchange_factor = ctx.exchange_factor();
   for (Index i : points) {
     f.exchange[i] = 0.0;
     if (!f.prescribed[i]) {
@@ -301,7 +289,7 @@ FluidStableSteps fluid_stable_steps(const SolidMesh<Dim>& mesh, const FlowStabil
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
   const Index n = mesh.cloud.size();
-  const double exchange_factor = 2.0 / (ctx.spacing * ctx.spacing);
+  const double exchange_factor = ctx.exchange_factor();
   // The correspondence flow behaves like a bond-based diffusion of micro-conductivity c_p; the
   // stabilization adds G of it. The row sum of that diffusion over-estimates the largest
   // eigenvalue about fourfold on the grid (test_pore_water.cpp, StableStepBoundsTheFlowOperator:
@@ -327,28 +315,19 @@ FluidStableSteps fluid_stable_steps(const SolidMesh<Dim>& mesh, const FlowStabil
   return {bulk, fracture};
 }
 
+namespace {
+
+// The crack pressure S_rf p_f each point's broken bonds carry: its own where it has a fracture
+// space; else, where its broken bonds reach fractured points (a row further from the crack
+// whose bonds across it broke too), their mean, weighted as the bonds; else none (NaN). Every
+// bond across a crack then carries it, so a uniform p_f pushes each face with p_f per unit area
+// (test PoreForces.CrackPressurePushesTheFacesWithItsTraction); over the bonds between the two
+// fractured rows alone the push was 15 % of that at delta = 3 dx.
 template <int Dim>
-void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, const SolidState<Dim>& solid,
-                         std::vector<double>& crack, Array<Vec<Dim>>& force, Array<Rot<Dim>>& moment) {
-  const auto& X = mesh.cloud.position;
+void crack_pressure_seen(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, std::vector<double>& crack) {
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
   const Index n = mesh.cloud.size();
-  // Intact bonds carry the bulk pressure with the skeleton's own K^-1, the exact counterpart of
-  // the volume change tr(eps) that drives the pressure (12): the coupling then stores the water's
-  // energy instead of creating it (a point without correspondence strain has no volume change,
-  // so no bulk term). Broken bonds carry the crack's pressure (9) with K^p, so a pressurised
-  // crack pushes its faces apart.
-  auto bulk_term = [&](Index i) {
-    if (!solid.shape_ok[i] || f.dry[i]) return 0.0;
-    return std::isnan(f.face_load[i]) ? f.saturation[i] * f.pressure[i] : f.face_load[i];
-  };
-  // The crack pressure S_rf p_f each point's broken bonds carry: its own where it has a fracture
-  // space; else, where its broken bonds reach fractured points (a row further from the crack
-  // whose bonds across it broke too), their mean, weighted as the bonds; else none (NaN). Every
-  // bond across a crack then carries it, so a uniform p_f pushes each face with p_f per unit area
-  // (test PoreForces.CrackPressurePushesTheFacesWithItsTraction); over the bonds between the two
-  // fractured rows alone the push was 15 % of that at delta = 3 dx.
   crack.resize(n);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
@@ -367,6 +346,24 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
     }
     if (weight > 0.0) crack[i] = weighted / weight;
   }
+}
+
+}  // namespace
+
+template <int Dim>
+void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, const SolidState<Dim>& solid,
+                         std::vector<double>& crack, Array<Vec<Dim>>& force, Array<Rot<Dim>>& moment) {
+  const auto [X, V, fam, n] = point_loop(mesh);
+  // Intact bonds carry the bulk pressure with the skeleton's own K^-1, the exact counterpart of
+  // the volume change tr(eps) that drives the pressure (12): the coupling then stores the water's
+  // energy instead of creating it (a point without correspondence strain has no volume change,
+  // so no bulk term). Broken bonds carry the crack's pressure (9) with K^p, so a pressurised
+  // crack pushes its faces apart.
+  auto bulk_term = [&](Index i) {
+    if (!solid.shape_ok[i] || f.dry[i]) return 0.0;
+    return std::isnan(f.face_load[i]) ? f.saturation[i] * f.pressure[i] : f.face_load[i];
+  };
+  crack_pressure_seen(mesh, f, crack);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     const double bulk_i = bulk_term(i);

@@ -30,6 +30,8 @@ struct FluidContext {
   Vec<Dim> water_weight = Vec<Dim>::Zero();
   double spacing = 0.0;
   double porosity = 0.0;
+  // The exchange (14) per mobility and pressure difference, 2 / d^2 (d the grid spacing).
+  double exchange_factor() const { return 2.0 / (spacing * spacing); }
 };
 
 // K^p_i over all bonds (intact or not: water flows across cracks) and its inverse (§2), and the

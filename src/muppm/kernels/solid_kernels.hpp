@@ -25,6 +25,19 @@ struct SolidMesh {
   const BondState& bonds;
 };
 
+// What a loop over the points reads of the mesh, for `const auto [X, V, fam, n] = point_loop(mesh);`.
+template <int Dim>
+struct PointLoop {
+  const Array<Vec<Dim>>& X;      // reference positions
+  const std::vector<double>& V;  // volumes
+  const Family& fam;
+  Index n;  // points
+};
+template <int Dim>
+PointLoop<Dim> point_loop(const SolidMesh<Dim>& mesh) {
+  return {mesh.cloud.position, mesh.cloud.volume, mesh.family, mesh.cloud.size()};
+}
+
 // Solid shape tensor K_i over intact bonds, its inverse and the conditioning flag (§2), for every
 // point or, with `only`, for the listed points (those that lost bonds).
 template <int Dim>

@@ -142,14 +142,11 @@ struct FluidSpec {
   double stabilization = 0.5;           // G of the flow states (38)-(39); default the material's
   double residual_aperture = 1e-6;      // a_min (m) under the width used for fracture storage and flow
   double cavitation_pressure = -1.0e5;  // p_c (Pa) of a saturated fracture space's water (27c); -inf: never
-  bool fluid_first = false;             // order of the fractional step (formulation.md §8)
-  bool fracture_implicit = true;        // backward Euler for the fracture spaces (else explicit, sub-cycled)
-  bool bulk_implicit = false;           // backward Euler for the bulk pressure (else explicit, sub-cycled)
   // Fracture-solid coupling (docs/hydraulic-fracture.md): 0 the sequential split; > 0 the
   // implicit fracture step also stores water in the crack's estimated compliance (this factor
   // times that of a straight, uniformly pressurised crack of the fracture spaces' length).
   double crack_compliance = 0.0;
-  double safety = 0.5;  // factor on the fluid's explicit stable step
+  // How it is stepped: FluidNumerics (solvers/fluid_numerics.hpp).
 };
 
 // Water per unit point volume in a fracture space of fraction A at pressure p (its own

@@ -211,57 +211,65 @@ void make_pattern(BulkSystem& sys, const std::vector<unsigned char>& condition, 
   sys.pattern_ready = true;
 }
 
+// The step's matrix, numbered and factorised for step h: storage / h plus the divergence's rows;
+// a pressure face's row its condition.
+template <int Dim>
+void factorise_bulk_system(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
+                           const std::vector<MirrorPair>& mirrors, double h, BulkSystem& sys, const FluidState<Dim>& f) {
+  const Index n = mesh.cloud.size();
+  // Unknowns: every point but the mirrors (they take their images'). A pressure face's point is
+  // an unknown whose row is its face's condition, scaled as a storage row: p = p_b, or reflected
+  // p + p_image = 2 p_b (§7); its value then follows the step's end, and the factorisation
+  // holds while the face's value changes.
+  std::vector<unsigned char> mirrored(n, 0);
+  for (const auto& m : mirrors) mirrored[m.point] = 1;
+  sys.unknown.assign(n, -1);
+  sys.points.clear();
+  for (Index i = 0; i < n; ++i)
+    if (!mirrored[i]) {
+      sys.unknown[i] = static_cast<Index>(sys.points.size());
+      sys.points.push_back(i);
+    }
+  assemble_bulk_rows(mesh, stab, ctx, f, mirrors, sys.unknown, sys.rows);
+  const Index count = static_cast<Index>(sys.points.size());
+  std::vector<unsigned char> condition(count, 0);
+  std::vector<Index> image(count, -1);
+  for (Index r = 0; r < count; ++r) {
+    const Index i = sys.points[r];
+    condition[r] = f.prescribed[i];
+    if (f.prescribed[i] && f.pressure_image[i] >= 0) image[r] = sys.unknown[f.pressure_image[i]];
+  }
+  if (!sys.pattern_ready) make_pattern(sys, condition, image);
+  double* values = sys.matrix.valuePtr();
+  std::fill(values, values + sys.matrix.nonZeros(), 0.0);
+  sys.offset.resize(count);
+  sys.condition_scale.assign(count, 0.0);
+#pragma omp parallel for schedule(static)
+  for (Index r = 0; r < count; ++r) {  // each row's entries are its own: no two rows share a value
+    const Index i = sys.points[r];
+    sys.offset[r] = sys.rows.constant[r];
+    for (std::size_t k = 0; k < sys.positions[r].size(); ++k) values[sys.positions[r][k]] += sys.rows.coefficients[r][k];
+    if (!condition[r]) {
+      values[sys.diagonal_position[r]] += f.storage[i] / h;
+      continue;
+    }
+    sys.condition_scale[r] = (f.storage[i] > 0.0 ? f.storage[i] : 1.0) / h;  // incompressible and saturated: no storage
+    values[sys.diagonal_position[r]] += sys.condition_scale[r];
+    if (image[r] >= 0) values[sys.image_position[r]] += sys.condition_scale[r];
+  }
+  sys.solver.factorize(sys.matrix);
+  if (sys.solver.info() != Eigen::Success) throw InstabilityError("the implicit bulk-flow system could not be factorised");
+  sys.factorised_step = h;
+}
+
 }  // namespace
 
 template <int Dim>
 void implicit_bulk_step(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
                         const std::vector<MirrorPair>& mirrors, double h, bool reuse, BulkSystem& sys, FluidState<Dim>& f) {
   const Index n = mesh.cloud.size();
-  if (!(reuse && sys.factorised_step == h && static_cast<Index>(sys.unknown.size()) == n)) {
-    // Unknowns: every point but the mirrors (they take their images'). A pressure face's point is
-    // an unknown whose row is its face's condition, scaled as a storage row: p = p_b, or reflected
-    // p + p_image = 2 p_b (§7); its value then follows the step's end, and the factorisation
-    // holds while the face's value changes.
-    std::vector<unsigned char> mirrored(n, 0);
-    for (const auto& m : mirrors) mirrored[m.point] = 1;
-    sys.unknown.assign(n, -1);
-    sys.points.clear();
-    for (Index i = 0; i < n; ++i)
-      if (!mirrored[i]) {
-        sys.unknown[i] = static_cast<Index>(sys.points.size());
-        sys.points.push_back(i);
-      }
-    assemble_bulk_rows(mesh, stab, ctx, f, mirrors, sys.unknown, sys.rows);
-    const Index count = static_cast<Index>(sys.points.size());
-    std::vector<unsigned char> condition(count, 0);
-    std::vector<Index> image(count, -1);
-    for (Index r = 0; r < count; ++r) {
-      const Index i = sys.points[r];
-      condition[r] = f.prescribed[i];
-      if (f.prescribed[i] && f.pressure_image[i] >= 0) image[r] = sys.unknown[f.pressure_image[i]];
-    }
-    if (!sys.pattern_ready) make_pattern(sys, condition, image);
-    double* values = sys.matrix.valuePtr();
-    std::fill(values, values + sys.matrix.nonZeros(), 0.0);
-    sys.offset.resize(count);
-    sys.condition_scale.assign(count, 0.0);
-#pragma omp parallel for schedule(static)
-    for (Index r = 0; r < count; ++r) {  // each row's entries are its own: no two rows share a value
-      const Index i = sys.points[r];
-      sys.offset[r] = sys.rows.constant[r];
-      for (std::size_t k = 0; k < sys.positions[r].size(); ++k) values[sys.positions[r][k]] += sys.rows.coefficients[r][k];
-      if (!condition[r]) {
-        values[sys.diagonal_position[r]] += f.storage[i] / h;
-        continue;
-      }
-      sys.condition_scale[r] = (f.storage[i] > 0.0 ? f.storage[i] : 1.0) / h;  // incompressible and saturated: no storage
-      values[sys.diagonal_position[r]] += sys.condition_scale[r];
-      if (image[r] >= 0) values[sys.image_position[r]] += sys.condition_scale[r];
-    }
-    sys.solver.factorize(sys.matrix);
-    if (sys.solver.info() != Eigen::Success) throw InstabilityError("the implicit bulk-flow system could not be factorised");
-    sys.factorised_step = h;
-  }
+  if (!(reuse && sys.factorised_step == h && static_cast<Index>(sys.unknown.size()) == n))
+    factorise_bulk_system(mesh, stab, ctx, mirrors, h, sys, f);
   Eigen::VectorXd rhs(static_cast<Index>(sys.points.size()));
   for (std::size_t r = 0; r < sys.points.size(); ++r) {
     const Index i = sys.points[r];

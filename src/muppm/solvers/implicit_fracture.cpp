@@ -33,7 +33,7 @@ class FractureStep {
         sys_(sys),
         f_(f),
         with_sources_(with_sources),
-        exchange_factor_(with_sources ? 2.0 / (ctx.spacing * ctx.spacing) : 0.0),
+        exchange_factor_(with_sources ? ctx.exchange_factor() : 0.0),
         compliant_(spec.crack_compliance > 0.0),
         floor_fraction_(fracture_fraction(spec.residual_aperture, ctx.spacing)) {}
 

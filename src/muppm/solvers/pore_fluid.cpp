@@ -14,7 +14,10 @@ namespace muppm {
 
 template <int Dim>
 PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
-    : case_(c), spec_(c.fluid), stab_(flow_stabilization(Dim, c.fluid.stabilization, c.horizon, mesh.cloud.thickness)) {
+    : case_(c),
+      spec_(c.fluid),
+      numerics_(c.fluid_numerics),
+      stab_(flow_stabilization(Dim, c.fluid.stabilization, c.horizon, mesh.cloud.thickness)) {
   const auto& cloud = mesh.cloud;
   const Index n = cloud.size();
   state_.resize(n);
@@ -257,7 +260,7 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
   register_fractures(mesh, solid, false);
   if (fracture_set_changed_) compute_fracture_norm(mesh, state_);
   fracture_set_changed_ = false;
-  if (spec_.fluid_first)
+  if (numerics_.fluid_first)
     std::fill(state_.volumetric_rate.begin(), state_.volumetric_rate.end(), 0.0);  // follow_volume_change
   else
     measure_volume_change(mesh, solid, dt);
@@ -270,11 +273,11 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
   // the exchange the fracture sub-steps took is given back to the bulk, so water is conserved.
   const FluidStableSteps limits = fluid_stable_steps(mesh, stab_, ctx_, state_);
   last_stable_step_ = std::min(limits.bulk, limits.fracture);
-  const long bulk_steps = spec_.bulk_implicit ? 1 : substeps_for(dt, limits.bulk);  // backward Euler: one step
+  const long bulk_steps = numerics_.bulk_implicit ? 1 : substeps_for(dt, limits.bulk);  // backward Euler: one step
   const double h = dt / static_cast<double>(bulk_steps);
   // A prescribed crack pressure (apply_boundary) leaves the fracture spaces no flow to step.
   const long fracture_steps = fracture_points_.empty() || case_.crack_pressure ? 0
-                              : spec_.fracture_implicit                        ? 1
+                              : numerics_.fracture_implicit                    ? 1
                                                                                : substeps_for(h, limits.fracture);
   if (bulk_steps * std::max<long>(1, fracture_steps) > 10000000)
     throw InstabilityError(fmt::format(
@@ -411,7 +414,7 @@ void PoreFluid<Dim>::update_crack_compliance(const SolidMesh<Dim>& mesh) {
 
 template <int Dim>
 long PoreFluid<Dim>::substeps_for(double span, double limit) const {
-  return std::max<long>(1, static_cast<long>(std::ceil(span / (spec_.safety * limit) - 1e-9)));
+  return std::max<long>(1, static_cast<long>(std::ceil(span / (numerics_.safety * limit) - 1e-9)));
 }
 
 // One bulk step of length h: the bulk rate (12) at the start, `fracture_steps` forward-Euler steps
@@ -425,7 +428,7 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
   const Index count = static_cast<Index>(points.size());
   for (Index k = 0; k < count; ++k) state_.exchange_integral[points[k]] = 0.0;
   const double hf = fracture_steps > 0 ? h / static_cast<double>(fracture_steps) : 0.0;
-  if (spec_.fracture_implicit && fracture_steps > 0) {  // none when empty or the crack pressure is prescribed
+  if (numerics_.fracture_implicit && fracture_steps > 0) {  // none when empty or the crack pressure is prescribed
     implicit_fracture_step(spec_, mesh, ctx_, points, h, system_, state_);
     max_fracture_iterations_ = std::max(max_fracture_iterations_, system_.last_iterations);
     fracture_iterations_ += system_.last_iterations;
@@ -448,7 +451,7 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
   for (Index i : injection_points_) budget_.injected += h * state_.fracture_source[i] * mesh.cloud.volume[i] / thickness_;
   for (Index i : points)
     if (mesh.cloud.in_body(i)) budget_.leaked_off -= state_.exchange_integral[i] * mesh.cloud.volume[i] / thickness_;
-  if (spec_.bulk_implicit) {
+  if (numerics_.bulk_implicit) {
     // Saturated water keeps storage and mobilities constant: one factorisation per step length.
     for (const auto& load : pressure_loads_) state_.boundary_value[load.point] = load.function->value(t + h);
     implicit_bulk_step(mesh, stab_, ctx_, mirrors_, h, spec_.retention.saturated(), bulk_system_, state_);

@@ -64,7 +64,7 @@ class PoreFluid {
   void start(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
   // The listed points lost bonds: their strain (17) is now measured over another family, a jump
   // that is no deformation; the next step takes no volume change from it (formulation.md §5).
-  void family_changed(const std::vector<Index>& points) {
+  void bonds_broken(const std::vector<Index>& points) {
     for (Index i : points) state_.family_changed[i] = 1;
   }
   // The crack pressure in excess of the pore water's push at every point, dp_i = max(0, c_i -
@@ -149,6 +149,7 @@ class PoreFluid {
 
   const Case& case_;
   FluidSpec spec_;
+  FluidNumerics numerics_;
   FluidContext<Dim> ctx_;
   FlowStabilization stab_;
   FluidState<Dim> state_;

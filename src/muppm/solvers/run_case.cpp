@@ -26,7 +26,7 @@
 #include "muppm/io/series_table.hpp"
 #include "muppm/io/snapshot.hpp"
 #include "muppm/io/vtu_writer.hpp"
-#include "muppm/solvers/explicit_dynamics.hpp"
+#include "muppm/solvers/simulation.hpp"
 
 namespace muppm {
 
@@ -297,6 +297,7 @@ class Runner {
 
   void describe_fluid(const PoreFluid<Dim>& fluid) {
     const auto& fl = case_.fluid;
+    const FluidNumerics& num = case_.fluid_numerics;
     log_.push_back(fmt::format(
         "{}: rho_w {:.6g} kg/m^3, mu_w {:.6g} Pa s, K_w {:.6g} Pa; {} {:.6g} {} "
         "(saturated mobility {:.6g} m^2/(Pa s)); retention {}{}; order {}",
@@ -307,37 +308,39 @@ class Runner {
         fl.retention.saturated() ? ""
                                  : fmt::format(" (s_a {:.6g} Pa, n {:.4g}, m {:.4g})", fl.retention.air_entry_pressure,
                                                fl.retention.n, fl.retention.m),
-        fl.fluid_first ? "fluid_first" : "solid_first"));
+        num.fluid_first ? "fluid_first" : "solid_first"));
     if (injection_ && case_.fracture.enabled) log_.push_back(injection_->describe(fluid.injection_points().size()));
     const auto limits = fluid.stable_steps(sim_.mesh());
     if (!fl.bulk_water)
       log_.push_back(
           "bulk pressure: none (bulk_water: false: a dry skeleton, only the fracture spaces carry water, no leak-off)");
-    else if (fl.bulk_implicit)
+    else if (num.bulk_implicit)
       log_.push_back("bulk pressure: implicit (backward Euler, one sparse solve per coupling step)");
     else
       log_.push_back(
           fmt::format("bulk pressure: explicit (forward Euler), stable step at t = 0 {:.6g} s; sub-stepped at {} of "
                       "it, the count chosen every coupling step",
-                      limits.bulk, fl.safety));
+                      limits.bulk, num.safety));
     if (case_.crack_pressure)
       log_.push_back("fracture spaces: the pressure prescribed (fluid.crack_pressure), no fracture flow");
-    else if (sim_.fracture_enabled() && fl.fracture_implicit)
+    else if (sim_.fracture_enabled() && num.fracture_implicit)
       log_.push_back("fracture spaces: implicit (backward Euler, Newton to convergence, one solve per bulk step)");
     else if (sim_.fracture_enabled())
       log_.push_back(
           fmt::format("fracture spaces: explicit (forward Euler), stable step at t = 0 {:.6g} s; sub-stepped at {} "
                       "of it inside each bulk step",
-                      limits.fracture, fl.safety));
+                      limits.fracture, num.safety));
   }
 
   void describe_quasi_static() {
     const auto& st = sim_.stable_step();
+    log_.push_back("step: " + stage_order(sim_.plan().step));
+    if (!sim_.plan().relaxation.stages.empty()) log_.push_back("relaxation pseudo-step: " + stage_order(sim_.plan().relaxation));
     if (case_.time.quasi_static)
       log_.push_back(
           fmt::format("quasi-static solid: masses and micro-inertias x {:.6g} (the step is {:.3f} of the scaled stable "
                       "limit); damping {}",
-                      sim_.mass_scale(), sim_.dt() / (st.value() * std::sqrt(sim_.mass_scale())),
+                      sim_.quasi_static().mass_scale(), sim_.dt() / (st.value() * std::sqrt(sim_.quasi_static().mass_scale())),
                       case_.time.damping >= 0.0 ? fmt::format("{:.6g} 1/s", case_.time.damping)
                                                 : std::string("adaptive (Kilic-Madenci), from the last step's stiffness")));
     else if (sim_.dt() > st.value())
@@ -364,7 +367,7 @@ class Runner {
       log_.push_back(
           fmt::format("fluid: at most {} explicit sub-steps per coupling step (last step {}; stable fluid step then {:.6g} s)",
                       fluid->max_substeps(), fluid->last_substeps(), fluid->last_stable_step()));
-    if (const auto* fluid = sim_.fluid(); fluid && case_.fluid.fracture_implicit && fluid->fracture_iterations() > 0)
+    if (const auto* fluid = sim_.fluid(); fluid && case_.fluid_numerics.fracture_implicit && fluid->fracture_iterations() > 0)
       log_.push_back(
           fmt::format("implicit fracture flow: {} Newton iterations in all ({} factorisations), at most {} in one step",
                       fluid->fracture_iterations(), fluid->fracture_factorizations(), fluid->max_fracture_iterations()));
@@ -372,8 +375,8 @@ class Runner {
       log_.push_back(
           fmt::format("quasi-static breakage: {} relaxation pseudo-steps in all, at most {} after one step; "
                       "{} step(s) still breaking bonds after {}",
-                      sim_.relaxation_steps(), sim_.max_relaxation_in_step(), sim_.relaxation_capped(),
-                      ExplicitDynamics<Dim>::max_relaxation));
+                      sim_.quasi_static().relaxation_steps(), sim_.quasi_static().max_relaxation_in_step(),
+                      sim_.quasi_static().relaxation_capped(), QuasiStatic<Dim>::max_relaxation));
     return summary;
   }
 
@@ -399,7 +402,7 @@ class Runner {
 
   // Whether the fluid takes explicit sub-steps at all (the bulk's, or the fracture spaces').
   bool explicit_fluid_steps() const {
-    return !case_.fluid.bulk_implicit || (sim_.fracture_enabled() && !case_.fluid.fracture_implicit);
+    return !case_.fluid_numerics.bulk_implicit || (sim_.fracture_enabled() && !case_.fluid_numerics.fracture_implicit);
   }
 
   void write_log() {
@@ -409,68 +412,82 @@ class Runner {
   }
 
   // series.csv's columns (docs/case-format.md): each reads what record() measured for its row.
+  // series.csv's columns, in order: the skeleton's and the fracture's, the water's, the injection's.
   void define_series() {
-    using F = SeriesTable::Format;
-    auto real = [&](const char* name, std::function<double()> value) { series_.column(name, F::real, std::move(value)); };
-    auto count = [&](const char* name, std::function<double()> value) { series_.column(name, F::count, std::move(value)); };
+    define_skeleton_series();
+    if (sim_.fluid()) define_fluid_series();
+    if (injection_) define_injection_series();
+  }
+  void real_column(const char* name, std::function<double()> value) {
+    series_.column(name, SeriesTable::Format::real, std::move(value));
+  }
+  void count_column(const char* name, std::function<double()> value) {
+    series_.column(name, SeriesTable::Format::count, std::move(value));
+  }
+
+  void define_skeleton_series() {
     const Energies& e = energies_;
-    real("time", [this] { return sim_.time(); });
-    count("step", [this] { return static_cast<double>(sim_.steps_done()); });
-    real("kinetic", [&e] { return e.kinetic; });
-    real("kinetic_rotation", [&e] { return e.kinetic_rotation; });
-    real("strain", [&e] { return e.strain; });
-    real("external_work", [&e] { return e.external_work; });
-    real("energy_balance", [this, &e] { return e.kinetic + e.strain - e.external_work - initial_energy_; });
-    real("dissipated", [&e] { return e.dissipated; });
-    count("broken_bonds", [this] { return static_cast<double>(sim_.broken_bonds()); });
-    if (sim_.fracture_enabled()) {
-      const CrackMetrics& cm = last_cracks_;
-      count("crack_tips", [&cm] { return static_cast<double>(cm.tips.size()); });
-      count("branch_count", [&cm] { return static_cast<double>(cm.branch_count); });
-      real("crack_length", [&cm] { return cm.length; });
-      real("tip_x", [&cm] { return cm.lead_x; });
-      real("tip_y", [&cm] { return cm.lead_y; });
-      real("tip_speed", [this] { return tip_speed_; });
-    }
+    real_column("time", [this] { return sim_.time(); });
+    count_column("step", [this] { return static_cast<double>(sim_.steps_done()); });
+    real_column("kinetic", [&e] { return e.kinetic; });
+    real_column("kinetic_rotation", [&e] { return e.kinetic_rotation; });
+    real_column("strain", [&e] { return e.strain; });
+    real_column("external_work", [&e] { return e.external_work; });
+    real_column("energy_balance", [this, &e] { return e.kinetic + e.strain - e.external_work - initial_energy_; });
+    real_column("dissipated", [&e] { return e.dissipated; });
+    count_column("broken_bonds", [this] { return static_cast<double>(sim_.broken_bonds()); });
+    if (!sim_.fracture_enabled()) return;
+    const CrackMetrics& cm = last_cracks_;
+    count_column("crack_tips", [&cm] { return static_cast<double>(cm.tips.size()); });
+    count_column("branch_count", [&cm] { return static_cast<double>(cm.branch_count); });
+    real_column("crack_length", [&cm] { return cm.length; });
+    real_column("tip_x", [&cm] { return cm.lead_x; });
+    real_column("tip_y", [&cm] { return cm.lead_y; });
+    real_column("tip_speed", [this] { return tip_speed_; });
+  }
+
+  void define_fluid_series() {
     const auto* fluid = sim_.fluid();
-    if (!fluid) return;
-    count("fluid_substeps", [fluid] { return static_cast<double>(fluid->last_substeps()); });
-    real("pore_work", [&e] { return e.pore_work; });
-    real("water_energy", [&e] { return e.water_energy; });
-    real("water_source_work", [&e] { return e.water_work; });
+    const Energies& e = energies_;
+    count_column("fluid_substeps", [fluid] { return static_cast<double>(fluid->last_substeps()); });
+    real_column("pore_work", [&e] { return e.pore_work; });
+    real_column("water_energy", [&e] { return e.water_energy; });
+    real_column("water_source_work", [&e] { return e.water_work; });
     if (sim_.fracture_enabled()) {
       const CrackPressures& cp = crack_pressures_;
-      real("p_tips", [&cp] { return cp.tips; });
-      real("p_crack_path", [&cp] { return cp.path; });
-      real("p_far_field", [&cp] { return cp.far; });
+      real_column("p_tips", [&cp] { return cp.tips; });
+      real_column("p_crack_path", [&cp] { return cp.path; });
+      real_column("p_far_field", [&cp] { return cp.far; });
     }
     for (std::size_t k = 0; k < probe_points_.size(); ++k) {
       const Index i = probe_points_[k];
       const std::string& name = case_.output.probes[k].name;
-      series_.column("p_" + name, F::real, [fluid, i] { return fluid->state().pressure[i]; });
-      series_.column("pf_" + name, F::real, [fluid, i] {
+      series_.column("p_" + name, SeriesTable::Format::real, [fluid, i] { return fluid->state().pressure[i]; });
+      series_.column("pf_" + name, SeriesTable::Format::real, [fluid, i] {
         const auto& f = fluid->state();
         return f.has_fracture[i] ? f.fracture_pressure[i] : std::numeric_limits<double>::quiet_NaN();
       });
     }
-    if (!injection_) return;
+  }
+
+  void define_injection_series() {
     const FractureWaterBudget& b = budget_;
-    real("injected_volume", [&b] { return b.injected; });
-    real("fracture_volume", [&b] { return b.fracture_volume; });
-    real("compression_storage", [&b] { return b.compression_storage; });
-    real("leaked_off", [&b] { return b.leaked_off; });
-    real("boundary_outflow", [&b] { return b.boundary_outflow; });
-    real("new_space_water", [&b] { return b.new_space_water; });
-    real("water_balance_error", [&b] { return b.relative_error(); });
-    real("crack_volume", [&b] { return b.crack_volume; });
-    real("wellbore_width", [this] { return injection_->wellbore_width(sim_.state()); });
+    real_column("injected_volume", [&b] { return b.injected; });
+    real_column("fracture_volume", [&b] { return b.fracture_volume; });
+    real_column("compression_storage", [&b] { return b.compression_storage; });
+    real_column("leaked_off", [&b] { return b.leaked_off; });
+    real_column("boundary_outflow", [&b] { return b.boundary_outflow; });
+    real_column("new_space_water", [&b] { return b.new_space_water; });
+    real_column("water_balance_error", [&b] { return b.relative_error(); });
+    real_column("crack_volume", [&b] { return b.crack_volume; });
+    real_column("wellbore_width", [this] { return injection_->wellbore_width(sim_.state()); });
     const KgdFracture &k = kgd_k_, &m = kgd_m_;
-    real("kgd_k_length", [&k] { return k.half_length; });
-    real("kgd_k_width", [&k] { return k.wellbore_width; });
-    real("kgd_k_pressure", [&k] { return k.net_pressure; });
-    real("kgd_m_length", [&m] { return m.half_length; });
-    real("kgd_m_width", [&m] { return m.wellbore_width; });
-    real("kgd_m_pressure", [&m] { return m.net_pressure; });
+    real_column("kgd_k_length", [&k] { return k.half_length; });
+    real_column("kgd_k_width", [&k] { return k.wellbore_width; });
+    real_column("kgd_k_pressure", [&k] { return k.net_pressure; });
+    real_column("kgd_m_length", [&m] { return m.half_length; });
+    real_column("kgd_m_width", [&m] { return m.wellbore_width; });
+    real_column("kgd_m_pressure", [&m] { return m.net_pressure; });
   }
 
   // A series.csv row: what its columns read, measured once (energies, cracks, crack pressures, the
@@ -590,7 +607,7 @@ class Runner {
 
   const Case& case_;
   RunOptions options_;
-  ExplicitDynamics<Dim> sim_;
+  Simulation<Dim> sim_;
   std::string dir_;
   std::vector<std::string> log_;
   SeriesTable series_;
@@ -626,9 +643,9 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
 
 void check_case(const Case& c) {
   if (c.dim == 2)
-    ExplicitDynamics<2> sim(c);
+    Simulation<2> sim(c);
   else
-    ExplicitDynamics<3> sim(c);
+    Simulation<3> sim(c);
 }
 
 }  // namespace muppm

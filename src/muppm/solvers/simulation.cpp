@@ -1,4 +1,4 @@
-#include "muppm/solvers/explicit_dynamics.hpp"
+#include "muppm/solvers/simulation.hpp"
 
 #include <fmt/format.h>
 
@@ -12,7 +12,7 @@
 namespace muppm {
 
 template <int Dim>
-ExplicitDynamics<Dim>::ExplicitDynamics(const Case& c)
+Simulation<Dim>::Simulation(const Case& c)
     : case_(c),
       cloud_(generate_points<Dim>(c.grid())),
       family_(build_family<Dim>(cloud_, c.horizon)),
@@ -43,12 +43,77 @@ ExplicitDynamics<Dim>::ExplicitDynamics(const Case& c)
   if (c.fluid.enabled) set_up_fluid();
   refresh(true);
   choose_time_step();
+  plan_steps();
+}
+
+template <int Dim>
+void Simulation<Dim>::plan_steps() {
+  const TimeSpec& t = case_.time;
+  plan_ = plan_step({.fluid = fluid_ != nullptr,
+                     .fluid_first = fluid_ && case_.fluid_numerics.fluid_first,
+                     .fracture = case_.fracture.enabled,
+                     .quasi_static = t.quasi_static,
+                     .adaptive_damping = t.quasi_static && t.damping < 0.0,
+                     .follows_openings = fluid_ && fluid_->follows_openings(),
+                     .history = model_->history_count() > 0});
+}
+
+// The stages of a list, in its order, under its clock.
+template <int Dim>
+void Simulation<Dim>::run(const StageList& list, bool with_energy) {
+  drifted_ = false;
+  for (const Stage stage : list.stages) {
+    switch (stage) {
+      case Stage::flow:
+        flow();
+        break;
+      case Stage::accelerations:
+        update_accelerations();
+        break;
+      case Stage::keep_previous_step:
+        keep_previous_step();
+        break;
+      case Stage::first_kick:
+        first_kick(list.clock);
+        break;
+      case Stage::drift:
+        drift(list.clock);
+        break;
+      case Stage::skeleton_forces:
+        skeleton_forces(with_energy);
+        break;
+      case Stage::undrained_response:
+        undrained_response();
+        break;
+      case Stage::follow_openings:
+        follow_openings();
+        break;
+      case Stage::second_kick:
+        second_kick();
+        break;
+      case Stage::account_work:
+        account_work(dt_);
+        break;
+      case Stage::adaptive_damping:
+        quasi_static_.update_adaptive_damping(cloud_, state_, verlet_.half_velocity(), dt_);
+        break;
+      case Stage::breakage:
+        fracture_update();
+        break;
+      case Stage::relaxation:
+        relaxation(with_energy);
+        break;
+      case Stage::commit_history:
+        state_.history = state_.history_updated;
+        break;
+    }
+  }
 }
 
 // What the regions select, once the points exist: point ids within the cloud, a point or more for
 // every load and every face entry limited to a region (one that acts on nothing is a mistake).
 template <int Dim>
-void ExplicitDynamics<Dim>::check_regions() const {
+void Simulation<Dim>::check_regions() const {
   const auto line_of = [&](const YAML::Node& node) { return node ? node.Mark().line + 1 : 0; };
   std::vector<CaseIssue> issues;
   for (const auto& r : case_.regions)
@@ -79,7 +144,7 @@ void ExplicitDynamics<Dim>::check_regions() const {
 // skeleton: its bonds carry no skeleton force (never intact, never broken), its points never move,
 // and the body's skeleton ends at the face.
 template <int Dim>
-void ExplicitDynamics<Dim>::detach_traction_free_layers() {
+void Simulation<Dim>::detach_traction_free_layers() {
   const Index n = cloud_.size();
   skeleton_.assign(n, 1);
   for (Index i = 0; i < n; ++i)
@@ -90,7 +155,7 @@ void ExplicitDynamics<Dim>::detach_traction_free_layers() {
 }
 
 template <int Dim>
-void ExplicitDynamics<Dim>::mirror_fracture_into_free_layers() {
+void Simulation<Dim>::mirror_fracture_into_free_layers() {
   for (Index i = 0; i < cloud_.size(); ++i) {
     const Index image = cloud_.face_image[i];
     if (skeleton_[i] || image < 0) continue;
@@ -102,7 +167,7 @@ void ExplicitDynamics<Dim>::mirror_fracture_into_free_layers() {
 // The skeleton's mirrors (§7): the layers of reflected rollers, moving with their face's
 // prescribed normal displacement, then the symmetry layers (a corner mirrors another layer).
 template <int Dim>
-void ExplicitDynamics<Dim>::set_up_mirrors() {
+void Simulation<Dim>::set_up_mirrors() {
   for (Index i = 0; i < cloud_.size(); ++i) {
     if (cloud_.layer[i] < 0) continue;
     const BoundarySpec& b = case_.boundaries[cloud_.layer[i]];
@@ -127,19 +192,19 @@ void ExplicitDynamics<Dim>::set_up_mirrors() {
 }
 
 template <int Dim>
-void ExplicitDynamics<Dim>::mirror_motion(double t) {
+void Simulation<Dim>::mirror_motion(double t) {
   mirror_layers<Dim>(mirrors_, state_.displacement, state_.micro_rotation, [t](const TimeFunction& u) { return u.value(t); });
 }
 
 template <int Dim>
-void ExplicitDynamics<Dim>::mirror_velocity(double t) {
+void Simulation<Dim>::mirror_velocity(double t) {
   mirror_layers<Dim>(mirrors_, state_.velocity, state_.angular_velocity, [t](const TimeFunction& u) { return u.rate(t); });
 }
 
 // The pore water: initial pressures, the initial effective stress that balances them (zero total
 // stress, §3), fracture spaces on the pre-cracks, the mixture density (1).
 template <int Dim>
-void ExplicitDynamics<Dim>::set_up_fluid() {
+void Simulation<Dim>::set_up_fluid() {
   fluid_ = std::make_unique<PoreFluid<Dim>>(case_, mesh());
   update_fluid_constitutive(case_.fluid, FluidContext<Dim>{Vec<Dim>::Zero(), cloud_.spacing, case_.material.porosity},
                             state_.crack_width, fluid_->state());
@@ -160,36 +225,18 @@ void ExplicitDynamics<Dim>::set_up_fluid() {
   fluid_->update_masses(mesh(), state_);
 }
 
-// The fluid sub-step of the fractional step over [t_start, t_start + dt] (§8), then the pore
-// forces and the mixture density it leaves.
+// The water's step of the fractional step (§8), then the pore forces and the mixture density it
+// leaves. It covers the step the clock showed before the drift (solid_first runs it after it).
 template <int Dim>
-void ExplicitDynamics<Dim>::fluid_update(double t_start) {
+void Simulation<Dim>::flow() {
   if (case_.fracture.enabled) update_crack_width();
-  fluid_->advance(t_start, dt_, mesh(), state_);
-  fluid_->update_masses(mesh(), state_, mass_scale_);
+  fluid_->advance(drifted_ ? time_ - dt_ : time_, dt_, mesh(), state_);
+  fluid_->update_masses(mesh(), state_, quasi_static_.mass_scale());
   fluid_->pore_forces(mesh(), state_);
 }
 
-// Kilic & Madenci's adaptive damping for dynamic relaxation: c = 2 (u.K u / u.u)^1/2 with the
-// diagonal stiffness K_aa = -(a_new - a_old)_a / (dt v_half_a) of each body point's components: the
-// damping of the mode the body moves in now, critical for it.
 template <int Dim>
-void ExplicitDynamics<Dim>::update_adaptive_damping() {
-  double num = 0.0, den = 0.0;
-  for (Index i = 0; i < cloud_.size(); ++i) {
-    if (!cloud_.in_body(i)) continue;
-    for (int a = 0; a < Dim; ++a) {
-      const double u = state_.displacement[i][a], v = half_velocity_[i][a];
-      den += u * u;
-      if (v != 0.0) num += u * u * (-(state_.acceleration[i][a] - previous_acceleration_[i][a]) / (dt_ * v));
-    }
-  }
-  damping_ = (num > 0.0 && den > 0.0) ? std::min(2.0 * std::sqrt(num / den), 2.0 / dt_) : 0.0;
-  previous_acceleration_ = state_.acceleration;
-}
-
-template <int Dim>
-void ExplicitDynamics<Dim>::apply_initial_conditions() {
+void Simulation<Dim>::apply_initial_conditions() {
   for (const auto& init : case_.initial) {
     const Region* region = case_.region_or_all(init.region);
     for (Index i = 0; i < cloud_.size(); ++i) {
@@ -224,17 +271,19 @@ void ExplicitDynamics<Dim>::apply_initial_conditions() {
 // the crack reaches the face (Examples 3-4: the unbreakable side layers held the split plate
 // and it shattered). Pre-cracks are cut before the first step.
 template <int Dim>
-void ExplicitDynamics<Dim>::set_up_fracture() {
+void Simulation<Dim>::set_up_fracture() {
   if (!case_.fracture.enabled) {
     std::fill(state_.can_fail.begin(), state_.can_fail.end(), 0);
     return;
   }
   const double g_cr = case_.fracture.energy_release_rate;
-  fracture_.critical_work = case_.fracture.grid_calibrated
-                                ? grid_critical_bond_energy(Dim, g_cr, case_.horizon, cloud_.spacing, cloud_.thickness)
-                                : critical_bond_energy(Dim, g_cr, case_.horizon, cloud_.thickness);  // (45)
-  fracture_.critical_damage = case_.fracture.critical_damage;
-  fracture_.normal_opening = case_.fracture.normal_opening;
+  FractureParams params;
+  params.critical_work = case_.fracture.grid_calibrated
+                             ? grid_critical_bond_energy(Dim, g_cr, case_.horizon, cloud_.spacing, cloud_.thickness)
+                             : critical_bond_energy(Dim, g_cr, case_.horizon, cloud_.thickness);  // (45)
+  params.critical_damage = case_.fracture.critical_damage;
+  params.normal_opening = case_.fracture.normal_opening;
+  failure_ = BondFailure<Dim>(params, case_.fracture.precracks);
   for (Index i = 0; i < cloud_.size(); ++i) {
     const int layer = cloud_.layer[i];
     bool fails = layer < 0 || (case_.boundaries[layer].loads.empty() && !case_.boundaries[layer].symmetry);
@@ -242,42 +291,33 @@ void ExplicitDynamics<Dim>::set_up_fracture() {
       if (r.no_fail && in_region(&r, cloud_, i)) fails = false;
     state_.can_fail[i] = fails ? 1 : 0;
   }
-  apply_precracks(cloud_, family_, bonds_, state_, case_.fracture.precracks);
-  for (Index b = 0; b < static_cast<Index>(bonds_.intact.size()); ++b) broken_bonds_ += bonds_.broken(b) ? 1 : 0;
-  update_damage(mesh(), state_, fracture_);
+  failure_.start(cloud_, family_, bonds_, state_);
+  failure_.bonds_broken(mesh(), state_, nullptr);
   mirror_fracture_into_free_layers();
 }
 
+// A step's breakage and what the bonds it broke change: the skeleton's shape tensors (17), the
+// damage (47) (both ends of a broken bond are listed), the free layers' mirrors, the pore water's
+// volume change.
 template <int Dim>
-void ExplicitDynamics<Dim>::fracture_update() {
-  break_bonds(cloud_, family_, bonds_, state_, fracture_, breakage_);
-  if (breakage_.points.empty()) return;
-  broken_bonds_ += breakage_.bonds;
-  dissipated_ += breakage_.released;
-  compute_shape_tensors(mesh(), state_, &breakage_.points);
-  update_damage(mesh(), state_, fracture_, &breakage_.points);  // both ends of a broken bond are listed
+void Simulation<Dim>::fracture_update() {
+  const std::vector<Index>& broken = failure_.advance(cloud_, family_, bonds_, state_);
+  if (broken.empty()) return;
+  compute_shape_tensors(mesh(), state_, &broken);
+  failure_.bonds_broken(mesh(), state_, &broken);
   mirror_fracture_into_free_layers();
-  if (fluid_) fluid_->family_changed(breakage_.points);
+  if (fluid_) fluid_->bonds_broken(broken);
 }
 
 template <int Dim>
-void ExplicitDynamics<Dim>::choose_time_step() {
+void Simulation<Dim>::choose_time_step() {
   stable_ = stable_time_step(mesh(), case_.material, stab_, case_.horizon, fluid_ ? fluid_->undrained_modulus() : 0.0);
   double limit = stable_.value();
   if (case_.time.quasi_static) {
-    // Masses scaled so that the given step is `safety` of the stable one (the limit scales as
-    // the square root of the mass), or by the given factor, which must make it stable.
-    const double step = *case_.time.step;
-    mass_scale_ =
-        case_.time.mass_scaling > 0.0 ? case_.time.mass_scaling : std::max(1.0, std::pow(step / (case_.time.safety * limit), 2));
-    limit *= std::sqrt(mass_scale_);
-    for (Index i = 0; i < cloud_.size(); ++i) {
-      state_.mass[i] *= mass_scale_;
-      state_.inertia[i] *= mass_scale_;
-    }
-    damping_ = case_.time.damping >= 0.0 ? case_.time.damping : 0.0;
+    limit = quasi_static_.scale_masses(*case_.time.step, limit, case_.time.safety, case_.time.mass_scaling, case_.time.damping,
+                                       state_);
     update_accelerations();  // the first step moves with the scaled masses too
-    previous_acceleration_ = state_.acceleration;
+    quasi_static_.start(state_);
   }
   double chosen = case_.time.safety * limit;
   if (case_.time.step) {
@@ -297,7 +337,7 @@ void ExplicitDynamics<Dim>::choose_time_step() {
 }
 
 template <int Dim>
-void ExplicitDynamics<Dim>::refresh(bool with_energy) {
+void Simulation<Dim>::refresh(bool with_energy) {
   compute_deformation(mesh(), stab_, state_);
   compute_stresses(*model_, state_);
   mirror_solid_state(mirrors_, state_);
@@ -309,12 +349,12 @@ void ExplicitDynamics<Dim>::refresh(bool with_energy) {
 }
 
 template <int Dim>
-void ExplicitDynamics<Dim>::add_crack_contact(bool with_energy) {
+void Simulation<Dim>::add_crack_contact(bool with_energy) {
   if (case_.fracture.contact) muppm::add_crack_contact(mesh(), contact_micromodulus_, state_, with_energy);  // (50)
 }
 
 template <int Dim>
-void ExplicitDynamics<Dim>::store_energy_density() {
+void Simulation<Dim>::store_energy_density() {
   const Index n = cloud_.size();
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i)
@@ -323,12 +363,13 @@ void ExplicitDynamics<Dim>::store_energy_density() {
 }
 
 template <int Dim>
-void ExplicitDynamics<Dim>::update_accelerations() {
+void Simulation<Dim>::update_accelerations() {
   const Index n = cloud_.size();
   Vec<Dim> gravity;
   for (int a = 0; a < Dim; ++a) gravity[a] = case_.gravity[a];
   for (Index i = 0; i < n; ++i) {
-    state_.external_force[i] = (state_.mass[i] / mass_scale_) * gravity;  // the real weight (quasi-static: masses scaled)
+    state_.external_force[i] =
+        (state_.mass[i] / quasi_static_.mass_scale()) * gravity;  // the real weight (quasi-static: masses scaled)
     state_.external_moment[i].setZero();
   }
   loads_.add_tractions(time_, state_.external_force);
@@ -344,54 +385,19 @@ void ExplicitDynamics<Dim>::update_accelerations() {
   }
 }
 
-template <int Dim>
-void ExplicitDynamics<Dim>::step(bool with_energy) {
-  if (fluid_ && case_.fluid.fluid_first) {  // fluid sub-step with the skeleton's last volume change
-    fluid_update(time_);
-    update_accelerations();
-  }
-  verlet_step(with_energy, true);
-  if (case_.fracture.enabled) {
-    fracture_update();
-    if (case_.time.quasi_static) relax_after_breakage(with_energy);
-  }
-  if (state_.history_count > 0) state_.history = state_.history_updated;  // the step's end commits the model's history
-}
-
 // Quasi-static solid: bonds that broke change the equilibrium; relax at the frozen load (and
 // frozen pore pressures) and break again until a relaxation step breaks nothing, so that no bond
 // of the step's final state is over W_cr (at most max_relaxation pseudo-steps, counted in run.log).
 template <int Dim>
-void ExplicitDynamics<Dim>::relax_after_breakage(bool with_energy) {
+void Simulation<Dim>::relaxation(bool with_energy) {
   int k = 0;
-  for (; k < max_relaxation && !breakage_.points.empty(); ++k) {
-    verlet_step(with_energy, false);
-    fracture_update();
-  }
-  relaxation_steps_ += k;
-  max_relaxation_in_step_ = std::max(max_relaxation_in_step_, k);
-  if (k == max_relaxation && !breakage_.points.empty()) ++relaxation_capped_;
-}
-
-// One velocity-Verlet step of the skeleton; `advance` false: a relaxation pseudo-step at the
-// current time (prescribed motions held, no fluid step; with the crack-compliance coupling the
-// fracture water redistributes over the new openings). The stages in order (formulation.md §8):
-template <int Dim>
-void ExplicitDynamics<Dim>::verlet_step(bool with_energy, bool advance) {
-  keep_previous_step();
-  first_kick(advance);
-  drift(advance);
-  skeleton_forces(with_energy);
-  if (fluid_) couple_fluid(advance);
-  update_accelerations();
-  second_kick();
-  account_work(dt_);
-  if (case_.time.quasi_static && case_.time.damping < 0.0) update_adaptive_damping();
+  for (; k < QuasiStatic<Dim>::max_relaxation && !failure_.last_broken().empty(); ++k) run(plan_.relaxation, with_energy);
+  quasi_static_.count_relaxation(k, !failure_.last_broken().empty());
 }
 
 // The buffers of the work account: the state the step starts from (copies into kept storage).
 template <int Dim>
-void ExplicitDynamics<Dim>::keep_previous_step() {
+void Simulation<Dim>::keep_previous_step() {
   const auto& s = state_;
   previous_velocity_ = s.velocity;
   previous_force_ = s.force;
@@ -405,50 +411,38 @@ void ExplicitDynamics<Dim>::keep_previous_step() {
 }
 
 // Half-step velocities; prescribed components take the load's motion over the step, mirrors their
-// images'. Viscous damping (quasi-static solid only, c = 0 otherwise): a = F/m' - c v, the second
-// kick implicit in v so that any c is stable.
+// images'. Viscous damping: the quasi-static solid's (c = 0 otherwise).
 template <int Dim>
-void ExplicitDynamics<Dim>::first_kick(bool advance) {
+void Simulation<Dim>::first_kick(StageList::Clock clock) {
   auto& s = state_;
-  const Index n = cloud_.size();
-  const double dt = dt_, c = damping_;
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    s.velocity[i] += 0.5 * dt * (s.acceleration[i] - c * s.velocity[i]);
-    s.angular_velocity[i] += 0.5 * dt * (s.angular_acceleration[i] - c * s.angular_velocity[i]);
-  }
-  const double step_start = advance ? time_ : time_ - dt;  // held: lands on now
+  const double dt = dt_;
+  const bool held = clock == StageList::Clock::held;
+  verlet_.first_kick(s, dt, quasi_static_.damping());
+  const double step_start = held ? time_ - dt : time_;  // held: lands on now
   loads_.prescribe_step_velocity(step_start, dt, s.displacement, s.velocity);
-  plane_from_ = time_;  // a moving mirror plane moves over the step (a pseudo-step holds it)
-  plane_to_ = advance ? time_ + dt : time_;
+  plane_from_ = time_;  // a moving mirror plane moves over the step (a held clock holds it)
+  plane_to_ = held ? time_ : time_ + dt;
   mirror_layers<Dim>(mirrors_, s.velocity, s.angular_velocity,
                      [&](const TimeFunction& u) { return (u.value(plane_to_) - u.value(plane_from_)) / dt; });
-  half_velocity_ = s.velocity;
-  half_angular_velocity_ = s.angular_velocity;
+  verlet_.keep_half_step(s);
 }
 
-// The positions at the step's end (and the clock, unless a pseudo-step holds it).
+// The positions at the step's end (and the clock, unless the list holds it).
 template <int Dim>
-void ExplicitDynamics<Dim>::drift(bool advance) {
-  auto& s = state_;
-  const Index n = cloud_.size();
-  const double dt = dt_;
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    s.displacement[i] += dt * s.velocity[i];
-    s.micro_rotation[i] += dt * s.angular_velocity[i];
-  }
-  if (advance) {
-    time_ += dt;
+void Simulation<Dim>::drift(StageList::Clock clock) {
+  verlet_.drift(state_, dt_);
+  if (clock == StageList::Clock::advances) {
+    time_ += dt_;
     ++steps_done_;
   }
+  drifted_ = true;
   mirror_motion(time_);
 }
 
 // Deformation, stresses and the skeleton's forces at the new positions; with fracture the bond
 // work (44) of the step in the same pass, from the crack pressure's own state (46) when asked.
 template <int Dim>
-void ExplicitDynamics<Dim>::skeleton_forces(bool with_energy) {
+void Simulation<Dim>::skeleton_forces(bool with_energy) {
   auto& s = state_;
   compute_deformation(mesh(), stab_, s);
   compute_stresses(*model_, s);
@@ -460,7 +454,7 @@ void ExplicitDynamics<Dim>::skeleton_forces(bool with_energy) {
       update_crack_reference(mesh(), crack_excess_, case_.material.lambda, case_.material.shear, s, !reference_started_);
       reference_started_ = true;
     }
-    const BondWorkStep<Dim> work_step{half_velocity_, half_angular_velocity_, dt_, bonds_.work, from_reference};
+    const BondWorkStep<Dim> work_step{verlet_.half_velocity(), verlet_.half_angular_velocity(), dt_, bonds_.work, from_reference};
     compute_internal_forces(mesh(), stab_, s, with_energy, &work_step);
   } else {
     compute_internal_forces(mesh(), stab_, s, with_energy);
@@ -469,37 +463,28 @@ void ExplicitDynamics<Dim>::skeleton_forces(bool with_energy) {
   if (with_energy) store_energy_density();
 }
 
-// The pore water's part of the step: solid_first, the fluid step with this step's volume change;
-// fluid_first, the bulk's undrained response to it (the flow ran before the step); a pseudo-step,
-// the crack's water following the new openings.
+// fluid_first, after the drift: the bulk's undrained response to the step's volume change (the
+// flow ran before the step), and the pore forces and masses it leaves.
 template <int Dim>
-void ExplicitDynamics<Dim>::couple_fluid(bool advance) {
-  auto& s = state_;
-  if (advance && !case_.fluid.fluid_first) fluid_update(time_ - dt_);
-  if (advance && case_.fluid.fluid_first) {
-    fluid_->follow_volume_change(time_, dt_, mesh(), s);
-    fluid_->update_masses(mesh(), s, mass_scale_);
-    fluid_->pore_forces(mesh(), s);
-  }
-  if (!advance && fluid_->follows_openings()) {
-    update_crack_width();
-    fluid_->redistribute(time_, dt_, mesh(), s);
-    fluid_->pore_forces(mesh(), s);
-  }
+void Simulation<Dim>::undrained_response() {
+  fluid_->follow_volume_change(time_, dt_, mesh(), state_);
+  fluid_->update_masses(mesh(), state_, quasi_static_.mass_scale());
+  fluid_->pore_forces(mesh(), state_);
+}
+
+// A relaxation pseudo-step's water: the crack's water over the new openings (no time passes).
+template <int Dim>
+void Simulation<Dim>::follow_openings() {
+  update_crack_width();
+  fluid_->redistribute(time_, dt_, mesh(), state_);
+  fluid_->pore_forces(mesh(), state_);
 }
 
 // The velocities at the step's end (damped implicitly), prescribed and mirrored components set.
 template <int Dim>
-void ExplicitDynamics<Dim>::second_kick() {
-  auto& s = state_;
-  const Index n = cloud_.size();
-  const double dt = dt_, damped = 1.0 / (1.0 + 0.5 * damping_ * dt);
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    s.velocity[i] = damped * (half_velocity_[i] + 0.5 * dt * s.acceleration[i]);
-    s.angular_velocity[i] = damped * (half_angular_velocity_[i] + 0.5 * dt * s.angular_acceleration[i]);
-  }
-  loads_.prescribe_velocity(time_, s.velocity);
+void Simulation<Dim>::second_kick() {
+  verlet_.second_kick(state_, dt_, quasi_static_.damping());
+  loads_.prescribe_velocity(time_, state_.velocity);
   mirror_velocity(time_);
 }
 
@@ -510,7 +495,7 @@ void ExplicitDynamics<Dim>::second_kick() {
 // instability guard's) takes the tractions and gravity on free components and the reactions of
 // prescribed ones; the pore work the pore forces on free points.
 template <int Dim>
-void ExplicitDynamics<Dim>::account_work(double dt) {
+void Simulation<Dim>::account_work(double dt) {
   auto& s = state_;
   const bool with_fluid = fluid_ != nullptr;
   const auto work = deterministic_sums<3>(
@@ -520,7 +505,7 @@ void ExplicitDynamics<Dim>::account_work(double dt) {
             s.mass[i] * (s.velocity[i] - previous_velocity_[i]) - 0.5 * dt * (previous_force_[i] + s.force[i]);
         const Rot<Dim> angular_impulse = s.inertia[i] * (s.angular_velocity[i] - previous_angular_velocity_[i]) -
                                          0.5 * dt * (previous_moment_[i] + s.moment[i]);
-        const Vec<Dim>& v = half_velocity_[i];
+        const Vec<Dim>& v = verlet_.half_velocity()[i];
         const Vec<Dim> applied = 0.5 * dt * (previous_external_force_[i] + s.external_force[i]);
         double load = 0.0, pore = 0.0;
         for (int a = 0; a < Dim; ++a) {
@@ -532,9 +517,9 @@ void ExplicitDynamics<Dim>::account_work(double dt) {
         if (with_fluid && motion_kind_[i][0] != 2)
           pore = 0.5 * dt *
                  ((previous_pore_force_[i] + s.pore_force[i]).dot(v) +
-                  (previous_pore_moment_[i] + s.pore_moment[i]).dot(half_angular_velocity_[i]));
+                  (previous_pore_moment_[i] + s.pore_moment[i]).dot(verlet_.half_angular_velocity()[i]));
         if (motion_kind_[i][0] == 2) return std::array<double, 3>{0.0, 0.0, 0.0};  // a mirror: the body's energy is the half's
-        return std::array<double, 3>{impulse.dot(v) + angular_impulse.dot(half_angular_velocity_[i]), load, pore};
+        return std::array<double, 3>{impulse.dot(v) + angular_impulse.dot(verlet_.half_angular_velocity()[i]), load, pore};
       },
       work_blocks_);
   // A moving mirror plane (a reflected roller) works on the body: with E the body's energy and the
@@ -552,11 +537,11 @@ void ExplicitDynamics<Dim>::account_work(double dt) {
 }
 
 template <int Dim>
-Energies ExplicitDynamics<Dim>::energies() const {
+Energies Simulation<Dim>::energies() const {
   Energies e;
   e.external_work = external_work_;
   e.load_work = load_work_;
-  e.dissipated = dissipated_;
+  e.dissipated = failure_.dissipated();
   const Index n = cloud_.size();
   // Over every point but the mirrors (symmetry layers, reflected rollers): the body's points hold
   // the energy of the half the mirror completes (§7).
@@ -593,7 +578,7 @@ bool all_finite(const Array& values, Index i) {
 }  // namespace
 
 template <int Dim>
-std::string ExplicitDynamics<Dim>::find_non_finite() const {
+std::string Simulation<Dim>::find_non_finite() const {
   std::string found;
   auto scan = [&](const char* field, const auto& values, const std::vector<unsigned char>* only) {
     for (Index i = 0; found.empty() && i < static_cast<Index>(values.size()); ++i)
@@ -613,7 +598,7 @@ std::string ExplicitDynamics<Dim>::find_non_finite() const {
 }
 
 template <int Dim>
-std::string ExplicitDynamics<Dim>::describe_extremes() const {
+std::string Simulation<Dim>::describe_extremes() const {
   Index fastest = 0;
   for (Index i = 1; i < cloud_.size(); ++i)
     if (state_.velocity[i].squaredNorm() > state_.velocity[fastest].squaredNorm()) fastest = i;
@@ -628,7 +613,7 @@ std::string ExplicitDynamics<Dim>::describe_extremes() const {
          fmt::format("; largest |pore pressure| {:.4g} Pa at point {} {}", p[largest], largest, describe_point(cloud_, largest));
 }
 
-template class ExplicitDynamics<2>;
-template class ExplicitDynamics<3>;
+template class Simulation<2>;
+template class Simulation<3>;
 
 }  // namespace muppm

@@ -1,5 +1,8 @@
-// Explicit dynamics of the dry micropolar skeleton: central differences (velocity Verlet) for
-// displacement and micro-rotation (formulation.md §8), with boundary-layer loads (§7).
+// A simulation: the micropolar skeleton (points, families, state, model, boundary-layer loads §7),
+// its pore water (PoreFluid, when the case has it) and its bonds' breakage, advanced by the step
+// plan's stages (step_plan.hpp, formulation.md §8): velocity Verlet for the skeleton
+// (verlet.hpp), the quasi-static mode's masses, damping and relaxation (quasi_static.hpp), the
+// water's fractional step (pore_fluid.hpp).
 #pragma once
 
 #include <algorithm>
@@ -15,8 +18,12 @@
 #include "muppm/kernels/fracture_kernels.hpp"
 #include "muppm/kernels/solid_kernels.hpp"
 #include "muppm/loads/boundary_loads.hpp"
+#include "muppm/solvers/bond_failure.hpp"
 #include "muppm/solvers/pore_fluid.hpp"
+#include "muppm/solvers/quasi_static.hpp"
 #include "muppm/solvers/stable_step.hpp"
+#include "muppm/solvers/step_plan.hpp"
+#include "muppm/solvers/verlet.hpp"
 
 namespace muppm {
 
@@ -39,14 +46,16 @@ struct Energies {
 };
 
 template <int Dim>
-class ExplicitDynamics {
+class Simulation {
  public:
   // Builds points, families and state, applies initial conditions and chooses dt.
   // Throws CaseError (key time.step) when a given dt exceeds the stable limit.
-  explicit ExplicitDynamics(const Case& c);
+  explicit Simulation(const Case& c);
 
-  // One step of length dt(); with `with_energy`, the stored energy is evaluated at the new state.
-  void step(bool with_energy);
+  // One step of length dt() (the plan's step stages); with `with_energy`, the stored energy is
+  // evaluated at the new state.
+  void step(bool with_energy) { run(plan_.step, with_energy); }
+  const StepPlan& plan() const { return plan_; }
   Energies energies() const;  // valid after construction and after step(true)
 
   const Case& spec() const { return case_; }
@@ -58,34 +67,29 @@ class ExplicitDynamics {
   const Stabilization& stabilization() const { return stab_; }
   const StableStep& stable_step() const { return stable_; }
   const BondState& bonds() const { return bonds_; }
-  bool fracture_enabled() const { return case_.fracture.enabled; }
+  bool fracture_enabled() const { return failure_.enabled(); }
   const PoreFluid<Dim>* fluid() const { return fluid_.get(); }
   PoreFluid<Dim>* fluid() { return fluid_.get(); }
-  const FractureParams& fracture_params() const { return fracture_; }
-  long broken_bonds() const { return broken_bonds_; }
+  const FractureParams& fracture_params() const { return failure_.params(); }
+  long broken_bonds() const { return failure_.broken_bonds(); }
   // Recomputes the crack width (49) and the bond-work ratio at the current state (for output).
   void update_fracture_output() {
     update_crack_width();
-    muppm::update_work_ratio(mesh(), state_, fracture_.critical_work);
+    muppm::update_work_ratio(mesh(), state_, failure_.params().critical_work);
   }
   SolidMesh<Dim> mesh() const { return {cloud_, family_, bonds_}; }
   // The crack width (49) or (49') at the current state, by the case's rule.
   void update_crack_width() {
-    muppm::update_crack_width(mesh(), state_, fracture_.normal_opening);
+    muppm::update_crack_width(mesh(), state_, failure_.params().normal_opening);
     mirror_fracture_into_free_layers();
   }
   double dt() const { return dt_; }
   double time() const { return time_; }
   long steps_done() const { return steps_done_; }
   long total_steps() const { return total_steps_; }
-  // Quasi-static solid (time.quasi_static): the factor on masses and inertias.
-  double mass_scale() const { return mass_scale_; }
-  // Quasi-static fracture: relaxation pseudo-steps after breakage (in all, the most in one step,
-  // and the steps that still broke bonds after max_relaxation of them).
-  static constexpr int max_relaxation = 200;
-  long relaxation_steps() const { return relaxation_steps_; }
-  int max_relaxation_in_step() const { return max_relaxation_in_step_; }
-  long relaxation_capped() const { return relaxation_capped_; }
+  // Quasi-static solid (time.quasi_static): the factor on masses and inertias, the damping and the
+  // relaxation pseudo-steps after breakage.
+  const QuasiStatic<Dim>& quasi_static() const { return quasi_static_; }
 
   // The instability guard's views of the state (formulation.md §8): the first value that is not
   // finite ("velocity at point 12 (x, y) in the body is nan"), "" if there is none; and where the
@@ -102,14 +106,12 @@ class ExplicitDynamics {
   void checkpoint(Archive& ar) {
     ar("state", state_), ar("bonds", bonds_), ar("dt", dt_), ar("time", time_), ar("steps_done", steps_done_);
     ar("external_work", external_work_), ar("pore_work", pore_work_), ar("load_work", load_work_);
-    ar("dissipated", dissipated_), ar("broken_bonds", broken_bonds_), ar("breakage_points", breakage_.points);
+    ar("failure", failure_);
     ar("reference_started", reference_started_), ar("previous_velocity", previous_velocity_);
     ar("previous_force", previous_force_), ar("previous_pore_force", previous_pore_force_);
     ar("previous_external_force", previous_external_force_), ar("previous_angular_velocity", previous_angular_velocity_);
     ar("previous_moment", previous_moment_), ar("previous_pore_moment", previous_pore_moment_);
-    ar("mass_scale", mass_scale_), ar("damping", damping_), ar("previous_acceleration", previous_acceleration_);
-    ar("relaxation_steps", relaxation_steps_), ar("relaxation_capped", relaxation_capped_);
-    ar("max_relaxation_in_step", max_relaxation_in_step_);
+    ar("quasi_static", quasi_static_);
     if (fluid_) ar("fluid", *fluid_);
   }
   // After a restart: the run goes on to t_end with the checkpoint's step (a changed time.end).
@@ -134,18 +136,19 @@ class ExplicitDynamics {
   void add_crack_contact(bool with_energy);  // closed crack faces (50), with fracture.contact
   void store_energy_density();
   void set_up_fluid();
-  void fluid_update(double t_start);
-  void verlet_step(bool with_energy, bool advance);
-  // verlet_step's stages, in order.
+  void plan_steps();
+  void run(const StageList& list, bool with_energy);
+  // The stages (step_plan.hpp); `clock` the list's.
+  void flow();
   void keep_previous_step();
-  void first_kick(bool advance);
-  void drift(bool advance);
+  void first_kick(StageList::Clock clock);
+  void drift(StageList::Clock clock);
   void skeleton_forces(bool with_energy);
-  void couple_fluid(bool advance);
+  void undrained_response();
+  void follow_openings();
   void second_kick();
-  void relax_after_breakage(bool with_energy);
-  void update_adaptive_damping();
   void account_work(double dt);
+  void relaxation(bool with_energy);
 
   Case case_;
   PointCloud<Dim> cloud_;
@@ -165,10 +168,7 @@ class ExplicitDynamics {
   double external_work_ = 0.0;
   double pore_work_ = 0.0;
   double load_work_ = 0.0;
-  double dissipated_ = 0.0;
-  long broken_bonds_ = 0;
-  FractureParams fracture_;
-  Breakage breakage_;                 // reused every step
+  BondFailure<Dim> failure_;
   std::vector<double> crack_excess_;  // PoreFluid::crack_excess, reused every step
   bool reference_started_ = false;    // the crack reference state has been computed once
   // Buffers of the previous step, kept to account the external work without allocating.
@@ -181,13 +181,10 @@ class ExplicitDynamics {
   std::vector<unsigned char> skeleton_;       // 0: a point of a traction-free layer (no skeleton, §7)
   Array<Rot<Dim>> previous_angular_velocity_, previous_moment_, previous_pore_moment_;
   std::vector<std::array<double, 3>> work_blocks_;
-  Array<Vec<Dim>> half_velocity_;
-  Array<Rot<Dim>> half_angular_velocity_;
-  double mass_scale_ = 1.0;                // quasi-static: fictitious masses m' = s m, inertias I' = s I
-  double damping_ = 0.0;                   // viscous damping c (1/s): a = F/m' - c v
-  Array<Vec<Dim>> previous_acceleration_;  // adaptive damping: the last step's accelerations
-  long relaxation_steps_ = 0, relaxation_capped_ = 0;
-  int max_relaxation_in_step_ = 0;
+  VelocityVerlet<Dim> verlet_;
+  QuasiStatic<Dim> quasi_static_;
+  StepPlan plan_;
+  bool drifted_ = false;  // the running list's drift has moved the clock
 };
 
 }  // namespace muppm
