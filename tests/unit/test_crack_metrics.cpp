@@ -24,7 +24,7 @@ struct Plate {
       if (x[0] >= x0 && x[0] <= x1 && std::abs(x[1] - f(x[0])) <= 0.5 * sim.spec().spacing + 1e-12) s.fractured[i] = 1;
     }
   }
-  CrackMetrics measure() const { return measure_cracks(sim.spec(), sim.cloud(), sim.state()); }
+  CrackMetrics measure() const { return measure_cracks(sim.spec().grid(), sim.cloud(), sim.state()); }
 };
 
 test::Block plate() {

@@ -32,7 +32,8 @@ void expect_verlet_order(const StageList& list) {
 
 TEST(StepPlan, DryDynamicStepIsVerletAlone) {
   const StepPlan plan = plan_step({});
-  EXPECT_EQ(stage_order(plan.step), "keep_previous_step, first_kick, drift, skeleton_forces, accelerations, second_kick, account_work");
+  EXPECT_EQ(stage_order(plan.step),
+            "keep_previous_step, first_kick, drift, skeleton_forces, accelerations, second_kick, account_work");
   EXPECT_EQ(plan.step.clock, StageList::Clock::advances);
   EXPECT_TRUE(plan.relaxation.stages.empty());
 }

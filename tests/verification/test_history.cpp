@@ -9,6 +9,7 @@
 
 #include "muppm/core/archive.hpp"
 #include "muppm/io/node_reader.hpp"
+#include "muppm/io/snapshot.hpp"
 #include "muppm/solvers/simulation.hpp"
 #include "support/test_cases.hpp"
 
@@ -119,4 +120,29 @@ TEST(SolidHistory, RestartsExactly) {
   for (long k = half; k < whole.total_steps(); ++k) second.step(false);
   EXPECT_EQ(second.state().history, whole.state().history);
   for (Index i = 0; i < whole.cloud().size(); ++i) EXPECT_EQ(second.state().displacement[i], whole.state().displacement[i]);
+}
+
+// The history is a snapshot field of a law that keeps it (its count of components per point), and
+// an error naming output.fields for a law that keeps none.
+TEST(SolidHistory, IsASnapshotFieldOfALawThatKeepsIt) {
+  ASSERT_TRUE(registered);
+  const auto asking_for_history = [](const std::string& model) {
+    std::string text = test::block_yaml(pulled_plate(model));
+    const std::string plain = "output: {every: 1000000}";
+    text.replace(text.find(plain), plain.size(), "output: {every: 1000000, fields: [history]}");
+    return text;
+  };
+  Simulation<2> sim(read_case_text(asking_for_history("test_remembering"), "remembering.yaml"));
+  EXPECT_EQ(sim.spec().output.fields, std::vector<std::string>{"history"});
+  for (long k = 0; k < sim.total_steps() / 2; ++k) sim.step(false);
+  const std::string vtu = snapshot_vtu(sim.cloud(), sim.state(), sim.model(), sim.spec().output.fields);
+  EXPECT_NE(vtu.find("Name=\"history\" NumberOfComponents=\"1\""), std::string::npos);
+  try {
+    read_case_text(asking_for_history("micropolar_elastic"), "elastic.yaml");
+    FAIL() << "an elastic case asking for history was accepted";
+  } catch (const CaseError& e) {
+    ASSERT_EQ(e.issues().size(), 1u);
+    EXPECT_EQ(e.issues()[0].key, "output.fields");
+    EXPECT_NE(e.issues()[0].reason.find("keeps none"), std::string::npos) << e.issues()[0].reason;
+  }
 }

@@ -17,25 +17,25 @@ bool overlap(const Band& a, const Band& b) { return a.lo <= b.hi + 1 && b.lo <= 
 }  // namespace
 
 template <int Dim>
-CrackMetrics measure_cracks(const Case& c, const PointCloud<Dim>& cloud, const SolidState<Dim>& s) {
-  const long nx = c.points[0], ny = c.points[1];
-  const double dx = c.spacing;
-  std::vector<unsigned char> grid(static_cast<std::size_t>(nx * ny), 0);
-  const long z_mid = Dim == 3 ? c.points[2] / 2 : 0;
+CrackMetrics measure_cracks(const GridSpec& grid, const PointCloud<Dim>& cloud, const SolidState<Dim>& s) {
+  const long nx = grid.points[0], ny = grid.points[1];
+  const double dx = grid.spacing;
+  std::vector<unsigned char> fractured_cell(static_cast<std::size_t>(nx * ny), 0);
+  const long z_mid = Dim == 3 ? grid.points[2] / 2 : 0;
   for (Index i = 0; i < cloud.size(); ++i) {
     if (!cloud.in_body(i) || !s.fractured[i]) continue;
     long k[3] = {0, 0, 0};
-    for (int a = 0; a < Dim; ++a) k[a] = std::lround((cloud.position[i][a] - c.box.min[a]) / dx - 0.5);
+    for (int a = 0; a < Dim; ++a) k[a] = std::lround((cloud.position[i][a] - grid.box.min[a]) / dx - 0.5);
     if (Dim == 3 && k[2] != z_mid) continue;
-    grid[k[1] * nx + k[0]] = 1;
+    fractured_cell[k[1] * nx + k[0]] = 1;
   }
   // Bands along each vertical line: runs of fractured rows, where gaps of fewer than a horizon's
   // rows do not separate (the damage around one crack tip is not two cracks).
-  const long min_gap = c.layer_rows();
+  const long min_gap = grid.layer_rows;
   std::vector<std::vector<Band>> bands(nx);
   for (long col = 0; col < nx; ++col)
     for (long row = 0; row < ny; ++row) {
-      if (!grid[row * nx + col]) continue;
+      if (!fractured_cell[row * nx + col]) continue;
       auto& list = bands[col];
       if (!list.empty() && row - list.back().hi - 1 < min_gap)
         list.back().hi = static_cast<int>(row);
@@ -51,8 +51,8 @@ CrackMetrics measure_cracks(const Case& c, const PointCloud<Dim>& cloud, const S
           ++b.left_links;
           m.length += dx * std::hypot(1.0, b.centre() - a.centre());
         }
-  auto x_of = [&](long col) { return c.box.min[0] + (col + 0.5) * dx; };
-  auto y_of = [&](const Band& b) { return c.box.min[1] + (b.centre() + 0.5) * dx; };
+  auto x_of = [&](long col) { return grid.box.min[0] + (col + 0.5) * dx; };
+  auto y_of = [&](const Band& b) { return grid.box.min[1] + (b.centre() + 0.5) * dx; };
   m.lead_x = -1e300;
   for (long col = 0; col < nx; ++col) {
     int count = 0;
@@ -89,7 +89,7 @@ double rayleigh_speed(double cp, double cs) {
   return 0.5 * (lo + hi) * cs;
 }
 
-template CrackMetrics measure_cracks<2>(const Case&, const PointCloud<2>&, const SolidState<2>&);
-template CrackMetrics measure_cracks<3>(const Case&, const PointCloud<3>&, const SolidState<3>&);
+template CrackMetrics measure_cracks<2>(const GridSpec&, const PointCloud<2>&, const SolidState<2>&);
+template CrackMetrics measure_cracks<3>(const GridSpec&, const PointCloud<3>&, const SolidState<3>&);
 
 }  // namespace muppm

@@ -10,7 +10,6 @@
 
 #include "muppm/discretization/point_cloud.hpp"
 #include "muppm/fields/solid_state.hpp"
-#include "muppm/io/case.hpp"
 
 namespace muppm {
 
@@ -28,8 +27,9 @@ struct CrackMetrics {
   bool any = false;
 };
 
+// `grid`: the run's (Case::grid()), whose cells the points sit on.
 template <int Dim>
-CrackMetrics measure_cracks(const Case& c, const PointCloud<Dim>& cloud, const SolidState<Dim>& s);
+CrackMetrics measure_cracks(const GridSpec& grid, const PointCloud<Dim>& cloud, const SolidState<Dim>& s);
 
 // Rayleigh wave speed of the plane-strain solid: root of (2 - x^2)^2 = 4 sqrt(1 - x^2 k^2) sqrt(1 - x^2),
 // x = c_R / c_S, k = c_S / c_P.

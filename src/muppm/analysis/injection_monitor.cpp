@@ -5,30 +5,19 @@
 #include <cmath>
 #include <limits>
 
+#include "muppm/loads/time_function.hpp"
+
 namespace muppm {
 
-namespace {
-
-bool at_symmetry_face(const Case& c) {
-  for (const auto& b : c.boundaries) {
-    if (!b.symmetry) continue;
-    const double face = b.face.side < 0 ? c.box.min[b.face.axis] : c.box.max[b.face.axis];
-    if (std::abs(c.injection->at[b.face.axis] - face) < 1e-9 * (1.0 + std::abs(face))) return true;
-  }
-  return false;
-}
-
-}  // namespace
-
 template <int Dim>
-InjectionMonitor<Dim>::InjectionMonitor(const Case& c, const PointCloud<Dim>& cloud) : case_(c), one_wing_(at_symmetry_face(c)) {
-  if (Dim != 2 || c.fracture.precracks.empty()) return;
-  const Precrack& crack = c.fracture.precracks.front();
+InjectionMonitor<Dim>::InjectionMonitor(const InjectionSite& site, const PointCloud<Dim>& cloud) : site_(site) {
+  if (Dim != 2 || !site.crack) return;
+  const Precrack& crack = *site.crack;
   const double length = std::hypot(crack.edge_a[0], crack.edge_a[1]);
   if (!(length > 0.0)) return;
   normal_[0] = -crack.edge_a[1] / length;
   normal_[1] = crack.edge_a[0] / length;
-  const auto& at = c.injection->at;
+  const auto& at = site.at;
   double best[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   for (Index i = 0; i < cloud.size(); ++i) {
     if (!cloud.in_body(i)) continue;
@@ -49,12 +38,8 @@ double InjectionMonitor<Dim>::wellbore_width(const SolidState<Dim>& s) const {
 
 template <int Dim>
 KgdInput InjectionMonitor<Dim>::kgd_input(double t) const {
-  KgdInput in;
-  in.youngs_modulus = case_.material.youngs();
-  in.poissons_ratio = case_.material.poisson();
-  in.viscosity = case_.fluid.water.viscosity;
-  in.fracture_energy = case_.fracture.energy_release_rate;
-  in.total_rate = (one_wing_ ? 2.0 : 1.0) * case_.injection->rate->value(t);
+  KgdInput in = site_.fracture;
+  in.total_rate = (site_.one_wing ? 2.0 : 1.0) * site_.rate->value(t);
   return in;
 }
 
@@ -75,8 +60,8 @@ std::string InjectionMonitor<Dim>::describe(std::size_t injection_points) const 
                       in.total_rate, sc.plane_strain_modulus, sc.toughness, kgd_dimensionless_toughness(in), kgd_regime(in));
   }
   return fmt::format("injection into {} points ({}: the KGD columns are for {}); {}", injection_points,
-                     one_wing_ ? "one wing at a symmetry face" : "the whole fracture", one_wing_ ? "twice the rate" : "the rate",
-                     kgd);
+                     site_.one_wing ? "one wing at a symmetry face" : "the whole fracture",
+                     site_.one_wing ? "twice the rate" : "the rate", kgd);
 }
 
 template class InjectionMonitor<2>;

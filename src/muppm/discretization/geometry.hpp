@@ -41,6 +41,17 @@ struct Region {
   bool contains(const double* x, long id, int dim, double tol = 0.0) const;
 };
 
+// The region of that name (null: none).
+inline const Region* find_region(const std::vector<Region>& regions, const std::string& name) {
+  for (const auto& r : regions)
+    if (r.name == name) return &r;
+  return nullptr;
+}
+// The region an entry names, null for `all` (every point: in_region's convention).
+inline const Region* region_or_all(const std::vector<Region>& regions, const std::string& name) {
+  return name == "all" ? nullptr : find_region(regions, name);
+}
+
 // A pre-crack: a segment from `origin` to origin + edge_a (2-D), or the parallelogram
 // origin + s edge_a + t edge_b, s, t in [0, 1] (3-D). Bonds crossing it are broken at t = 0.
 struct Precrack {

@@ -10,6 +10,7 @@
 
 #include "muppm/discretization/geometry.hpp"
 #include "muppm/discretization/point_cloud.hpp"
+#include "muppm/loads/load_spec.hpp"
 #include "muppm/loads/time_function.hpp"
 #include "muppm/physics/material.hpp"
 #include "muppm/physics/pore_water.hpp"
@@ -28,45 +29,6 @@ struct FractureSpec {
   bool crack_pressure_reference = false;
   bool contact = false;  // closed crack faces push each other apart (50), else pass through (the paper)
   std::vector<Precrack> precracks;
-};
-
-enum class LoadKind { traction, displacement, velocity, body_force };
-
-struct ComponentLoad {
-  LoadKind kind;
-  int component;  // 0..dim-1
-  TimeFunctionPtr function;
-};
-
-struct BoundarySpec {
-  Face face;
-  std::string region;  // the part of the face the entry covers ("": all of it)
-  std::vector<ComponentLoad> loads;
-  TimeFunctionPtr pressure;  // prescribed pore pressure of the layer points (Pa), or null
-  TimeFunctionPtr flux;      // water flux into the body through the face (m/s), or null
-  bool symmetry = false;     // the layer mirrors the body: a plane of symmetry (§7)
-  // How a prescribed pressure or displacement acts (formulation.md §7): true, the layer's values
-  // are the body's reflected about the face (odd about the prescribed value, second order); false,
-  // the value is prescribed on the layer's points (the boundary-layer method, first order).
-  bool reflected = true;
-  // With pore water: whether water crosses the face (false: the layer's pore water mirrors the
-  // body's, no flow, and its layer carries no pore-pressure force), and whether the layer carries
-  // no skeleton (a drained face free of load: the skeleton ends at the face).
-  bool permeable = true;
-  bool traction_free = false;
-  // Whether the layer mirrors the body about the face moved by its prescribed normal
-  // displacement (a reflected roller: only the normal component prescribed; formulation.md §7).
-  bool reflects_displacement() const {
-    return reflected && loads.size() == 1 && loads[0].kind == LoadKind::displacement && loads[0].component == face.axis;
-  }
-};
-
-// A load on the body points of a region (docs/case-format.md, `loads`): prescribed displacement or
-// velocity components, a body force (N/m^3), a prescribed pore pressure.
-struct RegionLoadSpec {
-  std::string region = "all";
-  std::vector<ComponentLoad> loads;
-  TimeFunctionPtr pressure;
 };
 
 struct InitialSpec {
@@ -153,15 +115,8 @@ struct Case {
   OutputSpec output;
   YAML::Node resolved;  // the case tree with every default written in
 
-  const Region* find_region(const std::string& region_name) const {
-    for (const auto& r : regions)
-      if (r.name == region_name) return &r;
-    return nullptr;
-  }
-  // The region an entry names, null for `all` (every point: in_region's convention).
-  const Region* region_or_all(const std::string& region_name) const {
-    return region_name == "all" ? nullptr : find_region(region_name);
-  }
+  const Region* find_region(const std::string& region_name) const { return muppm::find_region(regions, region_name); }
+  const Region* region_or_all(const std::string& region_name) const { return muppm::region_or_all(regions, region_name); }
   long layer_rows() const;  // rows of boundary-layer points: ceil(horizon / spacing)
   // What the point cloud is generated from (discretization/point_cloud.hpp).
   GridSpec grid() const;

@@ -712,6 +712,16 @@ class CaseReader {
     r.finish();
   }
 
+  // The history variables the case's material model keeps; -1 where the model cannot be made (its
+  // errors are the material section's).
+  int model_history_count() const {
+    try {
+      return make_solid_model<2>(c_.material)->history_count();
+    } catch (const std::exception&) {
+      return -1;
+    }
+  }
+
   // A field of the registry (io/output_fields.hpp) that this run has.
   void check_output_field(NodeReader& r, const std::string& name) {
     const OutputFieldInfo* field = find_output_field(name);
@@ -719,6 +729,12 @@ class CaseReader {
       std::string known;
       for (const auto& f : output_fields()) known += (known.empty() ? "" : ", ") + f.name;
       r.error("fields", fmt::format("unknown field '{}' (the fields: {})", name, known));
+      return;
+    }
+    if (field->owner == FieldOwner::history) {
+      if (model_history_count() == 0)
+        r.error("fields", fmt::format("the field '{}' is the material model's history variables, and '{}' keeps none", name,
+                                      c_.material.model));
       return;
     }
     const bool present = field->owner == FieldOwner::skeleton || (field->owner == FieldOwner::fracture && c_.fracture.enabled) ||

@@ -13,18 +13,19 @@ enum class FieldOwner {
   skeleton,    // every run
   fracture,    // runs with `fracture`
   pore_water,  // runs with `fluid`
+  history,     // runs whose material model keeps history variables (SolidModel::history_count)
 };
 
 struct OutputFieldInfo {
   std::string name;
   FieldOwner owner;
-  int components_2d, components_3d;  // per point in the VTU file
+  int components_2d, components_3d;  // per point in the VTU file; 0: the material model's history count
   int components(int dim) const { return dim == 2 ? components_2d : components_3d; }
 };
 
 const std::vector<OutputFieldInfo>& output_fields();
 const OutputFieldInfo* find_output_field(const std::string& name);  // null: no such field
-// The case section a field's owner needs ("fracture", "fluid"), "" for the skeleton's.
+// The case section a field's owner needs ("fracture", "fluid", "material.model"), "" for the skeleton's.
 const char* owner_section(FieldOwner owner);
 
 }  // namespace muppm

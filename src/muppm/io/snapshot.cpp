@@ -161,6 +161,10 @@ const std::vector<FieldEntry<Dim>>& field_registry() {
        }},
       {{"fracture_pressure", O::pore_water, 1, 1},
        [](const std::string& f, const Src& x, Out& o) { o.reals.push_back(fracture_pressure(f, *x.fluid)); }},
+      {{"history", O::history, 0, 0},  // point-major: the law's variables, in its order
+       [](const std::string& f, const Src& x, Out& o) {
+         o.reals.push_back({f, x.s.history_count, x.s.history});
+       }},
       {{"saturation", O::pore_water, 1, 1},
        [](const std::string& f, const Src& x, Out& o) {
          o.reals.push_back({f, 1, x.fluid->saturation});
@@ -192,6 +196,8 @@ const char* owner_section(FieldOwner owner) {
       return "fracture";
     case FieldOwner::pore_water:
       return "fluid";
+    case FieldOwner::history:
+      return "material.model";
     case FieldOwner::skeleton:
       break;
   }

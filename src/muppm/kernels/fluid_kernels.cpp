@@ -186,9 +186,7 @@ double fracture_pair_conductivity(const Family& fam, const FluidState<Dim>& f, I
 template <int Dim>
 void compute_fracture_rates(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
                             FluidState<Dim>& f) {
-  const auto& X = mesh.cloud.position;
-  const auto& V = mesh.cloud.volume;
-  const Family& fam = mesh.family;
+  const auto [X, V, fam, n] = point_loop(mesh);
   const Index count = static_cast<Index>(points.size());
   const double exchange_factor = ctx.exchange_factor();  // (14): 2 M (p_f - p) / d^2
 #pragma omp parallel for schedule(static)
@@ -218,9 +216,7 @@ void compute_fracture_rates(const SolidMesh<Dim>& mesh, const FluidContext<Dim>&
 template <int Dim>
 void finish_fracture_step(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, const std::vector<Index>& points,
                           FluidState<Dim>& f) {
-  const auto& X = mesh.cloud.position;
-  const auto& V = mesh.cloud.volume;
-  const Family& fam = mesh.family;
+  const auto [X, V, fam, n] = point_loop(mesh);
   const double exchange_factor = ctx.exchange_factor();
   for (Index i : points) {
     f.exchange[i] = 0.0;

@@ -35,7 +35,10 @@ void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const
 
 template <int Dim>
 void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s) {
-  const auto [X, V, fam, n] = point_loop(mesh);
+  const auto& X = mesh.cloud.position;
+  const auto& V = mesh.cloud.volume;
+  const Family& fam = mesh.family;
+  const Index n = mesh.cloud.size();
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     if (!s.shape_ok[i]) {
@@ -98,22 +101,14 @@ void compute_stresses(const SolidModel<Dim>& model, SolidState<Dim>& s) {
 
 namespace {
 
-// The bond work (44) of the step on bond b = (i, j), while the bond opens; from the crack
-// pressure's own state (46c) when asked.
+// The stabilization's stored energy of bond b = (i, j) (32)-(33), its half at i, times V_j.
 template <int Dim>
-inline void add_bond_work(const BondWorkStep<Dim>& step, const SolidState<Dim>& s, Index i, Index j, Index b, double w,
-                          const Vec<Dim>& xi, const Vec<Dim>& composite, const Vec<Dim>& t_net, const Rot<Dim>& m_net) {
-  const auto& vh = step.half_velocity;
-  const auto& wh = step.half_angular_velocity;
-  Vec<Dim> d_composite = step.dt * ((vh[j] - vh[i]) - cross(Rot<Dim>(0.5 * (wh[i] + wh[j])), xi));
-  const Rot<Dim> d_rel_rot = step.dt * (wh[j] - wh[i]);
-  Vec<Dim> opening = composite, t_work = t_net;
-  if (step.from_crack_reference) {  // (46c): less the crack pressure's own state
-    t_work -= w * ((s.reference_shape[i] + s.reference_shape[j]) * xi);
-    opening -= 0.5 * ((s.reference_strain[i] + s.reference_strain[j]) * xi);
-    d_composite -= 0.5 * ((s.reference_strain_change[i] + s.reference_strain_change[j]) * xi);
-  }
-  if (opening.dot(xi) > 0.0) step.work[b] += t_work.dot(d_composite) + m_net.dot(d_rel_rot);  // (44), while it opens
+inline double stabilization_energy(const Stabilization& stab, const SolidState<Dim>& s, Index i, double g_i, double w,
+                                   double inv_len, double v_j, const Vec<Dim>& xi, const Vec<Dim>& composite,
+                                   const Rot<Dim>& rel_rot) {
+  const Vec<Dim> r1 = composite - s.strain[i] * xi;  // (32)
+  const Rot<Dim> r2 = rel_rot - s.wryness[i] * xi;   // (33)
+  return 0.25 * g_i * w * inv_len * v_j * (stab.c_u * r1.squaredNorm() + stab.c_theta * r2.squaredNorm());
 }
 
 // The loop of compute_internal_forces, compiled once per choice of the optional outputs so that
@@ -122,7 +117,10 @@ inline void add_bond_work(const BondWorkStep<Dim>& step, const SolidState<Dim>& 
 template <int Dim, bool with_energy, bool with_work>
 [[gnu::flatten]] void internal_forces_loop(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s,
                                            const BondWorkStep<Dim>* work_step) {
-  const auto [X, V, fam, n] = point_loop(mesh);
+  const auto& X = mesh.cloud.position;
+  const auto& V = mesh.cloud.volume;
+  const Family& fam = mesh.family;
+  const Index n = mesh.cloud.size();
   // T^s_ij - T^s_ji = (c w / 2|xi|) (G_i R1_ij - G_j R1_ji) with R1_ji = -U~_ij + eps_j xi (32)-(33),
   // G_i = G, or the spring-only factor at points without correspondence stress (§4).
   const double half_cu = 0.5 * stab.c_u;
@@ -156,12 +154,20 @@ template <int Dim, bool with_energy, bool with_work>
       // (docs/formulation.md §5; V5 fails with Y).
       force += V[j] * t_net;                              // (8)
       moment += V[j] * (m_net + 0.5 * cross(xi, t_net));  // (11)
-      if constexpr (with_work) add_bond_work(*work_step, s, i, j, b, w, xi, composite, t_net, m_net);
-      if constexpr (with_energy) {
-        const Vec<Dim> r1 = composite - s.strain[i] * xi;  // (32)
-        const Rot<Dim> r2 = rel_rot - s.wryness[i] * xi;   // (33)
-        stab_energy += 0.25 * g_i * w * inv_len * V[j] * (stab.c_u * r1.squaredNorm() + stab.c_theta * r2.squaredNorm());
+      if constexpr (with_work) {
+        const auto& vh = work_step->half_velocity;
+        const auto& wh = work_step->half_angular_velocity;
+        Vec<Dim> d_composite = work_step->dt * ((vh[j] - vh[i]) - cross(Rot<Dim>(0.5 * (wh[i] + wh[j])), xi));
+        const Rot<Dim> d_rel_rot = work_step->dt * (wh[j] - wh[i]);
+        Vec<Dim> opening = composite, t_work = t_net;
+        if (work_step->from_crack_reference) {  // (46c): less the crack pressure's own state
+          t_work -= w * ((s.reference_shape[i] + s.reference_shape[j]) * xi);
+          opening -= 0.5 * ((s.reference_strain[i] + s.reference_strain[j]) * xi);
+          d_composite -= 0.5 * ((s.reference_strain_change[i] + s.reference_strain_change[j]) * xi);
+        }
+        if (opening.dot(xi) > 0.0) work_step->work[b] += t_work.dot(d_composite) + m_net.dot(d_rel_rot);  // (44), while it opens
       }
+      if constexpr (with_energy) stab_energy += stabilization_energy(stab, s, i, g_i, w, inv_len, V[j], xi, composite, rel_rot);
     }
     s.force[i] = V[i] * force;
     s.moment[i] = V[i] * moment;

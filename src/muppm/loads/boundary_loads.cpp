@@ -3,29 +3,30 @@
 namespace muppm {
 
 template <int Dim>
-BoundaryLoads<Dim>::BoundaryLoads(const Case& c, const PointCloud<Dim>& cloud) {
-  const double layer_thickness = static_cast<double>(c.layer_rows()) * c.spacing;
-  for (const auto& b : c.boundaries)
+BoundaryLoads<Dim>::BoundaryLoads(const std::vector<BoundarySpec>& faces, const std::vector<RegionLoadSpec>& region_loads,
+                                  const std::vector<Region>& regions, double layer_thickness, const PointCloud<Dim>& cloud) {
+  for (const auto& b : faces)
     for (const auto& load : b.loads) owned_.push_back(load.function);
   for (Index i = 0; i < cloud.size(); ++i) {
     const int layer = cloud.layer[i];
-    if (layer < 0 || c.boundaries[layer].reflects_displacement()) continue;  // a moving mirror (symmetry.hpp)
-    for (const auto& load : c.boundaries[layer].loads) {
+    if (layer < 0 || faces[layer].reflects_displacement()) continue;  // a moving mirror (symmetry.hpp)
+    for (const auto& load : faces[layer].loads) {
       if (load.kind == LoadKind::traction)
         tractions_.push_back({i, load.component, cloud.volume[i] / layer_thickness, load.function.get()});
       else
         prescribed_.push_back({i, load.component, load.kind, load.function.get()});
     }
   }
-  add_region_loads(c, cloud);
+  add_region_loads(region_loads, regions, cloud);
 }
 
 // The `loads` entries act on the body points of their regions (the layers are the faces'). A body
 // force b (N/m^3) is the force b V_i on each point.
 template <int Dim>
-void BoundaryLoads<Dim>::add_region_loads(const Case& c, const PointCloud<Dim>& cloud) {
-  for (const auto& l : c.region_loads) {
-    const Region* region = c.region_or_all(l.region);
+void BoundaryLoads<Dim>::add_region_loads(const std::vector<RegionLoadSpec>& region_loads, const std::vector<Region>& regions,
+                                          const PointCloud<Dim>& cloud) {
+  for (const auto& l : region_loads) {
+    const Region* region = region_or_all(regions, l.region);
     for (const auto& load : l.loads) owned_.push_back(load.function);
     for (Index i = 0; i < cloud.size(); ++i) {
       if (!cloud.in_body(i) || !in_region(region, cloud, i)) continue;

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "muppm/discretization/point_cloud.hpp"
-#include "muppm/io/case.hpp"
+#include "muppm/loads/load_spec.hpp"
 #include "muppm/loads/symmetry.hpp"
 
 namespace muppm {
@@ -14,7 +14,10 @@ namespace muppm {
 template <int Dim>
 class BoundaryLoads {
  public:
-  BoundaryLoads(const Case& c, const PointCloud<Dim>& cloud);
+  // `faces`: one entry per boundary layer (PointCloud::layer indexes them); `regions`: those the
+  // region loads name; `layer_thickness`: rows x spacing.
+  BoundaryLoads(const std::vector<BoundarySpec>& faces, const std::vector<RegionLoadSpec>& region_loads,
+                const std::vector<Region>& regions, double layer_thickness, const PointCloud<Dim>& cloud);
 
   // Force per point from tractions at time t: traction x V_i / layer thickness, so the layer's
   // forces add up to traction x face area (the layer thickness is rows x spacing).
@@ -37,7 +40,8 @@ class BoundaryLoads {
   std::size_t traction_count() const { return tractions_.size(); }
 
  private:
-  void add_region_loads(const Case& c, const PointCloud<Dim>& cloud);
+  void add_region_loads(const std::vector<RegionLoadSpec>& region_loads, const std::vector<Region>& regions,
+                        const PointCloud<Dim>& cloud);
   struct Prescribed {
     Index point;
     int component;

@@ -48,8 +48,8 @@ class QuasiStatic {
   }
 
  private:
-  double mass_scale_ = 1.0;  // 1: the real masses (a dynamic run)
-  double damping_ = 0.0;     // c (1/s): a = F/m' - c v
+  double mass_scale_ = 1.0;                // 1: the real masses (a dynamic run)
+  double damping_ = 0.0;                   // c (1/s): a = F/m' - c v
   Array<Vec<Dim>> previous_acceleration_;  // adaptive damping: the last step's accelerations
   long relaxation_steps_ = 0, relaxation_capped_ = 0;
   int max_relaxation_in_step_ = 0;

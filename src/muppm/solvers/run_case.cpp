@@ -34,6 +34,25 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// The case's injection as the monitor takes it (the case must have one): an injection point on a
+// symmetry face feeds one wing.
+InjectionSite injection_site(const Case& c) {
+  InjectionSite site;
+  site.at = c.injection->at;
+  site.rate = c.injection->rate.get();
+  for (const auto& b : c.boundaries) {
+    if (!b.symmetry) continue;
+    const double face = b.face.side < 0 ? c.box.min[b.face.axis] : c.box.max[b.face.axis];
+    if (std::abs(site.at[b.face.axis] - face) < 1e-9 * (1.0 + std::abs(face))) site.one_wing = true;
+  }
+  if (!c.fracture.precracks.empty()) site.crack = c.fracture.precracks.front();
+  site.fracture.youngs_modulus = c.material.youngs();
+  site.fracture.poissons_ratio = c.material.poisson();
+  site.fracture.viscosity = c.fluid.water.viscosity;
+  site.fracture.fracture_energy = c.fracture.energy_release_rate;
+  return site;
+}
+
 int max_threads() {
 #ifdef _OPENMP
   return omp_get_max_threads();
@@ -133,7 +152,7 @@ class Runner {
   Runner(const Case& c, const RunOptions& o) : case_(c), options_(o), sim_(c), dir_(o.out_dir) {
     if (sim_.fluid()) {
       for (const auto& probe : c.output.probes) probe_points_.push_back(nearest_body_point(probe.position));
-      if (sim_.fluid()->injecting()) injection_.emplace(c, sim_.cloud());
+      if (sim_.fluid()->injecting()) injection_.emplace(injection_site(c), sim_.cloud());
     }
     define_series();
   }
@@ -495,7 +514,7 @@ class Runner {
   void record(const Energies& e) {
     energies_ = e;
     if (sim_.fracture_enabled()) {
-      last_cracks_ = measure_cracks(case_, sim_.cloud(), sim_.state());
+      last_cracks_ = measure_cracks(grid_, sim_.cloud(), sim_.state());
       // Tip speed: the leading tip's advance over the last few series rows.
       tip_history_.emplace_back(sim_.time(), last_cracks_.lead_x);
       if (tip_history_.size() > 6) tip_history_.erase(tip_history_.begin());
@@ -606,6 +625,7 @@ class Runner {
   }
 
   const Case& case_;
+  const GridSpec grid_ = case_.grid();  // the crack metrics' cells
   RunOptions options_;
   Simulation<Dim> sim_;
   std::string dir_;

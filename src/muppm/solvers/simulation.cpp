@@ -20,7 +20,7 @@ Simulation<Dim>::Simulation(const Case& c)
       model_(make_solid_model<Dim>(c.material)),
       stab_(stabilization_micromoduli(Dim, c.material, c.horizon, cloud_.thickness)),
       contact_micromodulus_(contact_micromodulus<Dim>(c.material.youngs(), c.horizon, cloud_.thickness)),
-      loads_(c, cloud_) {
+      loads_(c.boundaries, c.region_loads, c.regions, static_cast<double>(c.layer_rows()) * c.spacing, cloud_) {
   check_regions();
   const Index n = cloud_.size();
   state_.resize(n);

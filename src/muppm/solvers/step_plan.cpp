@@ -43,20 +43,34 @@ StepPlan plan_step(const StepOptions& o) {
 
 const char* stage_name(Stage s) {
   switch (s) {
-    case Stage::flow: return "flow";
-    case Stage::accelerations: return "accelerations";
-    case Stage::keep_previous_step: return "keep_previous_step";
-    case Stage::first_kick: return "first_kick";
-    case Stage::drift: return "drift";
-    case Stage::skeleton_forces: return "skeleton_forces";
-    case Stage::undrained_response: return "undrained_response";
-    case Stage::follow_openings: return "follow_openings";
-    case Stage::second_kick: return "second_kick";
-    case Stage::account_work: return "account_work";
-    case Stage::adaptive_damping: return "adaptive_damping";
-    case Stage::breakage: return "breakage";
-    case Stage::relaxation: return "relaxation";
-    case Stage::commit_history: return "commit_history";
+    case Stage::flow:
+      return "flow";
+    case Stage::accelerations:
+      return "accelerations";
+    case Stage::keep_previous_step:
+      return "keep_previous_step";
+    case Stage::first_kick:
+      return "first_kick";
+    case Stage::drift:
+      return "drift";
+    case Stage::skeleton_forces:
+      return "skeleton_forces";
+    case Stage::undrained_response:
+      return "undrained_response";
+    case Stage::follow_openings:
+      return "follow_openings";
+    case Stage::second_kick:
+      return "second_kick";
+    case Stage::account_work:
+      return "account_work";
+    case Stage::adaptive_damping:
+      return "adaptive_damping";
+    case Stage::breakage:
+      return "breakage";
+    case Stage::relaxation:
+      return "relaxation";
+    case Stage::commit_history:
+      return "commit_history";
   }
   return "?";
 }

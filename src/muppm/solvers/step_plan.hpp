@@ -9,8 +9,8 @@
 namespace muppm {
 
 enum class Stage : unsigned char {
-  flow,                // the water (bulk and fracture) over the step, sub-cycled at its own stable step; its pore forces and masses
-  accelerations,       // external forces at the clock's time; a = F/m
+  flow,           // the water (bulk and fracture) over the step, sub-cycled at its own stable step; its pore forces and masses
+  accelerations,  // external forces at the clock's time; a = F/m
   keep_previous_step,  // the start of the step, for the work account
   first_kick,          // half-step velocities; prescribed and mirrored components set
   drift,               // positions at the step's end (the clock moves, unless the list holds it)
