@@ -76,7 +76,7 @@ void SolidForces(benchmark::State& state) {  // stresses, then the force and mom
 void Flow(benchmark::State& state) {  // one coupling step of the pore water: gradient, flow (12), pore forces
   auto& sim = block(static_cast<int>(state.range(0)), true);
   const auto mesh = sim.mesh();
-  PoreFluid<3> fluid(sim.spec(), mesh);
+  PoreFluid<3> fluid(pore_water_setup(sim.spec()), mesh);
   double t = 0.0;
   for (auto _ : state) {
     fluid.advance(t, sim.dt(), mesh, sim.state());

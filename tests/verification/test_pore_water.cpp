@@ -42,7 +42,7 @@ struct FluidRig {
 
   explicit FluidRig(const test::Block& b)
       : sim(test::block_case(b)),
-        fluid(sim.spec(), sim.mesh()),
+        fluid(pore_water_setup(sim.spec()), sim.mesh()),
         ctx{Vec<2>::Zero(), sim.spec().spacing, sim.spec().material.porosity},
         stab(flow_stabilization(2, sim.spec().fluid.stabilization, sim.spec().horizon, 1.0)) {
     fluid.start(sim.mesh(), sim.state());
@@ -219,7 +219,7 @@ TEST(PoreForces, AreTheWorkConjugatesOfTheVolumeChangeNextToACrack) {
   test::Block b = fluid_block(unsaturated_fluid, 14);
   b.extra += "fracture:\n  energy_release_rate: 1.0e6\n  precracks:\n    - {from: [-0.01, 0.035], to: [0.04, 0.035]}\n";
   Simulation<2> sim(test::block_case(b));
-  PoreFluid<2> fluid(sim.spec(), sim.mesh());
+  PoreFluid<2> fluid(pore_water_setup(sim.spec()), sim.mesh());
   fluid.start(sim.mesh(), sim.state());
   auto& f = fluid.state();
   auto& s = sim.state();
@@ -275,7 +275,7 @@ TEST(PoreForces, CrackPressurePushesTheFacesWithItsTraction) {
     b.factor = factor;
     b.extra += "fracture:\n  energy_release_rate: 1.0e6\n  precracks:\n    - {from: [-0.01, 0.06], to: [0.13, 0.06]}\n";
     Simulation<2> sim(test::block_case(b));
-    PoreFluid<2> fluid(sim.spec(), sim.mesh());
+    PoreFluid<2> fluid(pore_water_setup(sim.spec()), sim.mesh());
     fluid.start(sim.mesh(), sim.state());
     auto& f = fluid.state();
     auto& s = sim.state();
@@ -483,7 +483,7 @@ TEST(ImplicitBulk, AssembledOperatorIsTheExplicitDivergence3D) {
       "boundaries:\n  - {face: left, symmetry: true}\n  - {face: front, symmetry: true}\n"
       "  - {face: top, pressure: -2.0e4}\n";
   Simulation<3> sim(test::block_case(b));
-  PoreFluid<3> fluid(sim.spec(), sim.mesh());
+  PoreFluid<3> fluid(pore_water_setup(sim.spec()), sim.mesh());
   FluidContext<3> ctx{Vec<3>(0.0, -9810.0, 0.0), sim.spec().spacing, sim.spec().material.porosity};
   const FlowStabilization stab = flow_stabilization(3, sim.spec().fluid.stabilization, sim.spec().horizon, 1.0);
   fluid.start(sim.mesh(), sim.state());

@@ -31,23 +31,6 @@ struct FractureSpec {
   std::vector<Precrack> precracks;
 };
 
-struct InitialSpec {
-  std::string region = "all";
-  std::optional<Triple> displacement, velocity, micro_rotation, angular_velocity;
-  std::optional<std::array<double, 9>> effective_stress;  // row-major 3x3
-  bool effective_stress_balances_pressure = false;        // sigma_bar_0 = S_r(p0) p0 1: zero total stress
-  std::optional<double> pressure, fracture_pressure;      // initial p and p_f (Pa)
-};
-
-// Water injected into the fracture spaces (hydraulic fracture): the rate (m^2/s per unit thickness
-// in 2-D, m^3/s in 3-D; a function of time) shared by volume among the points that carry a fracture
-// space at t = 0 within `radius` of `at` (docs/case-format.md).
-struct InjectionSpec {
-  Triple at{0, 0, 0};
-  TimeFunctionPtr rate;
-  double radius = 0.0;
-};
-
 // A named point whose pressures go to series.csv (the nearest body point).
 struct Probe {
   std::string name;

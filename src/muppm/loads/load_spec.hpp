@@ -1,7 +1,10 @@
-// What the case says a load is (docs/case-format.md `boundaries`, `loads`): the faces' entries and
-// the regions' loads, as loads/ and the pore water take them.
+// What the case says a load is (docs/case-format.md `boundaries`, `loads`, `initial`,
+// `fluid.injection`): the faces' entries, the regions' loads, initial values and the injection, as
+// loads/ and the pore water take them.
 #pragma once
 
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +50,23 @@ struct RegionLoadSpec {
   std::string region = "all";
   std::vector<ComponentLoad> loads;
   TimeFunctionPtr pressure;
+};
+
+struct InitialSpec {
+  std::string region = "all";
+  std::optional<Triple> displacement, velocity, micro_rotation, angular_velocity;
+  std::optional<std::array<double, 9>> effective_stress;  // row-major 3x3
+  bool effective_stress_balances_pressure = false;        // sigma_bar_0 = S_r(p0) p0 1: zero total stress
+  std::optional<double> pressure, fracture_pressure;      // initial p and p_f (Pa)
+};
+
+// Water injected into the fracture spaces (hydraulic fracture): the rate (m^2/s per unit thickness
+// in 2-D, m^3/s in 3-D; a function of time) shared by volume among the points that carry a fracture
+// space at t = 0 within `radius` of `at` (docs/case-format.md).
+struct InjectionSpec {
+  Triple at{0, 0, 0};
+  TimeFunctionPtr rate;
+  double radius = 0.0;
 };
 
 }  // namespace muppm

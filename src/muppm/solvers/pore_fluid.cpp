@@ -13,18 +13,18 @@
 namespace muppm {
 
 template <int Dim>
-PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
-    : case_(c),
-      spec_(c.fluid),
-      numerics_(c.fluid_numerics),
-      stab_(flow_stabilization(Dim, c.fluid.stabilization, c.horizon, mesh.cloud.thickness)) {
+PoreFluid<Dim>::PoreFluid(const PoreWaterSetup& c, const SolidMesh<Dim>& mesh)
+    : setup_(c),
+      spec_(c.water),
+      numerics_(c.numerics),
+      stab_(flow_stabilization(Dim, c.water.stabilization, c.horizon, mesh.cloud.thickness)) {
   const auto& cloud = mesh.cloud;
   const Index n = cloud.size();
   state_.resize(n);
   for (int a = 0; a < Dim; ++a) ctx_.water_weight[a] = spec_.water.density * c.gravity[a];
   ctx_.spacing = cloud.spacing;
   ctx_.porosity = c.material.porosity;
-  layer_thickness_ = static_cast<double>(c.layer_rows()) * c.spacing;
+  layer_thickness_ = static_cast<double>(c.layer_rows) * c.spacing;
   thickness_ = cloud.thickness;
   initial_fracture_pressure_.assign(n, std::numeric_limits<double>::quiet_NaN());
   compute_fluid_shape(mesh, state_);
@@ -43,9 +43,9 @@ PoreFluid<Dim>::PoreFluid(const Case& c, const SolidMesh<Dim>& mesh)
 template <int Dim>
 void PoreFluid<Dim>::set_initial_pressures(const PointCloud<Dim>& cloud) {
   const Index n = cloud.size();
-  const Case& c = case_;
+  const PoreWaterSetup& c = setup_;
   for (const auto& init : c.initial) {
-    const Region* region = c.region_or_all(init.region);
+    const Region* region = region_or_all(c.regions, init.region);
     for (Index i = 0; i < n; ++i) {
       if (!in_region(region, cloud, i)) continue;
       if (init.pressure) state_.pressure[i] = *init.pressure;
@@ -57,7 +57,7 @@ void PoreFluid<Dim>::set_initial_pressures(const PointCloud<Dim>& cloud) {
 template <int Dim>
 void PoreFluid<Dim>::set_up_faces(const PointCloud<Dim>& cloud) {
   const Index n = cloud.size();
-  const Case& c = case_;
+  const PoreWaterSetup& c = setup_;
   // The faces (formulation.md §7): a pressure face's layer holds the pressure prescribed on its
   // points or, reflected, the body's pressure reflected odd about it; an impermeable face's layer
   // mirrors the body's water (no flow crosses it) and carries no pore-pressure force; symmetry
@@ -72,7 +72,7 @@ void PoreFluid<Dim>::set_up_faces(const PointCloud<Dim>& cloud) {
   };
   for (Index i = 0; i < n; ++i) {
     if (cloud.layer[i] < 0) continue;
-    const BoundarySpec& b = c.boundaries[cloud.layer[i]];
+    const BoundarySpec& b = c.faces[cloud.layer[i]];
     if (b.pressure) {
       pressure_loads_.push_back(
           {i, b.pressure.get(), b.reflected ? image_of(i, b) : Index{-1}, cloud.face_axes[i], b.reflects_displacement()});
@@ -93,10 +93,10 @@ void PoreFluid<Dim>::set_up_faces(const PointCloud<Dim>& cloud) {
 template <int Dim>
 void PoreFluid<Dim>::set_up_region_pressures(const PointCloud<Dim>& cloud) {
   const Index n = cloud.size();
-  const Case& c = case_;
+  const PoreWaterSetup& c = setup_;
   for (const auto& l : c.region_loads) {
     if (!l.pressure) continue;
-    const Region* region = c.region_or_all(l.region);
+    const Region* region = region_or_all(c.regions, l.region);
     for (Index i = 0; i < n; ++i) {
       if (!cloud.in_body(i) || !in_region(region, cloud, i)) continue;
       pressure_loads_.push_back({i, l.pressure.get(), Index{-1}, 0u, false});
@@ -125,11 +125,11 @@ void PoreFluid<Dim>::apply_boundary(double t) {
   for (const auto& load : flux_loads_) state_.source[load.point] = load.function->value(t) / layer_thickness_;
   // The injection, shared by volume: Q h / sum V per unit volume (h the 2-D thickness).
   if (!injection_points_.empty()) {
-    const double per_volume = case_.injection->rate->value(t) * thickness_ / injection_volume_;
+    const double per_volume = setup_.injection->rate->value(t) * thickness_ / injection_volume_;
     for (Index i : injection_points_) state_.fracture_source[i] = per_volume;
   }
-  if (case_.crack_pressure) {
-    const double value = case_.crack_pressure->value(t);
+  if (setup_.crack_pressure) {
+    const double value = setup_.crack_pressure->value(t);
     for (Index i : fracture_points_)
       if (!state_.prescribed[i]) state_.fracture_pressure[i] = value;
   }
@@ -163,8 +163,8 @@ void PoreFluid<Dim>::apply_images(double t) {
 
 template <int Dim>
 void PoreFluid<Dim>::find_injection_points(const SolidMesh<Dim>& mesh) {
-  if (!case_.injection) return;
-  const InjectionSpec& inj = *case_.injection;
+  if (!setup_.injection) return;
+  const InjectionSpec& inj = *setup_.injection;
   Vec<Dim> at;
   for (int a = 0; a < Dim; ++a) at[a] = inj.at[a];
   for (Index i : fracture_points_) {
@@ -276,9 +276,9 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
   const long bulk_steps = numerics_.bulk_implicit ? 1 : substeps_for(dt, limits.bulk);  // backward Euler: one step
   const double h = dt / static_cast<double>(bulk_steps);
   // A prescribed crack pressure (apply_boundary) leaves the fracture spaces no flow to step.
-  const long fracture_steps = fracture_points_.empty() || case_.crack_pressure ? 0
-                              : numerics_.fracture_implicit                    ? 1
-                                                                               : substeps_for(h, limits.fracture);
+  const long fracture_steps = fracture_points_.empty() || setup_.crack_pressure ? 0
+                              : numerics_.fracture_implicit                     ? 1
+                                                                                : substeps_for(h, limits.fracture);
   if (bulk_steps * std::max<long>(1, fracture_steps) > 10000000)
     throw InstabilityError(fmt::format(
         "the fluid's stable step {:.3g} s needs more than 1e7 sub-steps per coupling step of {:.3g} s", last_stable_step_, dt));
@@ -379,7 +379,7 @@ void PoreFluid<Dim>::redistribute(double t, double dt, const SolidMesh<Dim>& mes
   fracture_set_changed_ = false;
   // Only the openings changed (no time passes, the bulk pressures are held).
   update_fracture_fractions(spec_, ctx_, solid.crack_width, state_);
-  if (case_.crack_pressure) apply_boundary(t);  // the new fracture spaces at the prescribed pressure
+  if (setup_.crack_pressure) apply_boundary(t);  // the new fracture spaces at the prescribed pressure
   update_fracture_constitutive(spec_, ctx_, solid.crack_width, fracture_points_, state_);
   if (!coupled()) return;
   update_crack_compliance(mesh);
@@ -399,7 +399,7 @@ void PoreFluid<Dim>::update_crack_compliance(const SolidMesh<Dim>& mesh) {
   double volume = 0.0;
   for (Index i : fracture_points_)
     if (mesh.cloud.in_body(i)) volume += mesh.cloud.volume[i];
-  const double modulus = case_.material.plane_strain_modulus();
+  const double modulus = setup_.material.plane_strain_modulus();
   const double band = volume / thickness_, crack = band / (2.0 * ctx_.spacing);  // 2-D: length; 3-D: area
   double compliance = 0.0;
   if constexpr (Dim == 2) {
@@ -506,7 +506,7 @@ void PoreFluid<Dim>::crack_excess(std::vector<double>& excess) const {
 
 template <int Dim>
 void PoreFluid<Dim>::update_masses(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid, double scale) const {
-  const MaterialSpec& m = case_.material;
+  const MaterialSpec& m = setup_.material;
   for (Index i = 0; i < mesh.cloud.size(); ++i)
     solid.mass[i] =
         scale * (m.dry_density() + state_.saturation[i] * m.porosity * spec_.water.density) * mesh.cloud.volume[i];  // (1)

@@ -9,8 +9,10 @@
 #include "muppm/discretization/point_cloud.hpp"
 #include "muppm/fields/fluid_state.hpp"
 #include "muppm/fields/solid_state.hpp"
-#include "muppm/io/case.hpp"
 #include "muppm/kernels/fluid_kernels.hpp"
+#include "muppm/loads/load_spec.hpp"
+#include "muppm/physics/material.hpp"
+#include "muppm/solvers/fluid_numerics.hpp"
 #include "muppm/solvers/implicit_bulk.hpp"
 #include "muppm/solvers/implicit_fracture.hpp"
 
@@ -34,11 +36,30 @@ struct FractureWaterBudget {
   }
 };
 
+// What the pore water is built from; the setup fills it from the case (pore_water_setup,
+// solvers/simulation.hpp): the water and how it is stepped, the skeleton's material, the grid,
+// gravity, and the case's entries that set pressures (initial values, faces, region loads, the
+// injection, a prescribed crack pressure).
+struct PoreWaterSetup {
+  FluidSpec water;
+  FluidNumerics numerics;
+  MaterialSpec material;
+  double horizon = 0.0, spacing = 0.0;
+  long layer_rows = 0;
+  Triple gravity{0, 0, 0};
+  std::vector<InitialSpec> initial;
+  std::vector<BoundarySpec> faces;  // one per boundary layer (PointCloud::layer indexes them)
+  std::vector<RegionLoadSpec> region_loads;
+  std::vector<Region> regions;
+  std::optional<InjectionSpec> injection;
+  TimeFunctionPtr crack_pressure;  // fluid.crack_pressure: every fracture space's pressure (Pa), or null
+};
+
 template <int Dim>
 class PoreFluid {
  public:
   // Sets the initial pressures (case `initial`, then the boundary layers' values at t = 0).
-  PoreFluid(const Case& c, const SolidMesh<Dim>& mesh);
+  PoreFluid(const PoreWaterSetup& setup, const SolidMesh<Dim>& mesh);
 
   // Advances p and p_f over [t, t + dt]; gives fracture spaces to newly fractured points first
   // (p_f = p). solid_first: with the skeleton's volumetric rate since the last call, (tr eps now -
@@ -54,7 +75,7 @@ class PoreFluid {
   // prescribed crack pressure the new spaces take it.
   void redistribute(double t, double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
   bool coupled() const { return spec_.crack_compliance > 0.0; }
-  bool prescribes_crack_pressure() const { return case_.crack_pressure != nullptr; }
+  bool prescribes_crack_pressure() const { return setup_.crack_pressure != nullptr; }
   bool follows_openings() const { return coupled() || prescribes_crack_pressure(); }
   // The layers' pressures from the body's at t (pressure faces, impermeable faces' and symmetry
   // mirrors, formulation.md §7): after editing the pressures by hand.
@@ -102,7 +123,7 @@ class PoreFluid {
   double water_work() const { return water_work_; }
   // Water volume in the body (bulk + fracture spaces), for mass-balance checks.
   double water_volume(const SolidMesh<Dim>& mesh) const;
-  bool injecting() const { return case_.injection.has_value(); }
+  bool injecting() const { return setup_.injection.has_value(); }
   const std::vector<Index>& injection_points() const { return injection_points_; }
   FractureWaterBudget fracture_budget(const SolidMesh<Dim>& mesh) const;
 
@@ -147,7 +168,7 @@ class PoreFluid {
   long substeps_for(double span, double limit) const;
   void substep(double t, double h, long fracture_steps, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
 
-  const Case& case_;
+  PoreWaterSetup setup_;
   FluidSpec spec_;
   FluidNumerics numerics_;
   FluidContext<Dim> ctx_;

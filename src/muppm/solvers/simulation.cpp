@@ -11,6 +11,24 @@
 
 namespace muppm {
 
+PoreWaterSetup pore_water_setup(const Case& c) {
+  PoreWaterSetup s;
+  s.water = c.fluid;
+  s.numerics = c.fluid_numerics;
+  s.material = c.material;
+  s.horizon = c.horizon;
+  s.spacing = c.spacing;
+  s.layer_rows = c.layer_rows();
+  s.gravity = c.gravity;
+  s.initial = c.initial;
+  s.faces = c.boundaries;
+  s.region_loads = c.region_loads;
+  s.regions = c.regions;
+  s.injection = c.injection;
+  s.crack_pressure = c.crack_pressure;
+  return s;
+}
+
 template <int Dim>
 Simulation<Dim>::Simulation(const Case& c)
     : case_(c),
@@ -205,7 +223,7 @@ void Simulation<Dim>::mirror_velocity(double t) {
 // stress, §3), fracture spaces on the pre-cracks, the mixture density (1).
 template <int Dim>
 void Simulation<Dim>::set_up_fluid() {
-  fluid_ = std::make_unique<PoreFluid<Dim>>(case_, mesh());
+  fluid_ = std::make_unique<PoreFluid<Dim>>(pore_water_setup(case_), mesh());
   update_fluid_constitutive(case_.fluid, FluidContext<Dim>{Vec<Dim>::Zero(), cloud_.spacing, case_.material.porosity},
                             state_.crack_width, fluid_->state());
   const auto& f = fluid_->state();

@@ -45,6 +45,9 @@ struct Energies {
   double load_work = 0.0;
 };
 
+// The case's parts the pore water is built from (the setup's side of PoreFluid's constructor).
+PoreWaterSetup pore_water_setup(const Case& c);
+
 template <int Dim>
 class Simulation {
  public:
