@@ -89,7 +89,7 @@ void Simulation<Dim>::run(const StageList& list, bool with_energy) {
         update_accelerations();
         break;
       case Stage::keep_previous_step:
-        keep_previous_step();
+        work_.keep_previous_step(state_, fluid_ != nullptr);
         break;
       case Stage::first_kick:
         first_kick(list.clock);
@@ -110,7 +110,7 @@ void Simulation<Dim>::run(const StageList& list, bool with_energy) {
         second_kick();
         break;
       case Stage::account_work:
-        account_work(dt_);
+        work_.account(state_, verlet_, motion_kind_, mirrors_, plane_from_, plane_to_, dt_, fluid_ != nullptr);
         break;
       case Stage::adaptive_damping:
         quasi_static_.update_adaptive_damping(cloud_, state_, verlet_.half_velocity(), dt_);
@@ -413,21 +413,6 @@ void Simulation<Dim>::relaxation(bool with_energy) {
   quasi_static_.count_relaxation(k, !failure_.last_broken().empty());
 }
 
-// The buffers of the work account: the state the step starts from (copies into kept storage).
-template <int Dim>
-void Simulation<Dim>::keep_previous_step() {
-  const auto& s = state_;
-  previous_velocity_ = s.velocity;
-  previous_force_ = s.force;
-  previous_angular_velocity_ = s.angular_velocity;
-  previous_moment_ = s.moment;
-  previous_external_force_ = s.external_force;
-  if (fluid_) {
-    previous_pore_force_ = s.pore_force;
-    previous_pore_moment_ = s.pore_moment;
-  }
-}
-
 // Half-step velocities; prescribed components take the load's motion over the step, mirrors their
 // images'. Viscous damping: the quasi-static solid's (c = 0 otherwise).
 template <int Dim>
@@ -506,59 +491,11 @@ void Simulation<Dim>::second_kick() {
   mirror_velocity(time_);
 }
 
-// The work of the step, each force's impulse over the two half-kicks times v_half. External
-// work: dW = sum [m (v_new - v_old) - dt/2 (f_old + f_new)] . v_half, with f the internal force;
-// for a free component exactly the applied forces (traction, gravity, pore forces, damping) times
-// the displacement increment, for a prescribed one the reaction's work. The load work (the
-// instability guard's) takes the tractions and gravity on free components and the reactions of
-// prescribed ones; the pore work the pore forces on free points.
-template <int Dim>
-void Simulation<Dim>::account_work(double dt) {
-  auto& s = state_;
-  const bool with_fluid = fluid_ != nullptr;
-  const auto work = deterministic_sums<3>(
-      cloud_.size(),
-      [&](Index i) {
-        const Vec<Dim> impulse =
-            s.mass[i] * (s.velocity[i] - previous_velocity_[i]) - 0.5 * dt * (previous_force_[i] + s.force[i]);
-        const Rot<Dim> angular_impulse = s.inertia[i] * (s.angular_velocity[i] - previous_angular_velocity_[i]) -
-                                         0.5 * dt * (previous_moment_[i] + s.moment[i]);
-        const Vec<Dim>& v = verlet_.half_velocity()[i];
-        const Vec<Dim> applied = 0.5 * dt * (previous_external_force_[i] + s.external_force[i]);
-        double load = 0.0, pore = 0.0;
-        for (int a = 0; a < Dim; ++a) {
-          if (motion_kind_[i][a] == 0)
-            load += applied[a] * v[a];
-          else if (motion_kind_[i][a] == 1)
-            load += impulse[a] * v[a];
-        }
-        if (with_fluid && motion_kind_[i][0] != 2)
-          pore = 0.5 * dt *
-                 ((previous_pore_force_[i] + s.pore_force[i]).dot(v) +
-                  (previous_pore_moment_[i] + s.pore_moment[i]).dot(verlet_.half_angular_velocity()[i]));
-        if (motion_kind_[i][0] == 2) return std::array<double, 3>{0.0, 0.0, 0.0};  // a mirror: the body's energy is the half's
-        return std::array<double, 3>{impulse.dot(v) + angular_impulse.dot(verlet_.half_angular_velocity()[i]), load, pore};
-      },
-      work_blocks_);
-  // A moving mirror plane (a reflected roller) works on the body: with E the body's energy and the
-  // mirror points at R u_image + 2 u_b n, dE/du_b = -sum_m f_m . n over its layer's points (f_m
-  // their internal forces), so it puts in -sum_m f_m . n du_b over the step.
-  double plane = 0.0;
-  for (const auto& m : mirrors_)
-    for (int a = 0; a < Dim; ++a)
-      if (m.plane[a])
-        plane -= 0.5 * (previous_force_[m.point][a] + s.force[m.point][a]) *
-                 (m.plane[a]->value(plane_to_) - m.plane[a]->value(plane_from_));
-  external_work_ += work[0] + plane;
-  load_work_ += work[1] + plane;
-  pore_work_ += work[2];
-}
-
 template <int Dim>
 Energies Simulation<Dim>::energies() const {
   Energies e;
-  e.external_work = external_work_;
-  e.load_work = load_work_;
+  e.external_work = work_.external_work();
+  e.load_work = work_.load_work();
   e.dissipated = failure_.dissipated();
   const Index n = cloud_.size();
   // Over every point but the mirrors (symmetry layers, reflected rollers): the body's points hold
@@ -574,11 +511,11 @@ Energies Simulation<Dim>::energies() const {
   e.kinetic_rotation = kin_rot;
   e.strain = strain;
   if (fluid_) {
-    e.pore_work = pore_work_;
+    e.pore_work = work_.pore_work();
     e.water_energy = fluid_->water_energy(mesh());
     e.water_work = fluid_->water_work();
     // A prescribed crack pressure is a load: what it does on the skeleton is put in from outside.
-    if (fluid_->prescribes_crack_pressure()) e.water_work += std::abs(pore_work_);
+    if (fluid_->prescribes_crack_pressure()) e.water_work += std::abs(work_.pore_work());
   }
   return e;
 }

@@ -24,6 +24,7 @@
 #include "muppm/solvers/stable_step.hpp"
 #include "muppm/solvers/step_plan.hpp"
 #include "muppm/solvers/verlet.hpp"
+#include "muppm/solvers/work_account.hpp"
 
 namespace muppm {
 
@@ -108,12 +109,7 @@ class Simulation {
   template <class Archive>
   void checkpoint(Archive& ar) {
     ar("state", state_), ar("bonds", bonds_), ar("dt", dt_), ar("time", time_), ar("steps_done", steps_done_);
-    ar("external_work", external_work_), ar("pore_work", pore_work_), ar("load_work", load_work_);
-    ar("failure", failure_);
-    ar("reference_started", reference_started_), ar("previous_velocity", previous_velocity_);
-    ar("previous_force", previous_force_), ar("previous_pore_force", previous_pore_force_);
-    ar("previous_external_force", previous_external_force_), ar("previous_angular_velocity", previous_angular_velocity_);
-    ar("previous_moment", previous_moment_), ar("previous_pore_moment", previous_pore_moment_);
+    ar("work", work_), ar("failure", failure_), ar("reference_started", reference_started_);
     ar("quasi_static", quasi_static_);
     if (fluid_) ar("fluid", *fluid_);
   }
@@ -143,14 +139,12 @@ class Simulation {
   void run(const StageList& list, bool with_energy);
   // The stages (step_plan.hpp); `clock` the list's.
   void flow();
-  void keep_previous_step();
   void first_kick(StageList::Clock clock);
   void drift(StageList::Clock clock);
   void skeleton_forces(bool with_energy);
   void undrained_response();
   void follow_openings();
   void second_kick();
-  void account_work(double dt);
   void relaxation(bool with_energy);
 
   Case case_;
@@ -168,23 +162,16 @@ class Simulation {
   double time_ = 0.0;
   long steps_done_ = 0;
   long total_steps_ = 0;
-  double external_work_ = 0.0;
-  double pore_work_ = 0.0;
-  double load_work_ = 0.0;
   BondFailure<Dim> failure_;
-  std::vector<double> crack_excess_;  // PoreFluid::crack_excess, reused every step
-  bool reference_started_ = false;    // the crack reference state has been computed once
-  // Buffers of the previous step, kept to account the external work without allocating.
-  Array<Vec<Dim>> previous_velocity_, previous_force_, previous_pore_force_, previous_external_force_;
-  // Per point and component: 0 moves freely, 1 prescribed by a load, 2 mirrored (symmetry layer).
-  std::vector<std::array<unsigned char, Dim>> motion_kind_;
-  std::vector<MirrorPair> mirrors_;           // reflected rollers' layers, then the symmetry layers
-  std::vector<unsigned char> mirrored_;       // 1: a point of mirrors_
-  double plane_from_ = 0.0, plane_to_ = 0.0;  // the span a moving mirror plane moves over this step
-  std::vector<unsigned char> skeleton_;       // 0: a point of a traction-free layer (no skeleton, §7)
-  Array<Rot<Dim>> previous_angular_velocity_, previous_moment_, previous_pore_moment_;
-  std::vector<std::array<double, 3>> work_blocks_;
+  std::vector<double> crack_excess_;                    // PoreFluid::crack_excess, reused every step
+  bool reference_started_ = false;                      // the crack reference state has been computed once
+  typename WorkAccount<Dim>::MotionKinds motion_kind_;  // free, prescribed or mirrored, per component
+  std::vector<MirrorPair> mirrors_;                     // reflected rollers' layers, then the symmetry layers
+  std::vector<unsigned char> mirrored_;                 // 1: a point of mirrors_
+  double plane_from_ = 0.0, plane_to_ = 0.0;            // the span a moving mirror plane moves over this step
+  std::vector<unsigned char> skeleton_;                 // 0: a point of a traction-free layer (no skeleton, §7)
   VelocityVerlet<Dim> verlet_;
+  WorkAccount<Dim> work_;
   QuasiStatic<Dim> quasi_static_;
   StepPlan plan_;
   bool drifted_ = false;  // the running list's drift has moved the clock
