@@ -14,14 +14,11 @@ namespace muppm {
 
 template <int Dim>
 PoreFluid<Dim>::PoreFluid(const PoreWaterSetup& c, const SolidMesh<Dim>& mesh)
-    : setup_(c),
-      spec_(c.water),
-      numerics_(c.numerics),
-      stab_(flow_stabilization(Dim, c.water.stabilization, c.horizon, mesh.cloud.thickness)) {
+    : setup_(c), stab_(flow_stabilization(Dim, c.water.stabilization, c.horizon, mesh.cloud.thickness)) {
   const auto& cloud = mesh.cloud;
   const Index n = cloud.size();
   state_.resize(n);
-  for (int a = 0; a < Dim; ++a) ctx_.water_weight[a] = spec_.water.density * c.gravity[a];
+  for (int a = 0; a < Dim; ++a) ctx_.water_weight[a] = spec().water.density * c.gravity[a];
   ctx_.spacing = cloud.spacing;
   ctx_.porosity = c.material.porosity;
   layer_thickness_ = static_cast<double>(c.layer_rows) * c.spacing;
@@ -31,7 +28,7 @@ PoreFluid<Dim>::PoreFluid(const PoreWaterSetup& c, const SolidMesh<Dim>& mesh)
   // A pressure ten times every stiffness of the problem (a volumetric strain of order ten at the
   // undrained modulus K_w / phi) means the update diverged.
   pressure_limit_ = 10.0 * (c.material.p_wave_modulus() +
-                            (std::isinf(spec_.water.bulk_modulus) ? 0.0 : spec_.water.bulk_modulus / c.material.porosity));
+                            (std::isinf(spec().water.bulk_modulus) ? 0.0 : spec().water.bulk_modulus / c.material.porosity));
   set_initial_pressures(cloud);
   set_up_faces(cloud);
   set_up_region_pressures(cloud);
@@ -109,8 +106,8 @@ void PoreFluid<Dim>::set_up_region_pressures(const PointCloud<Dim>& cloud) {
 // a dry bulk and dry layers carry no pore-pressure force; mirrors take their images' shape tensors.
 template <int Dim>
 void PoreFluid<Dim>::set_up_mirrors(const PointCloud<Dim>& cloud) {
-  if (!spec_.bulk_water) std::fill(state_.dry.begin(), state_.dry.end(), 1);  // no bulk pore-pressure force
-  for (const auto& m : cloud.mirrors) state_.prescribed[m.point] = 1;         // takes its image's pressure
+  if (!spec().bulk_water) std::fill(state_.dry.begin(), state_.dry.end(), 1);  // no bulk pore-pressure force
+  for (const auto& m : cloud.mirrors) state_.prescribed[m.point] = 1;          // takes its image's pressure
   mirrors_.insert(mirrors_.end(), cloud.mirrors.begin(), cloud.mirrors.end());
   for (const auto& m : mirrors_) state_.dry[m.point] = state_.dry[m.point] || state_.dry[m.image];  // a corner of a dry layer
   for (const auto& load : pressure_loads_)
@@ -150,7 +147,7 @@ void PoreFluid<Dim>::apply_images(double t) {
     // the face's value there made the coupled step unstable, 1 + 9e-6 a step).
     if (load.image >= 0)
       state_.face_load[load.point] = load.mirrors_skeleton ? state_.saturation[load.image] * state_.pressure[load.image]
-                                                           : spec_.retention.saturation(value) * value;
+                                                           : spec().retention.saturation(value) * value;
     if (state_.has_fracture[load.point]) state_.fracture_pressure[load.point] = value;
   }
   for (const auto& m : mirrors_) {
@@ -181,7 +178,7 @@ void PoreFluid<Dim>::find_injection_points(const SolidMesh<Dim>& mesh) {
 
 template <int Dim>
 std::pair<double, double> PoreFluid<Dim>::fracture_water_parts(const SolidMesh<Dim>& mesh) const {
-  const double beta = compressibility(spec_.water);
+  const double beta = compressibility(spec().water);
   double at_zero_pressure = 0.0, packed = 0.0;
   for (Index i : fracture_points_) {
     if (!mesh.cloud.in_body(i)) continue;
@@ -221,13 +218,13 @@ void PoreFluid<Dim>::register_fractures(const SolidMesh<Dim>& mesh, const SolidS
     const double given = initial_fracture_pressure_[i];
     state_.fracture_pressure[i] = initial && !std::isnan(given) ? given : state_.pressure[i];  // §6: from p
     // The fracture space starts filled at its current opening; its later opening draws water (13).
-    state_.fracture_fraction_old[i] = fracture_fraction(std::max(solid.crack_width[i], spec_.residual_aperture), ctx_.spacing);
+    state_.fracture_fraction_old[i] = fracture_fraction(std::max(solid.crack_width[i], spec().residual_aperture), ctx_.spacing);
     state_.fracture_fraction[i] = state_.fracture_fraction_old[i];
     // With the crack-compliance coupling a new space starts with the water of the residual
     // aperture only; the rest of its opening is filled from the crack by the flow.
     const double start_fraction =
-        initial || !coupled() ? state_.fracture_fraction[i] : fracture_fraction(spec_.residual_aperture, ctx_.spacing);
-    state_.fracture_content[i] = fracture_water(spec_, ctx_.spacing, start_fraction, state_.fracture_pressure[i]);
+        initial || !coupled() ? state_.fracture_fraction[i] : fracture_fraction(spec().residual_aperture, ctx_.spacing);
+    state_.fracture_content[i] = fracture_water(spec(), ctx_.spacing, start_fraction, state_.fracture_pressure[i]);
     if (!initial && mesh.cloud.in_body(i))
       budget_.new_space_water += state_.fracture_content[i] * mesh.cloud.volume[i] / thickness_;
     fracture_points_.push_back(i);
@@ -247,10 +244,10 @@ void PoreFluid<Dim>::start(const SolidMesh<Dim>& mesh, const SolidState<Dim>& so
   find_injection_points(mesh);
   apply_boundary(0.0);
   for (Index i = 0; i < static_cast<Index>(state_.pressure.size()); ++i) state_.volumetric_strain[i] = solid.strain[i].trace();
-  update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
+  update_fluid_constitutive(spec(), ctx_, solid.crack_width, state_);
   state_.fracture_fraction_old = state_.fracture_fraction;
   for (Index i : fracture_points_)
-    state_.fracture_content[i] = fracture_water(spec_, ctx_.spacing, state_.fracture_fraction[i], state_.fracture_pressure[i]);
+    state_.fracture_content[i] = fracture_water(spec(), ctx_.spacing, state_.fracture_fraction[i], state_.fracture_pressure[i]);
   initial_parts_ = fracture_water_parts(mesh);
   initial_crack_space_ = crack_space(mesh);
 }
@@ -260,24 +257,24 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
   register_fractures(mesh, solid, false);
   if (fracture_set_changed_) compute_fracture_norm(mesh, state_);
   fracture_set_changed_ = false;
-  if (numerics_.fluid_first)
+  if (setup_.numerics.fluid_first)
     std::fill(state_.volumetric_rate.begin(), state_.volumetric_rate.end(), 0.0);  // follow_volume_change
   else
     measure_volume_change(mesh, solid, dt);
-  update_fracture_fractions(spec_, ctx_, solid.crack_width, state_);
-  if (!coupled()) open_fractures(spec_, ctx_.spacing, state_);  // else the implicit step stores the opening's water
-  update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
+  update_fracture_fractions(spec(), ctx_, solid.crack_width, state_);
+  if (!coupled()) open_fractures(spec(), ctx_.spacing, state_);  // else the implicit step stores the opening's water
+  update_fluid_constitutive(spec(), ctx_, solid.crack_width, state_);
   if (coupled()) update_crack_compliance(mesh);
   // Multirate explicit steps: the bulk at its own stable step, the fracture spaces (whose cubic-law
   // diffusivity can be far larger) sub-cycled inside each bulk step with the bulk pressure held;
   // the exchange the fracture sub-steps took is given back to the bulk, so water is conserved.
   const FluidStableSteps limits = fluid_stable_steps(mesh, stab_, ctx_, state_);
   last_stable_step_ = std::min(limits.bulk, limits.fracture);
-  const long bulk_steps = numerics_.bulk_implicit ? 1 : substeps_for(dt, limits.bulk);  // backward Euler: one step
+  const long bulk_steps = setup_.numerics.bulk_implicit ? 1 : substeps_for(dt, limits.bulk);  // backward Euler: one step
   const double h = dt / static_cast<double>(bulk_steps);
   // A prescribed crack pressure (apply_boundary) leaves the fracture spaces no flow to step.
   const long fracture_steps = fracture_points_.empty() || setup_.crack_pressure ? 0
-                              : numerics_.fracture_implicit                     ? 1
+                              : setup_.numerics.fracture_implicit               ? 1
                                                                                 : substeps_for(h, limits.fracture);
   if (bulk_steps * std::max<long>(1, fracture_steps) > 10000000)
     throw InstabilityError(fmt::format(
@@ -285,11 +282,11 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
   last_substeps_ = static_cast<int>(bulk_steps * std::max<long>(1, fracture_steps));
   max_substeps_ = std::max(max_substeps_, last_substeps_);
   for (long k = 0; k < bulk_steps; ++k) {
-    if (k > 0) update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
+    if (k > 0) update_fluid_constitutive(spec(), ctx_, solid.crack_width, state_);
     substep(t + static_cast<double>(k) * h, h, fracture_steps, mesh, solid);
   }
   apply_boundary(t + dt);
-  update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
+  update_fluid_constitutive(spec(), ctx_, solid.crack_width, state_);
   check_pressures(t + dt, mesh);
 }
 
@@ -343,7 +340,7 @@ double PoreFluid<Dim>::water_energy(const SolidMesh<Dim>& mesh) const {
   double total = 0.0;
   for (Index i = 0; i < mesh.cloud.size(); ++i)
     if (!state_.prescribed[i])
-      total += mesh.cloud.volume[i] * water_energy_density(ctx_.porosity, spec_.retention, spec_.water, state_.pressure[i]);
+      total += mesh.cloud.volume[i] * water_energy_density(ctx_.porosity, spec().retention, spec().water, state_.pressure[i]);
   return total;
 }
 
@@ -355,7 +352,7 @@ void PoreFluid<Dim>::follow_volume_change(double t, double dt, const SolidMesh<D
     if (!state_.prescribed[i])
       state_.pressure[i] -= dt * state_.saturation[i] * state_.volumetric_rate[i] / state_.storage[i];  // (12)
   apply_images(t);
-  update_fluid_constitutive(spec_, ctx_, solid.crack_width, state_);
+  update_fluid_constitutive(spec(), ctx_, solid.crack_width, state_);
   check_pressures(t, mesh);
 }
 
@@ -378,13 +375,13 @@ void PoreFluid<Dim>::redistribute(double t, double dt, const SolidMesh<Dim>& mes
   if (fracture_set_changed_) compute_fracture_norm(mesh, state_);
   fracture_set_changed_ = false;
   // Only the openings changed (no time passes, the bulk pressures are held).
-  update_fracture_fractions(spec_, ctx_, solid.crack_width, state_);
+  update_fracture_fractions(spec(), ctx_, solid.crack_width, state_);
   if (setup_.crack_pressure) apply_boundary(t);  // the new fracture spaces at the prescribed pressure
-  update_fracture_constitutive(spec_, ctx_, solid.crack_width, fracture_points_, state_);
+  update_fracture_constitutive(spec(), ctx_, solid.crack_width, fracture_points_, state_);
   if (!coupled()) return;
   update_crack_compliance(mesh);
   if (fracture_points_.empty()) return;
-  implicit_fracture_step(spec_, mesh, ctx_, fracture_points_, dt, system_, state_, false);
+  implicit_fracture_step(spec(), mesh, ctx_, fracture_points_, dt, system_, state_, false);
   fracture_iterations_ += system_.last_iterations;
   fracture_factorizations_ += system_.last_factorizations;
   add_boundary_outflow(mesh, dt);
@@ -408,13 +405,13 @@ void PoreFluid<Dim>::update_crack_compliance(const SolidMesh<Dim>& mesh) {
     const double radius = std::sqrt(crack / std::numbers::pi);
     compliance = 16.0 * radius * radius * radius / (3.0 * modulus);
   }
-  const double beta = band > 0.0 ? spec_.crack_compliance * compliance / band : 0.0;
+  const double beta = band > 0.0 ? spec().crack_compliance * compliance / band : 0.0;
   for (Index i : fracture_points_) state_.fracture_compliance[i] = beta;
 }
 
 template <int Dim>
 long PoreFluid<Dim>::substeps_for(double span, double limit) const {
-  return std::max<long>(1, static_cast<long>(std::ceil(span / (numerics_.safety * limit) - 1e-9)));
+  return std::max<long>(1, static_cast<long>(std::ceil(span / (setup_.numerics.safety * limit) - 1e-9)));
 }
 
 // One bulk step of length h: the bulk rate (12) at the start, `fracture_steps` forward-Euler steps
@@ -428,8 +425,8 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
   const Index count = static_cast<Index>(points.size());
   for (Index k = 0; k < count; ++k) state_.exchange_integral[points[k]] = 0.0;
   const double hf = fracture_steps > 0 ? h / static_cast<double>(fracture_steps) : 0.0;
-  if (numerics_.fracture_implicit && fracture_steps > 0) {  // none when empty or the crack pressure is prescribed
-    implicit_fracture_step(spec_, mesh, ctx_, points, h, system_, state_);
+  if (setup_.numerics.fracture_implicit && fracture_steps > 0) {  // none when empty or the crack pressure is prescribed
+    implicit_fracture_step(spec(), mesh, ctx_, points, h, system_, state_);
     max_fracture_iterations_ = std::max(max_fracture_iterations_, system_.last_iterations);
     fracture_iterations_ += system_.last_iterations;
     fracture_factorizations_ += system_.last_factorizations;
@@ -438,7 +435,7 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
     fracture_steps = 0;
   }
   for (long k = 0; k < fracture_steps; ++k) {
-    if (k > 0) update_fracture_constitutive(spec_, ctx_, solid.crack_width, points, state_);
+    if (k > 0) update_fracture_constitutive(spec(), ctx_, solid.crack_width, points, state_);
     compute_fracture_rates(mesh, ctx_, points, state_);
     for (Index m = 0; m < count; ++m) {
       const Index i = points[m];
@@ -451,10 +448,10 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
   for (Index i : injection_points_) budget_.injected += h * state_.fracture_source[i] * mesh.cloud.volume[i] / thickness_;
   for (Index i : points)
     if (mesh.cloud.in_body(i)) budget_.leaked_off -= state_.exchange_integral[i] * mesh.cloud.volume[i] / thickness_;
-  if (numerics_.bulk_implicit) {
+  if (setup_.numerics.bulk_implicit) {
     // Saturated water keeps storage and mobilities constant: one factorisation per step length.
     for (const auto& load : pressure_loads_) state_.boundary_value[load.point] = load.function->value(t + h);
-    implicit_bulk_step(mesh, stab_, ctx_, mirrors_, h, spec_.retention.saturated(), bulk_system_, state_);
+    implicit_bulk_step(mesh, stab_, ctx_, mirrors_, h, spec().retention.saturated(), bulk_system_, state_);
     // The water the prescribed layers take from the body, at the new pressures (boundary_outflow).
     apply_images(t + h);
     compute_bulk_flow(mesh);
@@ -509,7 +506,7 @@ void PoreFluid<Dim>::update_masses(const SolidMesh<Dim>& mesh, SolidState<Dim>& 
   const MaterialSpec& m = setup_.material;
   for (Index i = 0; i < mesh.cloud.size(); ++i)
     solid.mass[i] =
-        scale * (m.dry_density() + state_.saturation[i] * m.porosity * spec_.water.density) * mesh.cloud.volume[i];  // (1)
+        scale * (m.dry_density() + state_.saturation[i] * m.porosity * spec().water.density) * mesh.cloud.volume[i];  // (1)
 }
 
 template <int Dim>
@@ -522,8 +519,8 @@ double PoreFluid<Dim>::boundary_outflow(const SolidMesh<Dim>& mesh) const {
 
 template <int Dim>
 double PoreFluid<Dim>::undrained_modulus() const {
-  if (!spec_.bulk_water) return 0.0;
-  if (!std::isinf(spec_.water.bulk_modulus)) return spec_.water.bulk_modulus / ctx_.porosity;
+  if (!spec().bulk_water) return 0.0;
+  if (!std::isinf(spec().water.bulk_modulus)) return spec().water.bulk_modulus / ctx_.porosity;
   double largest = 0.0;
   for (std::size_t i = 0; i < state_.saturation.size(); ++i)
     largest = std::max(largest, state_.saturation[i] * state_.saturation[i] / state_.storage[i]);
@@ -532,7 +529,7 @@ double PoreFluid<Dim>::undrained_modulus() const {
 
 template <int Dim>
 double PoreFluid<Dim>::water_volume(const SolidMesh<Dim>& mesh) const {
-  const double compressibility = std::isinf(spec_.water.bulk_modulus) ? 0.0 : 1.0 / spec_.water.bulk_modulus;
+  const double compressibility = std::isinf(spec().water.bulk_modulus) ? 0.0 : 1.0 / spec().water.bulk_modulus;
   double total = 0.0;
   for (Index i = 0; i < mesh.cloud.size(); ++i) {
     if (!mesh.cloud.in_body(i)) continue;

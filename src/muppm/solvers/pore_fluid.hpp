@@ -74,7 +74,7 @@ class PoreFluid {
   // redistributes over the new openings (no time passes: no injection, no exchange), with a
   // prescribed crack pressure the new spaces take it.
   void redistribute(double t, double dt, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
-  bool coupled() const { return spec_.crack_compliance > 0.0; }
+  bool coupled() const { return spec().crack_compliance > 0.0; }
   bool prescribes_crack_pressure() const { return setup_.crack_pressure != nullptr; }
   bool follows_openings() const { return coupled() || prescribes_crack_pressure(); }
   // The layers' pressures from the body's at t (pressure faces, impermeable faces' and symmetry
@@ -159,7 +159,7 @@ class PoreFluid {
   // The water in point i's fracture space per point volume.
   double fracture_content(Index i) const {
     return coupled() ? state_.fracture_content[i]
-                     : fracture_water(spec_, ctx_.spacing, state_.fracture_fraction[i], state_.fracture_pressure[i]);
+                     : fracture_water(spec(), ctx_.spacing, state_.fracture_fraction[i], state_.fracture_pressure[i]);
   }
   void update_crack_compliance(const SolidMesh<Dim>& mesh);
   void register_fractures(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid, bool initial);
@@ -168,9 +168,9 @@ class PoreFluid {
   long substeps_for(double span, double limit) const;
   void substep(double t, double h, long fracture_steps, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
 
+  const FluidSpec& spec() const { return setup_.water; }
+
   PoreWaterSetup setup_;
-  FluidSpec spec_;
-  FluidNumerics numerics_;
   FluidContext<Dim> ctx_;
   FlowStabilization stab_;
   FluidState<Dim> state_;

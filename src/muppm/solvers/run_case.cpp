@@ -276,7 +276,14 @@ class Runner {
   void describe() {
     describe_skeleton();
     if (const auto* fluid = sim_.fluid()) describe_fluid(*fluid);
+    describe_step();
     describe_quasi_static();
+  }
+
+  // The stage lists the run's steps take (step_plan.hpp).
+  void describe_step() {
+    log_.push_back("step: " + stage_order(sim_.plan().step));
+    if (!sim_.plan().relaxation.stages.empty()) log_.push_back("relaxation pseudo-step: " + stage_order(sim_.plan().relaxation));
   }
 
   void describe_skeleton() {
@@ -353,8 +360,6 @@ class Runner {
 
   void describe_quasi_static() {
     const auto& st = sim_.stable_step();
-    log_.push_back("step: " + stage_order(sim_.plan().step));
-    if (!sim_.plan().relaxation.stages.empty()) log_.push_back("relaxation pseudo-step: " + stage_order(sim_.plan().relaxation));
     if (case_.time.quasi_static)
       log_.push_back(
           fmt::format("quasi-static solid: masses and micro-inertias x {:.6g} (the step is {:.3f} of the scaled stable "
@@ -430,18 +435,18 @@ class Runner {
     write_file_atomic(dir_ + "/run.log", text);
   }
 
-  // series.csv's columns (docs/case-format.md): each reads what record() measured for its row.
-  // series.csv's columns, in order: the skeleton's and the fracture's, the water's, the injection's.
+  // series.csv's columns (docs/case-format.md), in order: the skeleton's and the fracture's, the
+  // water's, the injection's; each reads what record() measured for its row.
   void define_series() {
     define_skeleton_series();
     if (sim_.fluid()) define_fluid_series();
     if (injection_) define_injection_series();
   }
-  void real_column(const char* name, std::function<double()> value) {
-    series_.column(name, SeriesTable::Format::real, std::move(value));
+  void real_column(std::string name, std::function<double()> value) {
+    series_.column(std::move(name), SeriesTable::Format::real, std::move(value));
   }
-  void count_column(const char* name, std::function<double()> value) {
-    series_.column(name, SeriesTable::Format::count, std::move(value));
+  void count_column(std::string name, std::function<double()> value) {
+    series_.column(std::move(name), SeriesTable::Format::count, std::move(value));
   }
 
   void define_skeleton_series() {
@@ -481,8 +486,8 @@ class Runner {
     for (std::size_t k = 0; k < probe_points_.size(); ++k) {
       const Index i = probe_points_[k];
       const std::string& name = case_.output.probes[k].name;
-      series_.column("p_" + name, SeriesTable::Format::real, [fluid, i] { return fluid->state().pressure[i]; });
-      series_.column("pf_" + name, SeriesTable::Format::real, [fluid, i] {
+      real_column("p_" + name, [fluid, i] { return fluid->state().pressure[i]; });
+      real_column("pf_" + name, [fluid, i] {
         const auto& f = fluid->state();
         return f.has_fracture[i] ? f.fracture_pressure[i] : std::numeric_limits<double>::quiet_NaN();
       });

@@ -68,8 +68,8 @@ template <int Dim>
 void Simulation<Dim>::plan_steps() {
   const TimeSpec& t = case_.time;
   plan_ = plan_step({.fluid = fluid_ != nullptr,
-                     .fluid_first = fluid_ && case_.fluid_numerics.fluid_first,
-                     .fracture = case_.fracture.enabled,
+                     .fluid_first = case_.fluid_numerics.fluid_first,
+                     .fracture = failure_.enabled(),
                      .quasi_static = t.quasi_static,
                      .adaptive_damping = t.quasi_static && t.damping < 0.0,
                      .follows_openings = fluid_ && fluid_->follows_openings(),
@@ -247,7 +247,7 @@ void Simulation<Dim>::set_up_fluid() {
 // leaves. It covers the step the clock showed before the drift (solid_first runs it after it).
 template <int Dim>
 void Simulation<Dim>::flow() {
-  if (case_.fracture.enabled) update_crack_width();
+  if (failure_.enabled()) update_crack_width();
   fluid_->advance(drifted_ ? time_ - dt_ : time_, dt_, mesh(), state_);
   fluid_->update_masses(mesh(), state_, quasi_static_.mass_scale());
   fluid_->pore_forces(mesh(), state_);
@@ -450,7 +450,7 @@ void Simulation<Dim>::skeleton_forces(bool with_energy) {
   compute_deformation(mesh(), stab_, s);
   compute_stresses(*model_, s);
   mirror_solid_state(mirrors_, s);
-  if (case_.fracture.enabled) {
+  if (failure_.enabled()) {
     const bool from_reference = fluid_ && case_.fracture.crack_pressure_reference;
     if (from_reference) {  // the crack pressure's own state (46a)-(46b), at the pressures the step started with
       fluid_->crack_excess(crack_excess_);
