@@ -174,11 +174,11 @@ void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
 
 namespace {
 
-// w 2 M_ij / lambda_ij of the fracture pair (i, j) along bond b (13): mean mobility over mean
-// band normaliser; times V_i V_j it is the pair conductance of the implicit step.
+// w 2 M_ij / lambda_ij of the fracture pair (i, j) along bond b (13).
 template <int Dim>
-double fracture_pair_conductivity(const Family& fam, const FluidState<Dim>& f, Index i, Index j, Index b) {
-  return fam.influence(b) * (f.fracture_mobility[i] + f.fracture_mobility[j]) / (0.5 * (f.fracture_norm[i] + f.fracture_norm[j]));
+double pair_conductivity(const Family& fam, const FluidState<Dim>& f, Index i, Index j, Index b) {
+  return fracture_pair_conductivity(1.0, fam.influence(b), f.fracture_mobility[i], f.fracture_mobility[j], f.fracture_norm[i],
+                                    f.fracture_norm[j]);
 }
 
 }  // namespace
@@ -200,7 +200,7 @@ void compute_fracture_rates(const SolidMesh<Dim>& mesh, const FluidContext<Dim>&
       if (!f.has_fracture[j]) continue;
       const Vec<Dim> xi = X[j] - X[i];
       const double dphi = (f.fracture_pressure[j] - f.fracture_pressure[i]) - ctx.water_weight.dot(xi);
-      fracture_flow += V[j] * fracture_pair_conductivity(fam, f, i, j, b) * dphi;
+      fracture_flow += V[j] * pair_conductivity(fam, f, i, j, b) * dphi;
     }
     if (f.prescribed[i]) {
       f.exchange[i] = 0.0;
@@ -228,7 +228,7 @@ void finish_fracture_step(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& c
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       const Index j = fam.neighbor[b];
       if (!f.has_fracture[j]) continue;
-      inflow += V[j] * fracture_pair_conductivity(fam, f, i, j, b) *
+      inflow += V[j] * pair_conductivity(fam, f, i, j, b) *
                 ((f.fracture_pressure[j] - f.fracture_pressure[i]) - ctx.water_weight.dot(X[j] - X[i]));
     }
     f.fracture_boundary_inflow[i] = inflow;
@@ -303,7 +303,7 @@ FluidStableSteps fluid_stable_steps(const SolidMesh<Dim>& mesh, const FlowStabil
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       const Index j = fam.neighbor[b];
       if (!f.has_fracture[j]) continue;
-      fracture_rows += V[j] * fracture_pair_conductivity(fam, f, i, j, b);
+      fracture_rows += V[j] * pair_conductivity(fam, f, i, j, b);
     }
     if (fracture_rows + exchange > 0.0)
       fracture = std::min(fracture, 2.0 * f.fracture_storage[i] / (2.0 * fracture_rows + exchange));

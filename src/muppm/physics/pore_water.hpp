@@ -130,6 +130,14 @@ inline double fracture_fraction(double aperture, double spacing) { return apertu
 inline double fracture_mobility(double aperture, double spacing, double viscosity) {
   return fracture_fraction(aperture, spacing) * aperture * aperture / (12.0 * viscosity);
 }
+// A fracture pair's conductivity along a bond of influence w (13): w 2 M_ij / lambda_ij, the mean
+// mobility over the mean band normaliser. `scale` multiplies first: V_i V_j makes it the implicit
+// step's pair conductance, 1 (exact) the explicit rate's conductivity; one expression for both,
+// because V11's stick-slip growth turns a regrouped product's round-off into other advances.
+inline double fracture_pair_conductivity(double scale, double w, double mobility_i, double mobility_j, double norm_i,
+                                         double norm_j) {
+  return scale * w * (mobility_i + mobility_j) / (0.5 * (norm_i + norm_j));
+}
 
 struct FluidSpec {
   bool enabled = false;

@@ -96,16 +96,14 @@ void FractureStep<Dim>::stand_in_layers() {
     sys_.image[m.point] = f_.has_fracture[m.image] && sys_.unknown[m.image] >= 0 ? m.image : detached;
 }
 
-// k_ij = w V_i V_j 2 M_ij / lambda_ij: the pair conductance of the explicit form (mobilities of the
-// start of the step), fracture_pair_conductivity with a layer point's stand-in; written out because
-// that helper groups the product differently, and the stick-slip growth of V11 turns a round-off
-// difference into a different sequence of advances.
+// k_ij = V_i V_j w 2 M_ij / lambda_ij: the pair conductance of the explicit form (mobilities of the
+// start of the step), with a layer point's stand-in.
 template <int Dim>
 double FractureStep<Dim>::conductance(Index i, Index j, Index b) const {
   const Index jj = stand_in(j);
   const auto& V = mesh_.cloud.volume;
-  return V[i] * V[j] * mesh_.family.influence(b) * (f_.fracture_mobility[i] + f_.fracture_mobility[jj]) /
-         (0.5 * (f_.fracture_norm[i] + f_.fracture_norm[jj]));
+  return fracture_pair_conductivity(V[i] * V[j], mesh_.family.influence(b), f_.fracture_mobility[i], f_.fracture_mobility[jj],
+                                    f_.fracture_norm[i], f_.fracture_norm[jj]);
 }
 
 // The pressures and water contents of the step's start; returns the water scale (the largest

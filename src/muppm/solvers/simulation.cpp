@@ -7,7 +7,6 @@
 
 #include "muppm/core/deterministic_sum.hpp"
 #include "muppm/physics/bond_breakage.hpp"
-#include "muppm/physics/crack_contact.hpp"
 
 namespace muppm {
 
@@ -35,14 +34,12 @@ Simulation<Dim>::Simulation(const Case& c)
       cloud_(generate_points<Dim>(c.grid())),
       family_(build_family<Dim>(cloud_, c.horizon)),
       bonds_(family_, c.fracture.enabled),
-      model_(make_solid_model<Dim>(c.material)),
-      stab_(stabilization_micromoduli(Dim, c.material, c.horizon, cloud_.thickness)),
-      contact_micromodulus_(contact_micromodulus<Dim>(c.material.youngs(), c.horizon, cloud_.thickness)),
+      skeleton_(c.material, c.horizon, cloud_.thickness, c.fracture.contact),
       loads_(c.boundaries, c.region_loads, c.regions, static_cast<double>(c.layer_rows()) * c.spacing, cloud_) {
   check_regions();
   const Index n = cloud_.size();
   state_.resize(n);
-  state_.set_history(model_->history_count());
+  state_.set_history(skeleton_.history_count());
   for (Index i = 0; i < n; ++i) {
     state_.mass[i] = c.material.dry_density() * cloud_.volume[i];
     state_.inertia[i] = c.material.micro_inertia() * cloud_.volume[i];
@@ -53,7 +50,7 @@ Simulation<Dim>::Simulation(const Case& c)
   loads_.for_each_prescribed([&](Index i, int a) { motion_kind_[i][a] = 1; });
   for (const auto& m : mirrors_) motion_kind_[m.point].fill(2);
   for (Index i = 0; i < n; ++i)
-    if (!skeleton_[i]) motion_kind_[i].fill(2);
+    if (!has_skeleton_[i]) motion_kind_[i].fill(2);
   apply_initial_conditions();
   compute_shape_tensors(mesh(), state_);  // intact families: sets the reference lambda_min
   set_up_fracture();
@@ -73,7 +70,7 @@ void Simulation<Dim>::plan_steps() {
                      .quasi_static = t.quasi_static,
                      .adaptive_damping = t.quasi_static && t.damping < 0.0,
                      .follows_openings = fluid_ && fluid_->follows_openings(),
-                     .history = model_->history_count() > 0});
+                     .history = skeleton_.history_count() > 0});
 }
 
 // The stages of a list, in its order, under its clock.
@@ -164,19 +161,19 @@ void Simulation<Dim>::check_regions() const {
 template <int Dim>
 void Simulation<Dim>::detach_traction_free_layers() {
   const Index n = cloud_.size();
-  skeleton_.assign(n, 1);
+  has_skeleton_.assign(n, 1);
   for (Index i = 0; i < n; ++i)
-    if (cloud_.layer[i] >= 0 && case_.boundaries[cloud_.layer[i]].traction_free) skeleton_[i] = 0;
+    if (cloud_.layer[i] >= 0 && case_.boundaries[cloud_.layer[i]].traction_free) has_skeleton_[i] = 0;
   for (Index i = 0; i < n; ++i)
     for (Index b = family_.begin(i); b < family_.end(i); ++b)
-      if (!skeleton_[i] || !skeleton_[family_.neighbor[b]]) bonds_.intact[b] = bonds_.solid[b] = 0;
+      if (!has_skeleton_[i] || !has_skeleton_[family_.neighbor[b]]) bonds_.intact[b] = bonds_.solid[b] = 0;
 }
 
 template <int Dim>
 void Simulation<Dim>::mirror_fracture_into_free_layers() {
   for (Index i = 0; i < cloud_.size(); ++i) {
     const Index image = cloud_.face_image[i];
-    if (skeleton_[i] || image < 0) continue;
+    if (has_skeleton_[i] || image < 0) continue;
     state_.fractured[i] = state_.fractured[image];
     state_.crack_width[i] = state_.crack_width[image];
   }
@@ -238,7 +235,7 @@ void Simulation<Dim>::set_up_fluid() {
     }
   }
   update_crack_width();
-  compute_deformation(mesh(), stab_, state_);
+  compute_deformation(mesh(), skeleton_.stabilization(), state_);
   fluid_->start(mesh(), state_);
   fluid_->update_masses(mesh(), state_);
 }
@@ -278,7 +275,7 @@ void Simulation<Dim>::apply_initial_conditions() {
   loads_.prescribe_displacement(0.0, state_.displacement);
   loads_.prescribe_velocity(0.0, state_.velocity);
   for (Index i = 0; i < cloud_.size(); ++i)
-    if (!skeleton_[i]) state_.displacement[i] = state_.velocity[i] = Vec<Dim>::Zero();
+    if (!has_skeleton_[i]) state_.displacement[i] = state_.velocity[i] = Vec<Dim>::Zero();
   mirror_motion(0.0);
   mirror_velocity(0.0);
 }
@@ -329,7 +326,8 @@ void Simulation<Dim>::fracture_update() {
 
 template <int Dim>
 void Simulation<Dim>::choose_time_step() {
-  stable_ = stable_time_step(mesh(), case_.material, stab_, case_.horizon, fluid_ ? fluid_->undrained_modulus() : 0.0);
+  stable_ = stable_time_step(mesh(), case_.material, skeleton_.stabilization(), case_.horizon,
+                             fluid_ ? fluid_->undrained_modulus() : 0.0);
   double limit = stable_.value();
   if (case_.time.quasi_static) {
     limit = quasi_static_.scale_masses(*case_.time.step, limit, case_.time.safety, case_.time.mass_scaling, case_.time.damping,
@@ -356,28 +354,10 @@ void Simulation<Dim>::choose_time_step() {
 
 template <int Dim>
 void Simulation<Dim>::refresh(bool with_energy) {
-  compute_deformation(mesh(), stab_, state_);
-  compute_stresses(*model_, state_);
-  mirror_solid_state(mirrors_, state_);
-  compute_internal_forces(mesh(), stab_, state_, with_energy);
-  add_crack_contact(with_energy);
-  if (with_energy) store_energy_density();
+  skeleton_.deform(mesh(), mirrors_, state_);
+  skeleton_.add_forces(mesh(), state_, with_energy);
   if (fluid_) fluid_->pore_forces(mesh(), state_);
   update_accelerations();
-}
-
-template <int Dim>
-void Simulation<Dim>::add_crack_contact(bool with_energy) {
-  if (case_.fracture.contact) muppm::add_crack_contact(mesh(), contact_micromodulus_, state_, with_energy);  // (50)
-}
-
-template <int Dim>
-void Simulation<Dim>::store_energy_density() {
-  const Index n = cloud_.size();
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i)
-    if (state_.shape_ok[i])
-      state_.energy_density[i] += model_->energy_density(state_.strain[i], state_.wryness[i], state_.initial_stress[i]);
 }
 
 template <int Dim>
@@ -393,7 +373,7 @@ void Simulation<Dim>::update_accelerations() {
   loads_.add_tractions(time_, state_.external_force);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    if (!skeleton_[i]) {  // a traction-free layer's point does not move
+    if (!has_skeleton_[i]) {  // a traction-free layer's point does not move
       state_.acceleration[i].setZero();
       state_.angular_acceleration[i].setZero();
       continue;
@@ -447,9 +427,7 @@ void Simulation<Dim>::drift(StageList::Clock clock) {
 template <int Dim>
 void Simulation<Dim>::skeleton_forces(bool with_energy) {
   auto& s = state_;
-  compute_deformation(mesh(), stab_, s);
-  compute_stresses(*model_, s);
-  mirror_solid_state(mirrors_, s);
+  skeleton_.deform(mesh(), mirrors_, s);
   if (failure_.enabled()) {
     const bool from_reference = fluid_ && case_.fracture.crack_pressure_reference;
     if (from_reference) {  // the crack pressure's own state (46a)-(46b), at the pressures the step started with
@@ -458,12 +436,10 @@ void Simulation<Dim>::skeleton_forces(bool with_energy) {
       reference_started_ = true;
     }
     const BondWorkStep<Dim> work_step{verlet_.half_velocity(), verlet_.half_angular_velocity(), dt_, bonds_.work, from_reference};
-    compute_internal_forces(mesh(), stab_, s, with_energy, &work_step);
+    skeleton_.add_forces(mesh(), s, with_energy, &work_step);
   } else {
-    compute_internal_forces(mesh(), stab_, s, with_energy);
+    skeleton_.add_forces(mesh(), s, with_energy);
   }
-  add_crack_contact(with_energy);
-  if (with_energy) store_energy_density();
 }
 
 // fluid_first, after the drift: the bulk's undrained response to the step's volume change (the

@@ -1,6 +1,6 @@
-// A simulation: the micropolar skeleton (points, families, state, model, boundary-layer loads §7),
-// its pore water (PoreFluid, when the case has it) and its bonds' breakage, advanced by the step
-// plan's stages (step_plan.hpp, formulation.md §8): velocity Verlet for the skeleton
+// A simulation: the points, families and state, the micropolar skeleton (skeleton.hpp) with its
+// boundary-layer loads (§7), its pore water (PoreFluid, when the case has it) and its bonds'
+// breakage, advanced by the step plan's stages (step_plan.hpp, formulation.md §8): velocity Verlet
 // (verlet.hpp), the quasi-static mode's masses, damping and relaxation (quasi_static.hpp), the
 // water's fractional step (pore_fluid.hpp).
 #pragma once
@@ -21,6 +21,7 @@
 #include "muppm/solvers/bond_failure.hpp"
 #include "muppm/solvers/pore_fluid.hpp"
 #include "muppm/solvers/quasi_static.hpp"
+#include "muppm/solvers/skeleton.hpp"
 #include "muppm/solvers/stable_step.hpp"
 #include "muppm/solvers/step_plan.hpp"
 #include "muppm/solvers/verlet.hpp"
@@ -67,8 +68,8 @@ class Simulation {
   const Family& family() const { return family_; }
   const SolidState<Dim>& state() const { return state_; }
   SolidState<Dim>& state() { return state_; }
-  const SolidModel<Dim>& model() const { return *model_; }
-  const Stabilization& stabilization() const { return stab_; }
+  const SolidModel<Dim>& model() const { return skeleton_.model(); }
+  const Stabilization& stabilization() const { return skeleton_.stabilization(); }
   const StableStep& stable_step() const { return stable_; }
   const BondState& bonds() const { return bonds_; }
   bool fracture_enabled() const { return failure_.enabled(); }
@@ -132,8 +133,6 @@ class Simulation {
   void fracture_update();
   void choose_time_step();
   void update_accelerations();
-  void add_crack_contact(bool with_energy);  // closed crack faces (50), with fracture.contact
-  void store_energy_density();
   void set_up_fluid();
   void plan_steps();
   void run(const StageList& list, bool with_energy);
@@ -152,9 +151,7 @@ class Simulation {
   Family family_;
   BondState bonds_;
   SolidState<Dim> state_;
-  std::unique_ptr<SolidModel<Dim>> model_;
-  Stabilization stab_;
-  double contact_micromodulus_;  // c of (50), used with fracture.contact
+  Skeleton<Dim> skeleton_;
   BoundaryLoads<Dim> loads_;
   StableStep stable_;
   std::unique_ptr<PoreFluid<Dim>> fluid_;  // null: the dry skeleton
@@ -169,7 +166,7 @@ class Simulation {
   std::vector<MirrorPair> mirrors_;                     // reflected rollers' layers, then the symmetry layers
   std::vector<unsigned char> mirrored_;                 // 1: a point of mirrors_
   double plane_from_ = 0.0, plane_to_ = 0.0;            // the span a moving mirror plane moves over this step
-  std::vector<unsigned char> skeleton_;                 // 0: a point of a traction-free layer (no skeleton, §7)
+  std::vector<unsigned char> has_skeleton_;             // 0: a point of a traction-free layer (no skeleton, §7)
   VelocityVerlet<Dim> verlet_;
   WorkAccount<Dim> work_;
   QuasiStatic<Dim> quasi_static_;

@@ -1,0 +1,46 @@
+// The micropolar skeleton as a module (formulation.md §2, §4): its constitutive law (a SolidModel
+// with the history it keeps), the stabilization micromoduli (29)-(30) and the crack faces' contact
+// (50). Two passes over the state at the current positions: `deform` (the deformation, the law's
+// stresses, the layers' mirrored copies), then `add_forces` (the internal forces (8), (11), the
+// contact, the energy density); between them the step may set the crack pressure's reference state.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "muppm/fields/solid_state.hpp"
+#include "muppm/kernels/solid_kernels.hpp"
+#include "muppm/loads/symmetry.hpp"
+#include "muppm/physics/material.hpp"
+#include "muppm/physics/solid_model.hpp"
+#include "muppm/physics/stabilization.hpp"
+
+namespace muppm {
+
+template <int Dim>
+class Skeleton {
+ public:
+  // `contact`: fracture.contact, closed crack faces push apart (50).
+  Skeleton(const MaterialSpec& material, double horizon, double thickness, bool contact);
+
+  const SolidModel<Dim>& model() const { return *model_; }
+  const Stabilization& stabilization() const { return stab_; }
+  int history_count() const { return model_->history_count(); }
+
+  // Deformation (17)-(19), (29), stresses by the law, copied into the mirrored layers.
+  void deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, SolidState<Dim>& s) const;
+  // Internal forces and moments (8), (11), with `work_step` the step's bond work (44); crack
+  // contact (50); with `with_energy` the stored energy density of every point.
+  void add_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, bool with_energy,
+                  const BondWorkStep<Dim>* work_step = nullptr) const;
+
+ private:
+  void store_energy_density(SolidState<Dim>& s) const;
+
+  std::unique_ptr<SolidModel<Dim>> model_;
+  Stabilization stab_;
+  bool contact_;
+  double contact_micromodulus_;  // c of (50)
+};
+
+}  // namespace muppm
