@@ -52,7 +52,10 @@ class RowAssembly {
       : mesh_(mesh), stab_(stab), ctx_(ctx), f_(f), own_(own), unknown_(unknown) {}
 
   // (38)-(40) as compute_bulk_rates evaluates them, with q = -M grad Phi, sorted by what they
-  // multiply: grad Phi_i, grad Phi_j and Phi_j - Phi_i.
+  // multiply: grad Phi_i, grad Phi_j and Phi_j - Phi_i. The same divergence in a second form: the
+  // explicit rate sums it with the points' fluxes, this one needs each unknown's coefficient, and
+  // one expression for both would regroup one side's products (new round-off in every coupled
+  // run). ImplicitBulk.AssembledOperatorIsTheExplicitDivergence(3D) holds the two within 1e-10.
   void assemble(Index i, BulkRows& rows, std::vector<Index>& slot) {
     const auto& X = mesh_.cloud.position;
     const auto& V = mesh_.cloud.volume;
@@ -60,6 +63,9 @@ class RowAssembly {
     const Index r = unknown_[i];
     columns_ = &rows.columns[r], coefficients_ = &rows.coefficients[r], constant_ = &rows.constant[r], slot_ = &slot;
     const double half_g = 0.5 * stab_.G, c_i = stab_.factor * f_.mobility[i];
+    // What multiplies grad Phi_i and p_i, over all bonds: (20) expanded once, one merge into p_i.
+    Vec<Dim> along_i = Vec<Dim>::Zero();
+    double to_i = 0.0;
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       const Index j = fam.neighbor[b];
       const Vec<Dim> xi = X[j] - X[i];
@@ -68,13 +74,15 @@ class RowAssembly {
       const double spring = half_g * w / xi.norm();
       const double flux_mobility_j =
           f_.mobility[own_[j].point];  // a mirror's flux is its image's, reflected (a reflected face's point's own)
-      add_gradient(i, V[j] * (-w * f_.mobility[i] * (f_.shape_inv[i] * xi) + spring * c_i * xi));
+      along_i += V[j] * (-w * f_.mobility[i] * (f_.shape_inv[i] * xi) + spring * c_i * xi);
       add_gradient(j, V[j] * (-w * flux_mobility_j * (f_.shape_inv[j] * xi) + spring * c_j * xi));
       const double potential = -V[j] * spring * (c_i + c_j);
       add_pressure(j, potential);
-      add_pressure(i, -potential);
+      to_i -= potential;
       *constant_ -= potential * ctx_.water_weight.dot(xi);
     }
+    add_pressure(i, to_i);
+    add_gradient(i, along_i);
     for (Index col : *columns_) slot[col] = -1;
   }
 
@@ -108,14 +116,17 @@ class RowAssembly {
       o = f_.pressure_image[o];
     }
     const Vec<Dim> su = f_.shape_inv[o] * v;
+    double to_o = 0.0, weight = 0.0;  // the terms of p_o and of the water's weight, merged once
     for (Index b = fam.begin(o); b < fam.end(o); ++b) {
       const Index m = fam.neighbor[b];
       const Vec<Dim> xi = X[m] - X[o];
       const double c = fam.influence(b) * V[m] * su.dot(xi);
       add_pressure(m, c);
-      add_pressure(o, -c);
-      *constant_ -= c * ctx_.water_weight.dot(xi);
+      to_o -= c;
+      weight += c * ctx_.water_weight.dot(xi);
     }
+    add_pressure(o, to_o);
+    *constant_ -= weight;
   }
 
   const SolidMesh<Dim>& mesh_;
