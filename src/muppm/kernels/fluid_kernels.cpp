@@ -348,7 +348,7 @@ void crack_pressure_seen(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, s
 
 template <int Dim>
 void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, const SolidState<Dim>& solid,
-                         std::vector<double>& crack, Array<Vec<Dim>>& force, Array<Rot<Dim>>& moment) {
+                         std::vector<double>& crack, std::vector<double>& bulk, Array<Vec<Dim>>& force, Array<Rot<Dim>>& moment) {
   const auto [X, V, fam, n] = point_loop(mesh);
   // Intact bonds carry the bulk pressure with the skeleton's own K^-1, the exact counterpart of
   // the volume change tr(eps) that drives the pressure (12): the coupling then stores the water's
@@ -360,9 +360,12 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
     return std::isnan(f.face_load[i]) ? f.saturation[i] * f.pressure[i] : f.face_load[i];
   };
   crack_pressure_seen(mesh, f, crack);
+  bulk.resize(static_cast<std::size_t>(n));  // once per point, not once per bond that reads it
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) bulk[i] = bulk_term(i);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    const double bulk_i = bulk_term(i);
+    const double bulk_i = bulk[i];
     Vec<Dim> sum = Vec<Dim>::Zero();
     Rot<Dim> couple = Rot<Dim>::Zero();
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
@@ -372,7 +375,7 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
       if (mesh.bonds.intact[b]) {  // P_ij - P_ji = w ((S p)_i K_i^-1 + (S p)_j K_j^-1) xi (37)
         p_net = Vec<Dim>::Zero();  // K^-1 of a point without correspondence strain is not used
         if (solid.shape_ok[i]) p_net += bulk_i * (solid.shape_inv[i] * xi);
-        if (solid.shape_ok[j]) p_net += bulk_term(j) * (solid.shape_inv[j] * xi);
+        if (solid.shape_ok[j]) p_net += bulk[j] * (solid.shape_inv[j] * xi);
         p_net *= fam.influence(b);
       } else if (mesh.bonds.broken(b) && !std::isnan(crack[i]) && !std::isnan(crack[j])) {  // (9): across the crack
         p_net = fam.influence(b) * (crack[i] * (f.shape_inv[i] * xi) + crack[j] * (f.shape_inv[j] * xi));
@@ -416,8 +419,8 @@ template FluidStableSteps fluid_stable_steps<2>(const SolidMesh<2>&, const FlowS
 template FluidStableSteps fluid_stable_steps<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&,
                                                 const FluidState<3>&);
 template void compute_pore_forces<2>(const SolidMesh<2>&, const FluidState<2>&, const SolidState<2>&, std::vector<double>&,
-                                     Array<Vec<2>>&, Array<Rot<2>>&);
+                                     std::vector<double>&, Array<Vec<2>>&, Array<Rot<2>>&);
 template void compute_pore_forces<3>(const SolidMesh<3>&, const FluidState<3>&, const SolidState<3>&, std::vector<double>&,
-                                     Array<Vec<3>>&, Array<Rot<3>>&);
+                                     std::vector<double>&, Array<Vec<3>>&, Array<Rot<3>>&);
 
 }  // namespace muppm

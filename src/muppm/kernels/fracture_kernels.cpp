@@ -5,6 +5,30 @@
 
 namespace muppm {
 
+namespace {
+
+// critical[i] = 1 where a point that may fail has an intact bond whose own W reached W_cr (46);
+// whether any point has.
+template <int Dim>
+bool mark_critical_points(const Family& fam, const BondState& bonds, const SolidState<Dim>& s, double critical_work,
+                          std::vector<unsigned char>& critical) {
+  const Index n = fam.points();
+  critical.assign(n, 0);
+  bool any = false;
+#pragma omp parallel for schedule(static) reduction(|| : any)
+  for (Index i = 0; i < n; ++i) {
+    if (!s.can_fail[i]) continue;
+    unsigned char reached = 0;  // no early exit: the loop runs branch-free over the bonds
+    for (Index b = fam.begin(i); b < fam.end(i); ++b)
+      reached |= static_cast<unsigned char>(bonds.intact[b] != 0 && bonds.work[b] >= critical_work);
+    critical[i] = reached;
+    any = any || reached != 0;
+  }
+  return any;
+}
+
+}  // namespace
+
 template <int Dim>
 void break_bonds(const PointCloud<Dim>& cloud, const Family& fam, BondState& bonds, const SolidState<Dim>& s,
                  const FractureParams& params, Breakage& result) {
@@ -13,11 +37,20 @@ void break_bonds(const PointCloud<Dim>& cloud, const Family& fam, BondState& bon
   auto& released = result.released_per_point;
   lost.assign(n, 0);
   released.assign(n, 0.0);
+  result.points.clear();
+  result.bonds = 0;
+  result.released = 0.0;
+  // A pair breaks only where one of its ends' own W reached W_cr: a first pass in bond order
+  // finds those points, and the pass over the pairs (which reads the reverse bond's W, far away)
+  // looks only at their bonds; most steps it has none to look at.
+  if (!mark_critical_points(fam, bonds, s, params.critical_work, result.at_critical)) return;
+  const auto& critical = result.at_critical;
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     if (!s.can_fail[i]) continue;
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       const Index j = fam.neighbor[b];
+      if (!critical[i] && !critical[j]) continue;
       if (!bonds.intact[b] || !s.can_fail[j]) continue;
       const double w = std::max(bonds.work[b], bonds.work[fam.reverse[b]]);
       if (w >= params.critical_work) {  // (46)
@@ -27,9 +60,6 @@ void break_bonds(const PointCloud<Dim>& cloud, const Family& fam, BondState& bon
       }
     }
   }
-  result.points.clear();
-  result.bonds = 0;
-  result.released = 0.0;
   for (Index i = 0; i < n; ++i)
     if (lost[i]) {
       result.points.push_back(i);

@@ -22,6 +22,7 @@ struct Breakage {
   // Per-point scratch, kept between steps so the time loop does not allocate.
   std::vector<int> lost_per_point;
   std::vector<double> released_per_point;
+  std::vector<unsigned char> at_critical;  // 1: the point's own work reached W_cr on an intact bond
 };
 
 // Breaks every intact bond whose work reached W_cr (both ends together: the larger of W_ij and

@@ -186,6 +186,7 @@ class PoreFluid {
   std::vector<Index> fracture_points_;          // the points with a fracture space, ascending
   FractureSystem system_;                       // the implicit fracture step's sparse system
   mutable std::vector<double> crack_pressure_;  // compute_pore_forces's scratch (the crack pressure each point sees)
+  mutable std::vector<double> bulk_load_;       // compute_pore_forces's scratch (S p of each point; not state)
   BulkSystem bulk_system_;                      // the implicit bulk step's
   double layer_thickness_ = 0.0;
   double thickness_ = 1.0;  // 2-D: the plate's thickness h (volumes are per h); 3-D: 1
