@@ -48,9 +48,14 @@ struct RetentionSpec {
     return r;
   }
 
-  double saturation(double p) const { return state(p).saturation; }
+  // S_r alone (two pow calls, not state's three): the same value as state(p).saturation.
+  double saturation(double p) const {
+    if (saturated()) return p >= cavitation_pressure ? 1.0 : cavitated(p).saturation;
+    if (p >= 0.0) return 1.0;
+    return std::pow(1.0 + std::pow(-p / air_entry_pressure, n), -m);  // (10)
+  }
   // dS_r/dp (>= 0): suction drains the pores.
-  double saturation_slope(double p) const { return state(p).slope; }
+  double saturation_slope(double p) const { return state(p, false).slope; }
   // Mualem (26)-(27): k_r = S^1/2 [1 - (1 - S^(1/m))^m]^2.
   double relative_permeability(double s) const {
     if (saturated() || s >= 1.0) return 1.0;
@@ -61,18 +66,21 @@ struct RetentionSpec {
 
   // S_r, dS_r/dp and k_r at one pressure with three pow calls: with x = s/s_a and
   // b = 1 + x^n, S = b^-m, S^(1/m) = 1/b, so 1 - S^(1/m) = x^n / b (the kernels' hot path).
+  // Without `with_permeability` (storage alone) two: k_r is left at 1.
   struct State {
     double saturation = 1.0, slope = 0.0, relative_permeability = 1.0;
   };
-  State state(double p) const {
+  State state(double p, bool with_permeability = true) const {
     if (saturated()) return p >= cavitation_pressure ? State{} : cavitated(p);
     if (p >= 0.0) return {};
     const double x = -p / air_entry_pressure;
     const double xn = std::pow(x, n);
     const double b = 1.0 + xn;
     const double s = std::pow(b, -m);  // (10)
+    const double slope = m * n * xn / (x * air_entry_pressure) * s / b;
+    if (!with_permeability) return {s, slope, 1.0};
     const double inner = 1.0 - std::pow(xn / b, m);
-    return {s, m * n * xn / (x * air_entry_pressure) * s / b, std::sqrt(s) * inner * inner};
+    return {s, slope, std::sqrt(s) * inner * inner};
   }
   // (27c): below p_c the water boils off the space it cannot fill; C^1 at p_c, S -> 0 as p -> -inf,
   // so that a sealed crack pulled open desaturates at about p_c instead of stretching its water.
@@ -101,7 +109,7 @@ inline double storage_coefficient(double porosity, const RetentionSpec::State& s
   return porosity * (st.slope + st.saturation * compressibility(w));
 }
 inline double storage_coefficient(double porosity, const RetentionSpec& r, const WaterSpec& w, double p) {
-  return storage_coefficient(porosity, r.state(p), w);
+  return storage_coefficient(porosity, r.state(p, false), w);
 }
 
 // The energy the pore water stores per unit volume at pressure p, psi(p) = int_0^p s C(s) ds with
@@ -166,7 +174,7 @@ inline double fracture_water(const FluidSpec& spec, double spacing, double fract
 }
 inline double fracture_capacity(const FluidSpec& spec, double spacing, double fraction, double p) {
   const RetentionSpec::State st =
-      spec.retention.for_aperture(2.0 * spacing * fraction, spec.water.surface_tension, spec.cavitation_pressure).state(p);
+      spec.retention.for_aperture(2.0 * spacing * fraction, spec.water.surface_tension, spec.cavitation_pressure).state(p, false);
   return fraction * (st.slope + st.saturation * compressibility(spec.water));
 }
 

@@ -151,7 +151,10 @@ void FractureStep<Dim>::residual(const Eigen::VectorXd& q, Eigen::VectorXd& r) c
   const auto& X = mesh_.cloud.position;
   const auto& V = mesh_.cloud.volume;
   const Family& fam = mesh_.family;
-  for (std::size_t m = 0; m < points_.size(); ++m) {
+  const Index count = static_cast<Index>(points_.size());
+#pragma omp parallel for schedule(static)  // each row its own: the same sums at any thread count
+  for (Index k = 0; k < count; ++k) {
+    const std::size_t m = static_cast<std::size_t>(k);
     const Index i = points_[m], row = sys_.unknown[i];
     if (row < 0) continue;
     double value = V[i] * (water(m, q[row]) - water_start_[m]) / h_ +
