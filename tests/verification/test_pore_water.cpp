@@ -177,6 +177,31 @@ TEST(PorePressure, V9UndrainedCompressionOfAnUnsaturatedBlock) {
   EXPECT_NEAR(got_small - start_small, linear, 0.01 * std::abs(linear));
 }
 
+TEST(Retention, EveryShortcutAgreesWithTheFullStateAndItsDerivative) {
+  // The kernels take S_r alone (two pow calls), S_r with dS_r/dp (storage) or all three with k_r:
+  // the same S_r and slope bit for bit, the slope the derivative of S_r, k_r Mualem's (27) of S_r;
+  // for van Genuchten (10) and for a saturated crack that cavitates (27c).
+  RetentionSpec vg{RetentionSpec::Model::van_genuchten, 5e5, 1.8, 1.0 - 1.0 / 1.8};
+  RetentionSpec cav{RetentionSpec::Model::saturated};
+  cav.cavitation_pressure = -1e5;
+  for (const RetentionSpec& r : {vg, cav}) {
+    for (double p : {1e5, 0.0, -1.0, -3e3, -5e4, -2e5, -5e5, -3e6, -4e7}) {
+      const RetentionSpec::State full = r.state(p), storage = r.state(p, false);
+      EXPECT_EQ(r.saturation(p), full.saturation) << r.model_name() << " p " << p;
+      EXPECT_EQ(storage.saturation, full.saturation) << p;
+      EXPECT_EQ(storage.slope, full.slope) << p;
+      // Where 1 - S_r < 1e-6 both the difference quotient and Mualem's 1 - (1 - S^(1/m))^m lose
+      // their digits to cancellation (the kernels' form x^n / b keeps them): not compared there.
+      if (1.0 - full.saturation < 1e-6) continue;
+      const double dp = 1e-6 * std::abs(p);
+      const double slope = (r.saturation(p + dp) - r.saturation(p - dp)) / (2.0 * dp);
+      EXPECT_NEAR(full.slope, slope, 1e-6 * std::abs(slope)) << r.model_name() << " p " << p;
+      if (r.saturated()) continue;  // the cavitated crack's k_r is its S_r
+      EXPECT_NEAR(full.relative_permeability, r.relative_permeability(full.saturation), 1e-12) << p;
+    }
+  }
+}
+
 TEST(PorePressure, V9UndrainedCompressionSaturated) {
   const double dv = -1e-5;
   const auto [got, start] = undrained(unsaturated_fluid, 0.0, dv, 10);

@@ -47,6 +47,7 @@ class FractureStep {
   Index stand_in(Index j) const { return sys_.image[j] >= 0 ? sys_.image[j] : j; }
   Index unknown_of(Index j) const { return sys_.unknown[stand_in(j)]; }
   double conductance(Index i, Index j, Index b) const;
+  void link_pairs();
   double start(Eigen::VectorXd& p);
   double water(std::size_t m, double q) const;
   double capacity(std::size_t m, double q) const;
@@ -106,6 +107,26 @@ double FractureStep<Dim>::conductance(Index i, Index j, Index b) const {
                                     f_.fracture_norm[i], f_.fracture_norm[jj]);
 }
 
+// The step's pairs: every joined neighbour of a point with an unknown, its conductance and the
+// water's weight along the pair (the values the residual and the Jacobian would compute per bond).
+template <int Dim>
+void FractureStep<Dim>::link_pairs() {
+  const auto& X = mesh_.cloud.position;
+  const Family& fam = mesh_.family;
+  sys_.links.clear();
+  sys_.link_begin.assign(points_.size() + 1, 0);
+  for (std::size_t m = 0; m < points_.size(); ++m) {
+    const Index i = points_[m];
+    sys_.link_begin[m] = sys_.links.size();
+    if (sys_.unknown[i] < 0) continue;
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Index j = fam.neighbor[b];
+      if (joins(j)) sys_.links.push_back({j, conductance(i, j, b), ctx_.water_weight.dot(X[j] - X[i])});
+    }
+  }
+  sys_.link_begin[points_.size()] = sys_.links.size();
+}
+
 // The pressures and water contents of the step's start; returns the water scale (the largest
 // fracture space's V A / h), which sets the tolerance.
 template <int Dim>
@@ -148,9 +169,7 @@ double FractureStep<Dim>::capacity(std::size_t m, double q) const {
 
 template <int Dim>
 void FractureStep<Dim>::residual(const Eigen::VectorXd& q, Eigen::VectorXd& r) const {
-  const auto& X = mesh_.cloud.position;
   const auto& V = mesh_.cloud.volume;
-  const Family& fam = mesh_.family;
   const Index count = static_cast<Index>(points_.size());
 #pragma omp parallel for schedule(static)  // each row its own: the same sums at any thread count
   for (Index k = 0; k < count; ++k) {
@@ -160,9 +179,9 @@ void FractureStep<Dim>::residual(const Eigen::VectorXd& q, Eigen::VectorXd& r) c
     double value = V[i] * (water(m, q[row]) - water_start_[m]) / h_ +
                    exchange_factor_ * f_.mobility[i] * V[i] * (q[row] - f_.pressure[i]) -
                    (with_sources_ ? V[i] * f_.fracture_source[i] : 0.0);
-    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
-      const Index j = fam.neighbor[b];
-      if (joins(j)) value += conductance(i, j, b) * (q[row] - pressure_of(q, j) + ctx_.water_weight.dot(X[j] - X[i]));
+    for (std::size_t l = sys_.link_begin[m]; l < sys_.link_begin[m + 1]; ++l) {
+      const auto& link = sys_.links[l];
+      value += link.conductance * (q[row] - pressure_of(q, link.neighbor) + link.weight);
     }
     r[row] = value;
   }
@@ -172,16 +191,14 @@ void FractureStep<Dim>::residual(const Eigen::VectorXd& q, Eigen::VectorXd& r) c
 template <int Dim>
 void FractureStep<Dim>::factorize_jacobian(const Eigen::VectorXd& q) {
   const auto& V = mesh_.cloud.volume;
-  const Family& fam = mesh_.family;
   sys_.entries.clear();
   for (std::size_t m = 0; m < points_.size(); ++m) {
     const Index i = points_[m], row = sys_.unknown[i];
     if (row < 0) continue;
     double diagonal = V[i] * capacity(m, q[row]) / h_ + exchange_factor_ * f_.mobility[i] * V[i];
-    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
-      const Index j = fam.neighbor[b];
-      if (!joins(j)) continue;
-      const double k = conductance(i, j, b);
+    for (std::size_t l = sys_.link_begin[m]; l < sys_.link_begin[m + 1]; ++l) {
+      const Index j = sys_.links[l].neighbor;
+      const double k = sys_.links[l].conductance;
       diagonal += k;
       if (unknown_of(j) >= 0) sys_.entries.emplace_back(row, unknown_of(j), -k);
     }
@@ -227,6 +244,7 @@ void FractureStep<Dim>::run() {
   sys_.last_factorizations = 0;
   if (count_ == 0) return finish_fracture_step(mesh_, ctx_, points_, f_);
   stand_in_layers();
+  link_pairs();
   Eigen::VectorXd p(count_), r(count_);
   const double water_scale = start(p);
   residual(p, r);

@@ -18,6 +18,14 @@
 namespace muppm {
 
 struct FractureSystem {
+  // A step's fracture pairs (fixed within it): the neighbour, k_ij and rho_w g . xi, per point
+  // of the step in order (`link_begin`); the residual and the Jacobian read these, not the families.
+  struct Link {
+    Index neighbor;
+    double conductance, weight;
+  };
+  std::vector<Link> links;
+  std::vector<std::size_t> link_begin;
   std::vector<Eigen::Triplet<double>> entries;
   std::vector<Index> unknown;  // point -> unknown, -1 when the point is not one
   std::vector<Index> image;    // symmetry-layer point -> the body point it stands for, else -1
