@@ -33,10 +33,6 @@ template <int Dim>
 void break_bonds(const PointCloud<Dim>& cloud, const Family& fam, BondState& bonds, const SolidState<Dim>& s,
                  const FractureParams& params, Breakage& result) {
   const Index n = fam.points();
-  auto& lost = result.lost_per_point;
-  auto& released = result.released_per_point;
-  lost.assign(n, 0);
-  released.assign(n, 0.0);
   result.points.clear();
   result.bonds = 0;
   result.released = 0.0;
@@ -45,6 +41,10 @@ void break_bonds(const PointCloud<Dim>& cloud, const Family& fam, BondState& bon
   // looks only at their bonds; most steps it has none to look at.
   if (!mark_critical_points(fam, bonds, s, params.critical_work, result.at_critical)) return;
   const auto& critical = result.at_critical;
+  auto& lost = result.lost_per_point;
+  auto& released = result.released_per_point;
+  lost.assign(n, 0);
+  released.assign(n, 0.0);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     if (!s.can_fail[i]) continue;

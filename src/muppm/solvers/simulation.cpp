@@ -428,18 +428,15 @@ template <int Dim>
 void Simulation<Dim>::skeleton_forces(bool with_energy) {
   auto& s = state_;
   skeleton_.deform(mesh(), mirrors_, s);
-  if (failure_.enabled()) {
-    const bool from_reference = fluid_ && case_.fracture.crack_pressure_reference;
-    if (from_reference) {  // the crack pressure's own state (46a)-(46b), at the pressures the step started with
-      fluid_->crack_excess(crack_excess_);
-      update_crack_reference(mesh(), crack_excess_, case_.material.lambda, case_.material.shear, s, !reference_started_);
-      reference_started_ = true;
-    }
-    const BondWorkStep<Dim> work_step{verlet_.half_velocity(), verlet_.half_angular_velocity(), dt_, bonds_.work, from_reference};
-    skeleton_.add_forces(mesh(), s, with_energy, &work_step);
-  } else {
-    skeleton_.add_forces(mesh(), s, with_energy);
+  if (!failure_.enabled()) return skeleton_.add_forces(mesh(), s, with_energy);
+  const bool from_reference = fluid_ && case_.fracture.crack_pressure_reference;
+  if (from_reference) {  // the crack pressure's own state (46a)-(46b), at the pressures the step started with
+    fluid_->crack_excess(crack_excess_);
+    update_crack_reference(mesh(), crack_excess_, case_.material.lambda, case_.material.shear, s, !reference_started_);
+    reference_started_ = true;
   }
+  const BondWorkStep<Dim> work_step{verlet_.half_velocity(), verlet_.half_angular_velocity(), dt_, bonds_.work, from_reference};
+  skeleton_.add_forces(mesh(), s, with_energy, &work_step);
 }
 
 // fluid_first, after the drift: the bulk's undrained response to the step's volume change (the
