@@ -456,26 +456,36 @@ TEST(ImplicitBulk, AssembledOperatorIsTheExplicitDivergence) {
   EXPECT_LT(worst, 1e-10 * scale);
 }
 
+namespace {
+
+// A saturated (or, with `retention`, unsaturated) 12 x 12 block at 100 kPa drains through its top
+// face held at 0, the skeleton at rest, in `steps` steps over `total` (<= 0: 20 explicit stable
+// steps); the body's pressures at the end and the span.
+std::pair<std::vector<double>, double> drain_block(const std::string& bulk_flow, int steps, double total,
+                                                   const std::string& retention = "{model: saturated}") {
+  test::Block b = fluid_block(
+      "fluid:\n  water: {density: 1000, viscosity: 1.0e-3, bulk_modulus: 2.2e9}\n"
+      "  permeability: 1.0e-12\n  retention: " +
+          retention + "\n  bulk_flow: " + bulk_flow + "\n",
+      12);
+  b.extra += "boundaries:\n  - {face: top, pressure: 0}\ninitial:\n  - {pressure: 1.0e5}\n";
+  FluidRig rig(b);
+  const double limit = rig.fluid.stable_steps(rig.sim.mesh()).bulk;
+  if (total <= 0.0) total = 20.0 * limit;
+  for (int k = 0; k < steps; ++k) rig.fluid.advance(k * total / steps, total / steps, rig.sim.mesh(), rig.sim.state());
+  std::vector<double> body;  // the body's pressures (a reflected face's layer holds 2 p_b - p_image)
+  for (Index i = 0; i < rig.sim.cloud().size(); ++i)
+    if (rig.sim.cloud().in_body(i)) body.push_back(rig.fluid.state().pressure[i]);
+  return {body, total};
+}
+
+}  // namespace
+
 TEST(ImplicitBulk, BackwardEulerConvergesToTheExplicitSolutionAndStaysBounded) {
-  // A saturated block at 100 kPa drains through a face held at 0, the skeleton at rest, over 20
-  // explicit stable steps. Backward Euler in 4 steps (5 stable steps each, where forward Euler
-  // would diverge) stays within [0, 100 kPa]; in 16 steps it is closer to the (sub-cycled)
-  // explicit solution, by about the factor 4 of a first-order method.
-  auto run = [](const char* bulk_flow, int steps, double total) {
-    test::Block b = fluid_block(std::string("fluid:\n  water: {density: 1000, viscosity: 1.0e-3, bulk_modulus: 2.2e9}\n"
-                                            "  permeability: 1.0e-12\n  retention: {model: saturated}\n  bulk_flow: ") +
-                                    bulk_flow + "\n",
-                                12);
-    b.extra += "boundaries:\n  - {face: top, pressure: 0}\ninitial:\n  - {pressure: 1.0e5}\n";
-    FluidRig rig(b);
-    const double limit = rig.fluid.stable_steps(rig.sim.mesh()).bulk;
-    if (total <= 0.0) total = 20.0 * limit;
-    for (int k = 0; k < steps; ++k) rig.fluid.advance(k * total / steps, total / steps, rig.sim.mesh(), rig.sim.state());
-    std::vector<double> body;  // the body's pressures (a reflected face's layer holds 2 p_b - p_image)
-    for (Index i = 0; i < rig.sim.cloud().size(); ++i)
-      if (rig.sim.cloud().in_body(i)) body.push_back(rig.fluid.state().pressure[i]);
-    return std::make_pair(body, total);
-  };
+  // Backward Euler in 4 steps (5 stable steps each, where forward Euler would diverge) stays
+  // within [0, 100 kPa]; in 16 steps it is closer to the (sub-cycled) explicit solution, by about
+  // the factor 4 of a first-order method.
+  const auto run = [](const char* bulk_flow, int steps, double total) { return drain_block(bulk_flow, steps, total); };
   const auto [reference, total] = run("explicit", 1, 0.0);  // sub-cycles itself
   const auto coarse = run("implicit", 4, total).first;
   const auto fine = run("implicit", 16, total).first;
@@ -494,6 +504,25 @@ TEST(ImplicitBulk, BackwardEulerConvergesToTheExplicitSolutionAndStaysBounded) {
   EXPECT_LE(highest, 1.0e5 + 1e-6);
   EXPECT_LT(err_fine, 0.4 * err_coarse);
   EXPECT_LT(err_fine, 0.05 * drop);
+}
+
+TEST(ImplicitBulk, IterativeSolverGivesTheDirectSolversPressures) {
+  // fluid.bulk_solver: BiCGSTAB with an incomplete LU solves the backward-Euler system that LU
+  // solves exactly: the same pressures to its tolerance (1e-12 of the right-hand side), saturated
+  // (one system) and unsaturated (storage and mobility new at every step).
+  for (const std::string retention : {"{model: saturated}", "{air_entry_pressure: 5.0e4, n: 1.8}"}) {
+    const auto [direct, total] = drain_block("implicit\n  bulk_solver: direct", 4, 0.0, retention);
+    const auto iterative = drain_block("implicit\n  bulk_solver: iterative", 4, total, retention).first;
+    ASSERT_EQ(direct.size(), iterative.size());
+    double worst = 0.0, drop = 0.0;
+    for (std::size_t i = 0; i < direct.size(); ++i) {
+      worst = std::max(worst, std::abs(iterative[i] - direct[i]));
+      drop = std::max(drop, 1.0e5 - direct[i]);
+    }
+    std::printf("%s: iterative vs direct, largest difference %.3g Pa of a drop of %.4g Pa\n", retention.c_str(), worst, drop);
+    EXPECT_GT(drop, 1.0e3);
+    EXPECT_LT(worst, 1e-6 * drop);
+  }
 }
 
 TEST(ImplicitBulk, AssembledOperatorIsTheExplicitDivergence3D) {

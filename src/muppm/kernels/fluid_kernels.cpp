@@ -147,9 +147,15 @@ void complete_layer_gradients(const FluidContext<Dim>& ctx, const std::vector<Mi
 
 template <int Dim>
 void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
-                        FluidState<Dim>& f) {
+                        FluidState<Dim>& f, Array<Vec<Dim>>* scratch) {
   const auto [X, V, fam, n] = point_loop(mesh);
   const double half_g = 0.5 * stab.G;
+  // q_i . K_i^-1 xi = (K_i^-T q_i) . xi: the matrix product once per point, not twice per bond.
+  Array<Vec<Dim>> local;
+  Array<Vec<Dim>>& flux_shape = scratch ? *scratch : local;
+  flux_shape.resize(static_cast<std::size_t>(n));
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) flux_shape[i] = f.shape_inv[i].transpose() * f.flux[i];
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     const double c_i = stab.factor * f.mobility[i];
@@ -157,13 +163,13 @@ void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       const Index j = fam.neighbor[b];
       const Vec<Dim> xi = X[j] - X[i];
-      const double w = fam.influence(b);
       const double dphi = (f.pressure[j] - f.pressure[i]) - ctx.water_weight.dot(xi);
       const double r_ij = dphi - f.gradient[i].dot(xi);   // (40) at i
       const double r_ji = -dphi + f.gradient[j].dot(xi);  // (40) at j, bond xi_ji = -xi
       const double c_j = stab.factor * f.mobility[j];
-      const double q_net = w * (f.flux[i].dot(f.shape_inv[i] * xi) + f.flux[j].dot(f.shape_inv[j] * xi)) -
-                           half_g * w / xi.norm() * (c_i * r_ij - c_j * r_ji);
+      // (38)-(39): w (q_i K_i^-1 + q_j K_j^-1) . xi less the stabilization's (G/2) w c r / |xi|.
+      const double q_net = fam.influence(b) *
+                           ((flux_shape[i] + flux_shape[j]).dot(xi) - half_g * fam.inverse_length[b] * (c_i * r_ij - c_j * r_ji));
       divergence += V[j] * q_net;
     }
     f.rate[i] =
@@ -348,24 +354,27 @@ void crack_pressure_seen(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, s
 
 template <int Dim>
 void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, const SolidState<Dim>& solid,
-                         std::vector<double>& crack, std::vector<double>& bulk, Array<Vec<Dim>>& force, Array<Rot<Dim>>& moment) {
+                         std::vector<double>& crack, Array<Mat<Dim>>& bulk_shape, Array<Vec<Dim>>& force,
+                         Array<Rot<Dim>>& moment) {
   const auto [X, V, fam, n] = point_loop(mesh);
   // Intact bonds carry the bulk pressure with the skeleton's own K^-1, the exact counterpart of
   // the volume change tr(eps) that drives the pressure (12): the coupling then stores the water's
   // energy instead of creating it (a point without correspondence strain has no volume change,
   // so no bulk term). Broken bonds carry the crack's pressure (9) with K^p, so a pressurised
   // crack pushes its faces apart.
-  auto bulk_term = [&](Index i) {
-    if (!solid.shape_ok[i] || f.dry[i]) return 0.0;
-    return std::isnan(f.face_load[i]) ? f.saturation[i] * f.pressure[i] : f.face_load[i];
-  };
   crack_pressure_seen(mesh, f, crack);
-  bulk.resize(static_cast<std::size_t>(n));  // once per point, not once per bond that reads it
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) bulk[i] = bulk_term(i);
+  bulk_shape.resize(static_cast<std::size_t>(n));  // (S p)_i K_i^-1 once per point, not twice per bond
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    const double bulk_i = bulk[i];
+    if (!solid.shape_ok[i] || f.dry[i]) {
+      bulk_shape[i].setZero();
+      continue;
+    }
+    const double load = std::isnan(f.face_load[i]) ? f.saturation[i] * f.pressure[i] : f.face_load[i];
+    bulk_shape[i] = load * solid.shape_inv[i];
+  }
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
     Vec<Dim> sum = Vec<Dim>::Zero();
     Rot<Dim> couple = Rot<Dim>::Zero();
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
@@ -373,10 +382,7 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
       const Vec<Dim> xi = X[j] - X[i];
       Vec<Dim> p_net;
       if (mesh.bonds.intact[b]) {  // P_ij - P_ji = w ((S p)_i K_i^-1 + (S p)_j K_j^-1) xi (37)
-        p_net = Vec<Dim>::Zero();  // K^-1 of a point without correspondence strain is not used
-        if (solid.shape_ok[i]) p_net += bulk_i * (solid.shape_inv[i] * xi);
-        if (solid.shape_ok[j]) p_net += bulk[j] * (solid.shape_inv[j] * xi);
-        p_net *= fam.influence(b);
+        p_net = fam.influence(b) * ((bulk_shape[i] + bulk_shape[j]) * xi);
       } else if (mesh.bonds.broken(b) && !std::isnan(crack[i]) && !std::isnan(crack[j])) {  // (9): across the crack
         p_net = fam.influence(b) * (crack[i] * (f.shape_inv[i] * xi) + crack[j] * (f.shape_inv[j] * xi));
       } else {
@@ -402,8 +408,10 @@ template void compute_potential_gradient<2>(const SolidMesh<2>&, const FluidCont
 template void compute_potential_gradient<3>(const SolidMesh<3>&, const FluidContext<3>&, FluidState<3>&);
 template void complete_layer_gradients<2>(const FluidContext<2>&, const std::vector<MirrorPair>&, FluidState<2>&);
 template void complete_layer_gradients<3>(const FluidContext<3>&, const std::vector<MirrorPair>&, FluidState<3>&);
-template void compute_bulk_rates<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, FluidState<2>&);
-template void compute_bulk_rates<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, FluidState<3>&);
+template void compute_bulk_rates<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, FluidState<2>&,
+                                    Array<Vec<2>>*);
+template void compute_bulk_rates<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, FluidState<3>&,
+                                    Array<Vec<3>>*);
 template void compute_fracture_rates<2>(const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&, FluidState<2>&);
 template void compute_fracture_rates<3>(const SolidMesh<3>&, const FluidContext<3>&, const std::vector<Index>&, FluidState<3>&);
 template void finish_fracture_step<2>(const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&, FluidState<2>&);
@@ -419,8 +427,8 @@ template FluidStableSteps fluid_stable_steps<2>(const SolidMesh<2>&, const FlowS
 template FluidStableSteps fluid_stable_steps<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&,
                                                 const FluidState<3>&);
 template void compute_pore_forces<2>(const SolidMesh<2>&, const FluidState<2>&, const SolidState<2>&, std::vector<double>&,
-                                     std::vector<double>&, Array<Vec<2>>&, Array<Rot<2>>&);
+                                     Array<Mat<2>>&, Array<Vec<2>>&, Array<Rot<2>>&);
 template void compute_pore_forces<3>(const SolidMesh<3>&, const FluidState<3>&, const SolidState<3>&, std::vector<double>&,
-                                     std::vector<double>&, Array<Vec<3>>&, Array<Rot<3>>&);
+                                     Array<Mat<3>>&, Array<Vec<3>>&, Array<Rot<3>>&);
 
 }  // namespace muppm

@@ -1,6 +1,7 @@
 #include "muppm/solvers/implicit_bulk.hpp"
 
 #ifdef _OPENMP
+#include <fmt/format.h>
 #include <omp.h>
 #endif
 
@@ -218,7 +219,14 @@ void make_pattern(BulkSystem& sys, const std::vector<unsigned char>& condition, 
     sys.positions[r].clear();
     for (Index col : sys.rows.columns[r]) sys.positions[r].push_back(value_position(sys.matrix, r, col));
   }
-  sys.solver.analyzePattern(sys.matrix);
+  if (sys.iterative) {
+    sys.iterative_solver.setTolerance(BulkSystem::iterative_tolerance);
+    sys.iterative_solver.preconditioner().setFillfactor(BulkSystem::fill_factor);
+    sys.iterative_solver.preconditioner().setDroptol(BulkSystem::drop_tolerance);
+    sys.iterative_solver.analyzePattern(sys.matrix);  // the incomplete LU's ordering
+  } else {
+    sys.solver.analyzePattern(sys.matrix);
+  }
   sys.pattern_ready = true;
 }
 
@@ -268,9 +276,34 @@ void factorise_bulk_system(const SolidMesh<Dim>& mesh, const FlowStabilization& 
     values[sys.diagonal_position[r]] += sys.condition_scale[r];
     if (image[r] >= 0) values[sys.image_position[r]] += sys.condition_scale[r];
   }
+  sys.factorised_step = h;
+  if (sys.iterative) {
+    sys.iterative_solver.factorize(sys.matrix);  // the incomplete LU of this matrix
+    if (sys.iterative_solver.info() != Eigen::Success)
+      throw InstabilityError("the implicit bulk-flow system's incomplete LU could not be made");
+    return;
+  }
   sys.solver.factorize(sys.matrix);
   if (sys.solver.info() != Eigen::Success) throw InstabilityError("the implicit bulk-flow system could not be factorised");
-  sys.factorised_step = h;
+}
+
+// The step's pressures at the unknowns: LU's solve, or BiCGSTAB from the present pressures.
+template <int Dim>
+Eigen::VectorXd solve_bulk_system(BulkSystem& sys, const Eigen::VectorXd& rhs, const FluidState<Dim>& f) {
+  if (!sys.iterative) return sys.solver.solve(rhs);
+  Eigen::VectorXd guess(rhs.size());
+  for (std::size_t r = 0; r < sys.points.size(); ++r) guess[r] = f.pressure[sys.points[r]];
+  Eigen::VectorXd p = sys.iterative_solver.solveWithGuess(rhs, guess);
+  const long its = static_cast<long>(sys.iterative_solver.iterations());
+  if (sys.iterative_solver.info() != Eigen::Success)
+    throw InstabilityError(
+        fmt::format("the implicit bulk-flow system did not converge: BiCGSTAB stopped at relative "
+                    "residual {:.3g} after {} iterations (fluid.bulk_solver: direct solves it exactly)",
+                    sys.iterative_solver.error(), its));
+  ++sys.solves;
+  sys.iterations += its;
+  sys.most_iterations = std::max(sys.most_iterations, its);
+  return p;
 }
 
 }  // namespace
@@ -291,7 +324,7 @@ void implicit_bulk_step(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
     rhs[r] = f.storage[i] / h * f.pressure[i] - f.saturation[i] * f.volumetric_rate[i] + f.source[i] -
              f.exchange_integral[i] / h - sys.offset[r];  // (12), the exchange as the fracture step took it
   }
-  const Eigen::VectorXd p = sys.solver.solve(rhs);
+  const Eigen::VectorXd p = solve_bulk_system(sys, rhs, f);
   for (std::size_t r = 0; r < sys.points.size(); ++r) f.pressure[sys.points[r]] = p[r];
 }
 

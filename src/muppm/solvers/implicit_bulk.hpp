@@ -41,15 +41,25 @@ void assemble_bulk_rows(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
 // The sparse system of the backward-Euler bulk step, kept between steps: its sparsity pattern and
 // symbolic factorisation are made once (the stencil never changes), the values are written in
 // place at every step; with saturated water (constant storage and mobility) it is factorised once
-// per step length.
+// per step length. Iterative (`iterative`): BiCGSTAB from the present pressures to a relative
+// residual of `iterative_tolerance`, preconditioned by the incomplete LU of the step's matrix
+// (its ordering made once, with the pattern): what LU's fill makes too costly in 3-D.
 struct BulkSystem {
+  bool iterative = false;
+  static constexpr double iterative_tolerance = 1e-12;
+  // The incomplete LU keeps at most fill_factor x a row's entries per row, dropping those below
+  // drop_tolerance x the row's norm (a row reaches two horizons: ~900 entries in 3-D at delta = 3 dx).
+  static constexpr int fill_factor = 1;
+  static constexpr double drop_tolerance = 1e-4;
   std::vector<Index> unknown;          // unknown number of each point, -1 if known
   std::vector<Index> points;           // the point of each unknown
   Eigen::SparseMatrix<double> matrix;  // C/h + L
   Eigen::VectorXd offset;              // d
   Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
-  double factorised_step = 0.0;         // h of the factorisation (0: none)
-  std::vector<double> condition_scale;  // a face's row: its scale (storage / h), else 0
+  Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::IncompleteLUT<double>> iterative_solver;
+  long solves = 0, iterations = 0, most_iterations = 0;  // the iterative solver's, for run.log
+  double factorised_step = 0.0;                          // h of the factorisation (0: none)
+  std::vector<double> condition_scale;                   // a face's row: its scale (storage / h), else 0
   BulkRows rows;
   std::vector<std::vector<Index>> positions;             // per row, per column of `rows`: its index in matrix's values
   std::vector<Index> diagonal_position, image_position;  // per row: (r, r) and a reflected face's (r, image), or -1

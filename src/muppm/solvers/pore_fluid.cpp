@@ -18,6 +18,7 @@ PoreFluid<Dim>::PoreFluid(const PoreWaterSetup& c, const SolidMesh<Dim>& mesh)
   const auto& cloud = mesh.cloud;
   const Index n = cloud.size();
   state_.resize(n);
+  bulk_system_.iterative = c.numerics.bulk_iterative;
   for (int a = 0; a < Dim; ++a) ctx_.water_weight[a] = spec().water.density * c.gravity[a];
   ctx_.spacing = cloud.spacing;
   ctx_.porosity = c.material.porosity;
@@ -473,7 +474,7 @@ template <int Dim>
 void PoreFluid<Dim>::compute_bulk_flow(const SolidMesh<Dim>& mesh) {
   compute_potential_gradient(mesh, ctx_, state_);
   complete_layer_gradients(ctx_, mirrors_, state_);
-  compute_bulk_rates(mesh, stab_, ctx_, state_);
+  compute_bulk_rates(mesh, stab_, ctx_, state_, &flux_shape_);
 }
 
 template <int Dim>
@@ -485,7 +486,7 @@ void PoreFluid<Dim>::add_boundary_outflow(const SolidMesh<Dim>& mesh, double h) 
 
 template <int Dim>
 void PoreFluid<Dim>::pore_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid) const {
-  compute_pore_forces(mesh, state_, solid, crack_pressure_, bulk_load_, solid.pore_force, solid.pore_moment);
+  compute_pore_forces(mesh, state_, solid, crack_pressure_, bulk_shape_, solid.pore_force, solid.pore_moment);
 }
 
 template <int Dim>

@@ -105,6 +105,7 @@ class PoreFluid {
   // Newton iterations of the implicit fracture steps: the most in one step, and the total.
   int max_fracture_iterations() const { return max_fracture_iterations_; }
   long fracture_iterations() const { return fracture_iterations_; }
+  const BulkSystem& bulk_system() const { return bulk_system_; }  // the implicit bulk step's solver and counts
   long fracture_factorizations() const { return fracture_factorizations_; }
   double last_stable_step() const { return last_stable_step_; }
   // The largest stiffness S_r^2 / C the water can add to the skeleton (undrained): K_w / phi for
@@ -186,7 +187,8 @@ class PoreFluid {
   std::vector<Index> fracture_points_;          // the points with a fracture space, ascending
   FractureSystem system_;                       // the implicit fracture step's sparse system
   mutable std::vector<double> crack_pressure_;  // compute_pore_forces's scratch (the crack pressure each point sees)
-  mutable std::vector<double> bulk_load_;       // compute_pore_forces's scratch (S p of each point; not state)
+  mutable Array<Mat<Dim>> bulk_shape_;          // compute_pore_forces's scratch ((S p) K^-1 of each point; not state)
+  Array<Vec<Dim>> flux_shape_;                  // compute_bulk_rates's scratch (K^p^-T q of each point; not state)
   BulkSystem bulk_system_;                      // the implicit bulk step's
   double layer_thickness_ = 0.0;
   double thickness_ = 1.0;  // 2-D: the plate's thickness h (volumes are per h); 3-D: 1

@@ -341,7 +341,8 @@ class Runner {
       log_.push_back(
           "bulk pressure: none (bulk_water: false: a dry skeleton, only the fracture spaces carry water, no leak-off)");
     else if (num.bulk_implicit)
-      log_.push_back("bulk pressure: implicit (backward Euler, one sparse solve per coupling step)");
+      log_.push_back(fmt::format("bulk pressure: implicit (backward Euler, one sparse solve per coupling step, {})",
+                                 num.bulk_iterative ? "BiCGSTAB with an incomplete LU" : "sparse LU"));
     else
       log_.push_back(
           fmt::format("bulk pressure: explicit (forward Euler), stable step at t = 0 {:.6g} s; sub-stepped at {} of "
@@ -395,6 +396,11 @@ class Runner {
       log_.push_back(
           fmt::format("implicit fracture flow: {} Newton iterations in all ({} factorisations), at most {} in one step",
                       fluid->fracture_iterations(), fluid->fracture_factorizations(), fluid->max_fracture_iterations()));
+    if (const auto* fluid = sim_.fluid(); fluid && fluid->bulk_system().solves > 0) {
+      const BulkSystem& bulk = fluid->bulk_system();
+      log_.push_back(fmt::format("implicit bulk flow: BiCGSTAB {} solves, {} iterations in all, at most {} in one solve",
+                                 bulk.solves, bulk.iterations, bulk.most_iterations));
+    }
     if (case_.time.quasi_static && sim_.fracture_enabled())
       log_.push_back(
           fmt::format("quasi-static breakage: {} relaxation pseudo-steps in all, at most {} after one step; "
