@@ -44,4 +44,16 @@ if [ "${WHOLE:-0}" = 1 ]; then
     rate=$(sed -n 's/^bond-steps per second: \([0-9.e+]*\) .*/\1/p' "$out/run.log")
     printf "%-22s %8s %12s %16s\n" "$c" 2 "$wall" "$rate"
   done
+  # The implicit bulk step in 3-D: sparse LU against BiCGSTAB with an incomplete LU (the 3-D
+  # default), 6 000 points, 5 steps, 2 threads.
+  printf "\n%-22s %10s %8s %12s %14s\n" case solver steps "loop (s)" "s per step"
+  for solver in direct iterative; do
+    out="$work/implicit-column-3d-$solver"
+    mkdir -p "$out"
+    sed "s/^  bulk_solver: .*/  bulk_solver: $solver/" "$here/cases/implicit-column-3d.yaml" >"$out.yaml"
+    "$muppm" run "$out.yaml" --out "$out" --threads 2 --quiet >/dev/null
+    loop=$(sed -n 's/^time loop: \([0-9]*\) steps in \([0-9.]*\) s.*/\1 \2/p' "$out/run.log")
+    set -- $loop
+    printf "%-22s %10s %8s %12s %14s\n" implicit-column-3d "$solver" "$1" "$2" "$(awk -v n="$1" -v t="$2" 'BEGIN { printf "%.2f", t / n }')"
+  done
 fi

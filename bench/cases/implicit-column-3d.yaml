@@ -1,10 +1,10 @@
 # The implicit bulk step in 3-D (issue 17, bench/run.sh WHOLE=1): implicit-column.yaml's column
-# as a 3-D block, 0.16 x 0.16 x 1 m, 16 x 16 x 100 points (horizon 3 spacings: a row of the
+# as a 3-D block, 0.1 x 0.1 x 0.6 m, 10 x 10 x 60 points (horizon 3 spacings: a row of the
 # operator reaches two horizons, about 900 unknowns), 5 steps; run with fluid.bulk_solver direct
 # (sparse LU) and iterative (BiCGSTAB with an incomplete LU) to compare their cost per step.
 name: implicit-column-3d
 dimension: 3
-domain: {box: {min: [0, 0, 0], max: [0.16, 0.16, 1.0]}, points: [16, 16, 100]}
+domain: {box: {min: [0, 0, 0], max: [0.1, 0.1, 0.6]}, points: [10, 10, 60]}
 horizon: {factor: 3}
 material: {youngs_modulus: 5.0e8, poissons_ratio: 0.25, solid_density: 2000, porosity: 0.4}
 fluid:
