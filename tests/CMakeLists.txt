@@ -45,6 +45,11 @@ add_test(NAME verification.V13_restart_coupled
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart.sh ${MUPPM_BIN} ${PROJECT_SOURCE_DIR}/cases/ex3-smoke.yaml ${CMAKE_CURRENT_BINARY_DIR}/v13-coupled 200 "s/^  end: 1.5e-3/  end: 5.0e-4/")
 add_test(NAME verification.V13_restart_hydraulic
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_hydraulic.yaml ${CMAKE_CURRENT_BINARY_DIR}/v13-hydraulic 500)
+# The implicit bulk step with BiCGSTAB (the 3-D default): its incomplete LU is made from every
+# step's matrix and its iterations start from the state's pressures, so a restart is exact.
+add_test(NAME verification.V13_restart_iterative_bulk
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart.sh ${MUPPM_BIN} ${PROJECT_SOURCE_DIR}/bench/cases/implicit-column-3d.yaml ${CMAKE_CURRENT_BINARY_DIR}/v13-iterative-bulk 5
+                 "s/points: \\[10, 10, 60\\]/points: [5, 5, 24]/; s/max: \\[0.1, 0.1, 0.6\\]/max: [0.05, 0.05, 0.24]/; s/end: 0.5/end: 1.0/; s/series_every: 1/series_every: 1, every: 2/")
 add_test(NAME verification.V13_restart_periodic
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart_periodic.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_2d.yaml ${CMAKE_CURRENT_BINARY_DIR}/v13-periodic)
 add_test(NAME cli.bad_checkpoint_refused
@@ -116,5 +121,5 @@ set(muppm_threaded_tests
     regression.ex2a_smoke regression.ex2b_smoke verification.V8_terzaghi verification.kgd_toughness
     verification.griffith_breakdown verification.griffith_sneddon verification.injection_budget verification.quasi_static regression.ex3_smoke regression.ex4_smoke
     regression.ex1_low_smoke regression.ex1_high_smoke verification.V13_restart_dry_fracture verification.V13_restart_coupled
-    verification.V13_restart_hydraulic verification.V13_restart_periodic)
+    verification.V13_restart_hydraulic verification.V13_restart_periodic verification.V13_restart_iterative_bulk)
 set_tests_properties(${muppm_threaded_tests} PROPERTIES PROCESSORS 2 ENVIRONMENT OMP_NUM_THREADS=2)
