@@ -60,18 +60,24 @@ void update_fracture_point(const FluidSpec& spec, const FluidContext<Dim>& ctx, 
 
 template <int Dim>
 void update_fluid_constitutive(const FluidSpec& spec, const FluidContext<Dim>& ctx, const std::vector<double>& crack_width,
-                               FluidState<Dim>& f) {
+                               FluidState<Dim>& f, std::vector<double>* evaluated_at) {
   const RetentionSpec& r = spec.retention;
   const double saturated_mobility = spec.permeability.mobility(spec.water);
   const double beta = compressibility(spec.water);
   const Index n = static_cast<Index>(f.pressure.size());
+  if (evaluated_at && evaluated_at->size() != static_cast<std::size_t>(n))
+    evaluated_at->assign(n, std::numeric_limits<double>::quiet_NaN());  // none yet (NaN equals nothing)
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    const RetentionSpec::State st = r.state(f.pressure[i]);  // (10), (26)
-    f.saturation[i] = st.saturation;
-    f.storage[i] = storage_coefficient(ctx.porosity, st, spec.water);  // §5
-    f.mobility[i] = st.relative_permeability * saturated_mobility;     // (24)
-    if (!spec.bulk_water) f.saturation[i] = f.mobility[i] = 0.0;       // a dry bulk: no water, no flow, no leak-off
+    // S_r, C and M are functions of p alone: at the pressure they were made at they stand.
+    if (!evaluated_at || (*evaluated_at)[i] != f.pressure[i]) {
+      const RetentionSpec::State st = r.state(f.pressure[i]);  // (10), (26)
+      f.saturation[i] = st.saturation;
+      f.storage[i] = storage_coefficient(ctx.porosity, st, spec.water);  // §5
+      f.mobility[i] = st.relative_permeability * saturated_mobility;     // (24)
+      if (!spec.bulk_water) f.saturation[i] = f.mobility[i] = 0.0;       // a dry bulk: no water, no flow, no leak-off
+      if (evaluated_at) (*evaluated_at)[i] = f.pressure[i];
+    }
     if (!f.has_fracture[i]) continue;
     f.fracture_fraction[i] = fracture_fraction(std::max(crack_width[i], spec.residual_aperture), ctx.spacing);
     update_fracture_point(spec, ctx, crack_width[i], beta, i, f);
@@ -400,8 +406,10 @@ template void compute_fluid_shape<2>(const SolidMesh<2>&, FluidState<2>&);
 template void compute_fluid_shape<3>(const SolidMesh<3>&, FluidState<3>&);
 template void update_fracture_fractions<2>(const FluidSpec&, const FluidContext<2>&, const std::vector<double>&, FluidState<2>&);
 template void update_fracture_fractions<3>(const FluidSpec&, const FluidContext<3>&, const std::vector<double>&, FluidState<3>&);
-template void update_fluid_constitutive<2>(const FluidSpec&, const FluidContext<2>&, const std::vector<double>&, FluidState<2>&);
-template void update_fluid_constitutive<3>(const FluidSpec&, const FluidContext<3>&, const std::vector<double>&, FluidState<3>&);
+template void update_fluid_constitutive<2>(const FluidSpec&, const FluidContext<2>&, const std::vector<double>&, FluidState<2>&,
+                                           std::vector<double>*);
+template void update_fluid_constitutive<3>(const FluidSpec&, const FluidContext<3>&, const std::vector<double>&, FluidState<3>&,
+                                           std::vector<double>*);
 template void compute_fracture_norm<2>(const SolidMesh<2>&, FluidState<2>&);
 template void compute_fracture_norm<3>(const SolidMesh<3>&, FluidState<3>&);
 template void compute_potential_gradient<2>(const SolidMesh<2>&, const FluidContext<2>&, FluidState<2>&);

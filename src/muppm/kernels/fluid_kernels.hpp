@@ -41,9 +41,11 @@ void compute_fluid_shape(const SolidMesh<Dim>& mesh, FluidState<Dim>& f);
 
 // S_r, C, the mobility at every point; at points with a fracture space also S_rf, A, its storage
 // A (dS/dp + S/K_w) and mobility (25), (28), from the crack width (49) (floored at a_min).
+// `evaluated_at` (kept by the caller, or none): the pressure each point's S_r, C and mobility were
+// made at; a point still at it keeps them (the retention's pow calls are a tenth of Example 4's step).
 template <int Dim>
 void update_fluid_constitutive(const FluidSpec& spec, const FluidContext<Dim>& ctx, const std::vector<double>& crack_width,
-                               FluidState<Dim>& f);
+                               FluidState<Dim>& f, std::vector<double>* evaluated_at = nullptr);
 
 // A_i of the points with a fracture space, from the crack width (49) floored at a_min.
 template <int Dim>

@@ -245,7 +245,7 @@ void PoreFluid<Dim>::start(const SolidMesh<Dim>& mesh, const SolidState<Dim>& so
   find_injection_points(mesh);
   apply_boundary(0.0);
   for (Index i = 0; i < static_cast<Index>(state_.pressure.size()); ++i) state_.volumetric_strain[i] = solid.strain[i].trace();
-  update_fluid_constitutive(spec(), ctx_, solid.crack_width, state_);
+  update_fluid_constitutive(spec(), ctx_, solid.crack_width, state_, &evaluated_at_);
   state_.fracture_fraction_old = state_.fracture_fraction;
   for (Index i : fracture_points_)
     state_.fracture_content[i] = fracture_water(spec(), ctx_.spacing, state_.fracture_fraction[i], state_.fracture_pressure[i]);
@@ -264,7 +264,7 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
     measure_volume_change(mesh, solid, dt);
   update_fracture_fractions(spec(), ctx_, solid.crack_width, state_);
   if (!coupled()) open_fractures(spec(), ctx_.spacing, state_);  // else the implicit step stores the opening's water
-  update_fluid_constitutive(spec(), ctx_, solid.crack_width, state_);
+  update_fluid_constitutive(spec(), ctx_, solid.crack_width, state_, &evaluated_at_);
   if (coupled()) update_crack_compliance(mesh);
   // Multirate explicit steps: the bulk at its own stable step, the fracture spaces (whose cubic-law
   // diffusivity can be far larger) sub-cycled inside each bulk step with the bulk pressure held;
@@ -283,11 +283,11 @@ void PoreFluid<Dim>::advance(double t, double dt, const SolidMesh<Dim>& mesh, co
   last_substeps_ = static_cast<int>(bulk_steps * std::max<long>(1, fracture_steps));
   max_substeps_ = std::max(max_substeps_, last_substeps_);
   for (long k = 0; k < bulk_steps; ++k) {
-    if (k > 0) update_fluid_constitutive(spec(), ctx_, solid.crack_width, state_);
+    if (k > 0) update_fluid_constitutive(spec(), ctx_, solid.crack_width, state_, &evaluated_at_);
     substep(t + static_cast<double>(k) * h, h, fracture_steps, mesh, solid);
   }
   apply_boundary(t + dt);
-  update_fluid_constitutive(spec(), ctx_, solid.crack_width, state_);
+  update_fluid_constitutive(spec(), ctx_, solid.crack_width, state_, &evaluated_at_);
   check_pressures(t + dt, mesh);
 }
 
@@ -353,7 +353,7 @@ void PoreFluid<Dim>::follow_volume_change(double t, double dt, const SolidMesh<D
     if (!state_.prescribed[i])
       state_.pressure[i] -= dt * state_.saturation[i] * state_.volumetric_rate[i] / state_.storage[i];  // (12)
   apply_images(t);
-  update_fluid_constitutive(spec(), ctx_, solid.crack_width, state_);
+  update_fluid_constitutive(spec(), ctx_, solid.crack_width, state_, &evaluated_at_);
   check_pressures(t, mesh);
 }
 
