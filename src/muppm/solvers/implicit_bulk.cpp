@@ -223,7 +223,6 @@ void make_pattern(BulkSystem& sys, const std::vector<unsigned char>& condition, 
     sys.iterative_solver.setTolerance(BulkSystem::iterative_tolerance);
     sys.iterative_solver.preconditioner().setFillfactor(BulkSystem::fill_factor);
     sys.iterative_solver.preconditioner().setDroptol(BulkSystem::drop_tolerance);
-    sys.iterative_solver.analyzePattern(sys.matrix);  // the incomplete LU's ordering
   } else {
     sys.solver.analyzePattern(sys.matrix);
   }
@@ -278,7 +277,9 @@ void factorise_bulk_system(const SolidMesh<Dim>& mesh, const FlowStabilization& 
   }
   sys.factorised_step = h;
   if (sys.iterative) {
-    sys.iterative_solver.factorize(sys.matrix);  // the incomplete LU of this matrix
+    // The incomplete LU of this matrix, its ordering included: Eigen 3.4's analyzePattern alone
+    // reads IncompleteLUT's status before anything sets it (UBSan: an invalid ComputationInfo).
+    sys.iterative_solver.compute(sys.matrix);
     if (sys.iterative_solver.info() != Eigen::Success)
       throw InstabilityError("the implicit bulk-flow system's incomplete LU could not be made");
     return;

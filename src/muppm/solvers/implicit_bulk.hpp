@@ -42,8 +42,8 @@ void assemble_bulk_rows(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
 // symbolic factorisation are made once (the stencil never changes), the values are written in
 // place at every step; with saturated water (constant storage and mobility) it is factorised once
 // per step length. Iterative (`iterative`): BiCGSTAB from the present pressures to a relative
-// residual of `iterative_tolerance`, preconditioned by the incomplete LU of the step's matrix
-// (its ordering made once, with the pattern): what LU's fill makes too costly in 3-D.
+// residual of `iterative_tolerance`, preconditioned by the incomplete LU of the step's matrix:
+// what LU's fill makes too costly in 3-D.
 struct BulkSystem {
   bool iterative = false;
   static constexpr double iterative_tolerance = 1e-12;
