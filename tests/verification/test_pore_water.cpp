@@ -462,13 +462,14 @@ namespace {
 // face held at 0, the skeleton at rest, in `steps` steps over `total` (<= 0: 20 explicit stable
 // steps); the body's pressures at the end and the span.
 std::pair<std::vector<double>, double> drain_block(const std::string& bulk_flow, int steps, double total,
-                                                   const std::string& retention = "{model: saturated}") {
+                                                   const std::string& retention = "{model: saturated}",
+                                                   const std::string& more_faces = "") {
   test::Block b = fluid_block(
       "fluid:\n  water: {density: 1000, viscosity: 1.0e-3, bulk_modulus: 2.2e9}\n"
       "  permeability: 1.0e-12\n  retention: " +
           retention + "\n  bulk_flow: " + bulk_flow + "\n",
       12);
-  b.extra += "boundaries:\n  - {face: top, pressure: 0}\ninitial:\n  - {pressure: 1.0e5}\n";
+  b.extra += "boundaries:\n  - {face: top, pressure: 0}\n" + more_faces + "initial:\n  - {pressure: 1.0e5}\n";
   FluidRig rig(b);
   const double limit = rig.fluid.stable_steps(rig.sim.mesh()).bulk;
   if (total <= 0.0) total = 20.0 * limit;
@@ -509,17 +510,23 @@ TEST(ImplicitBulk, BackwardEulerConvergesToTheExplicitSolutionAndStaysBounded) {
 TEST(ImplicitBulk, IterativeSolverGivesTheDirectSolversPressures) {
   // fluid.bulk_solver: BiCGSTAB with an incomplete LU solves the backward-Euler system that LU
   // solves exactly: the same pressures to its tolerance (1e-12 of the right-hand side), saturated
-  // (one system) and unsaturated (storage and mobility new at every step).
-  for (const std::string retention : {"{model: saturated}", "{air_entry_pressure: 5.0e4, n: 1.8}"}) {
-    const auto [direct, total] = drain_block("implicit\n  bulk_solver: direct", 4, 0.0, retention);
-    const auto iterative = drain_block("implicit\n  bulk_solver: iterative", 4, total, retention).first;
+  // (one system) and unsaturated (storage and mobility new at every step), with and without a
+  // symmetry face (its mirrors take their images' pressures: unknowns the system leaves out).
+  const std::string symmetry = "  - {face: left, symmetry: true}\n";
+  for (const auto& [retention, faces] :
+       std::vector<std::pair<std::string, std::string>>{{"{model: saturated}", ""},
+                                                        {"{air_entry_pressure: 5.0e4, n: 1.8}", ""},
+                                                        {"{air_entry_pressure: 5.0e4, n: 1.8}", symmetry}}) {
+    const auto [direct, total] = drain_block("implicit\n  bulk_solver: direct", 4, 0.0, retention, faces);
+    const auto iterative = drain_block("implicit\n  bulk_solver: iterative", 4, total, retention, faces).first;
     ASSERT_EQ(direct.size(), iterative.size());
     double worst = 0.0, drop = 0.0;
     for (std::size_t i = 0; i < direct.size(); ++i) {
       worst = std::max(worst, std::abs(iterative[i] - direct[i]));
       drop = std::max(drop, 1.0e5 - direct[i]);
     }
-    std::printf("%s: iterative vs direct, largest difference %.3g Pa of a drop of %.4g Pa\n", retention.c_str(), worst, drop);
+    std::printf("%s%s: iterative vs direct, largest difference %.3g Pa of a drop of %.4g Pa\n", retention.c_str(),
+                faces.empty() ? "" : ", symmetric left face", worst, drop);
     EXPECT_GT(drop, 1.0e3);
     EXPECT_LT(worst, 1e-6 * drop);
   }

@@ -12,7 +12,7 @@ struct FluidNumerics {
   bool fracture_implicit = true;  // backward Euler for the fracture spaces (else explicit, sub-cycled)
   bool bulk_implicit = false;     // backward Euler for the bulk pressure (else explicit, sub-cycled)
   // The implicit bulk step's solver: sparse LU (exact, its fill grows fast in 3-D) or BiCGSTAB
-  // with an incomplete LU, kept while it converges fast (docs/performance.md).
+  // with the incomplete LU of each step's matrix (docs/performance.md).
   bool bulk_iterative = false;
   double safety = 0.5;  // factor on the fluid's explicit stable step
 };

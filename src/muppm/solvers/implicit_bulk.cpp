@@ -1,7 +1,8 @@
 #include "muppm/solvers/implicit_bulk.hpp"
 
-#ifdef _OPENMP
 #include <fmt/format.h>
+
+#ifdef _OPENMP
 #include <omp.h>
 #endif
 
