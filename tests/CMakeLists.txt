@@ -113,13 +113,17 @@ foreach(width 3 6 12)
   endforeach()
 endforeach()
 
-# The case-level tests run muppm with 2 threads each and declare them, so that `ctest -j N` never
-# puts more threads on the cores than there are: OpenMP's threads spin while they wait, and two
-# 2-thread runs sharing 2 cores slowed V11 from 35 s to 754 s (docs/performance.md).
+# The case-level tests run one muppm thread each, two tests at a time under `ctest -j 2`: on this
+# machine's 2-D cases a second thread gives 1.3-1.5 x (a barrier per pass on ~10^5 bonds), two
+# single-threaded tests side by side give 2 x. The tests that compare thread counts (V12, the
+# restarts with another thread count) run with 2 threads and declare both processors, so that
+# `ctest -j N` never puts more threads on the cores than there are.
+set(muppm_single_thread_tests
+    io.vtk_reader_reads_output regression.demo_wave_2d regression.ex2a_smoke regression.ex2b_smoke verification.V8_terzaghi
+    verification.kgd_toughness verification.griffith_breakdown verification.griffith_sneddon verification.injection_budget
+    verification.quasi_static regression.ex3_smoke regression.ex4_smoke regression.ex1_low_smoke regression.ex1_high_smoke)
+set_tests_properties(${muppm_single_thread_tests} PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 set(muppm_threaded_tests
-    verification.V12_thread_determinism io.vtk_reader_reads_output regression.demo_wave_2d
-    regression.ex2a_smoke regression.ex2b_smoke verification.V8_terzaghi verification.kgd_toughness
-    verification.griffith_breakdown verification.griffith_sneddon verification.injection_budget verification.quasi_static regression.ex3_smoke regression.ex4_smoke
-    regression.ex1_low_smoke regression.ex1_high_smoke verification.V13_restart_dry_fracture verification.V13_restart_coupled
+    verification.V12_thread_determinism verification.V13_restart_dry_fracture verification.V13_restart_coupled
     verification.V13_restart_hydraulic verification.V13_restart_periodic verification.V13_restart_iterative_bulk)
 set_tests_properties(${muppm_threaded_tests} PROPERTIES PROCESSORS 2 ENVIRONMENT OMP_NUM_THREADS=2)

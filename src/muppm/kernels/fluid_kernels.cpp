@@ -370,7 +370,8 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
   // crack pushes its faces apart.
   crack_pressure_seen(mesh, f, crack);
   bulk_shape.resize(static_cast<std::size_t>(n));  // (S p)_i K_i^-1 once per point, not twice per bond
-#pragma omp parallel for schedule(static)
+  bool bulk_loaded = false;                        // does any point carry a bulk load?
+#pragma omp parallel for schedule(static) reduction(|| : bulk_loaded)
   for (Index i = 0; i < n; ++i) {
     if (!solid.shape_ok[i] || f.dry[i]) {
       bulk_shape[i].setZero();
@@ -378,16 +379,22 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
     }
     const double load = std::isnan(f.face_load[i]) ? f.saturation[i] * f.pressure[i] : f.face_load[i];
     bulk_shape[i] = load * solid.shape_inv[i];
+    bulk_loaded = true;
   }
+  // With no bulk load anywhere (a dry bulk) the intact bonds carry nothing, and only the points
+  // that see a crack pressure have broken bonds that do: the rest are skipped (their terms are
+  // zeros, so the sums are the same bits).
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     Vec<Dim> sum = Vec<Dim>::Zero();
     Rot<Dim> couple = Rot<Dim>::Zero();
-    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+    const bool any_term = bulk_loaded || !std::isnan(crack[i]);
+    for (Index b = fam.begin(i); any_term && b < fam.end(i); ++b) {
       const Index j = fam.neighbor[b];
       const Vec<Dim> xi = X[j] - X[i];
       Vec<Dim> p_net;
       if (mesh.bonds.intact[b]) {  // P_ij - P_ji = w ((S p)_i K_i^-1 + (S p)_j K_j^-1) xi (37)
+        if (!bulk_loaded) continue;
         p_net = fam.influence(b) * ((bulk_shape[i] + bulk_shape[j]) * xi);
       } else if (mesh.bonds.broken(b) && !std::isnan(crack[i]) && !std::isnan(crack[j])) {  // (9): across the crack
         p_net = fam.influence(b) * (crack[i] * (f.shape_inv[i] * xi) + crack[j] * (f.shape_inv[j] * xi));

@@ -421,7 +421,10 @@ template <int Dim>
 void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid) {
   // fracture_steps: explicit sub-steps of the fracture spaces (the implicit step takes one)
   apply_boundary(t);
-  compute_bulk_flow(mesh);
+  // A dry bulk (bulk_water: false) has no mobility and no saturation: its flow, rates and
+  // pressure change are zero, so they are not computed (the pressures stay as they are).
+  const bool bulk_water = spec().bulk_water;
+  if (bulk_water) compute_bulk_flow(mesh);
   const auto& points = fracture_points_;
   const Index count = static_cast<Index>(points.size());
   for (Index k = 0; k < count; ++k) state_.exchange_integral[points[k]] = 0.0;
@@ -459,7 +462,7 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
     add_water_work(mesh, h);
     return;
   }
-  const Index n = static_cast<Index>(state_.pressure.size());
+  const Index n = bulk_water ? static_cast<Index>(state_.pressure.size()) : 0;
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     if (state_.prescribed[i]) continue;
