@@ -337,6 +337,10 @@ void crack_pressure_seen(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, s
   const Family& fam = mesh.family;
   const Index n = mesh.cloud.size();
   crack.resize(n);
+  if (std::find(f.has_fracture.begin(), f.has_fracture.end(), 1) == f.has_fracture.end()) {  // no crack anywhere
+    std::fill(crack.begin(), crack.end(), std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     crack[i] = std::numeric_limits<double>::quiet_NaN();

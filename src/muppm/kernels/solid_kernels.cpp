@@ -58,13 +58,20 @@ void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, 
       const Rot<Dim> mean_rot = 0.5 * (s.micro_rotation[i] + s.micro_rotation[j]);               // (6)
       const Vec<Dim> composite = (s.displacement[j] - s.displacement[i]) - cross(mean_rot, xi);  // (3), (5)
       const Rot<Dim> rel_rot = s.micro_rotation[j] - s.micro_rotation[i];                        // (4)
-      const Mat<Dim> du = wv * composite * xi.transpose();
-      const RotMat<Dim> dw = wv * rel_rot * xi.transpose();
+      const Vec<Dim> u_scaled = wv * composite;
+      const Rot<Dim> w_scaled = wv * rel_rot;
       const double inv_len = fam.inverse_length[b];
-      sum_u += du;
-      sum_w += dw;
-      sum_u_weighted += inv_len * du;
-      sum_w_weighted += inv_len * dw;
+      // The outer products wv U~ (x) xi and wv R (x) xi added a column at a time: a whole 2 x 2
+      // product made first went through the stack in two halves and was read back in one
+      // (a failed store forward, 59 % of this pass's time in 2-D). The same products and sums.
+      for (int c = 0; c < Dim; ++c) {
+        const Vec<Dim> du = u_scaled * xi[c];
+        const Rot<Dim> dw = w_scaled * xi[c];
+        sum_u.col(c) += du;
+        sum_w.col(c) += dw;
+        sum_u_weighted.col(c) += inv_len * du;
+        sum_w_weighted.col(c) += inv_len * dw;
+      }
     }
     s.strain[i] = sum_u * s.shape_inv[i];   // (17)
     s.wryness[i] = sum_w * s.shape_inv[i];  // (18)
