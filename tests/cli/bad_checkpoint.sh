@@ -36,7 +36,7 @@ open(path, "wb").write(data)
 PY
 expect_refusal "is corrupt: its checksum does not match"
 printf '\x63\x00\x00\x00' | dd of="$run/checkpoint.bin" bs=1 seek=8 conv=notrunc status=none
-expect_refusal "has format version 99; this muppm reads version 1"
+expect_refusal "has format version 99; this muppm reads version [0-9]"
 sed -i 's/youngs_modulus: 5.0e9/youngs_modulus: 6.0e9/' "$out/case.yaml"
 expect_refusal "the case changed in a key that sets the state (material.youngs_modulus: 5.0e9 in the checkpoint, 6.0e9 now)"
 echo "not a checkpoint" > "$run/checkpoint.bin"

@@ -241,3 +241,56 @@ TEST(InitialStress, UniformInitialStressIsCarriedAndBalancedInside) {
   // A 2-D isotropic value also sets the plane-strain sigma_zz.
   EXPECT_DOUBLE_EQ(s.initial_stress_zz[0], -5.0e4);
 }
+
+namespace {
+
+// The force pass's two ways of summing the bonds (ForceSums, formulation.md §5) on a deformed
+// block with a pre-crack (families cut, so the first moments are far from zero beside it) and a
+// symmetry face (mirrored points with reflected factors): the same forces and moments.
+template <int Dim>
+void split_sums_test() {
+  test::Block b;
+  b.dim = Dim;
+  b.nx = b.ny = b.nz = (Dim == 2 ? 16 : 9);
+  b.extra = Dim == 2 ? "fracture:\n  energy_release_rate: 100\n  precracks:\n    - {from: [-0.01, 0.04], to: [0.05, 0.04]}\n"
+                       "boundaries:\n  - {face: left, symmetry: true}\n"
+                     : "fracture:\n  energy_release_rate: 100\n  precracks:\n"
+                       "    - {origin: [-0.01, 0.02, -0.01], edge_a: [0.035, 0, 0], edge_b: [0, 0, 0.065]}\n"
+                       "boundaries:\n  - {face: left, symmetry: true}\n";
+  Simulation<Dim> sim(test::block_case(b));
+  auto& s = sim.state();
+  for (Index i = 0; i < sim.cloud().size(); ++i) {  // a smooth, non-affine field
+    const Vec<Dim>& x = sim.cloud().position[i];
+    for (int a = 0; a < Dim; ++a) s.displacement[i][a] = 1e-5 * std::sin(90.0 * x[a] + 40.0 * x[(a + 1) % Dim] + a);
+    for (int k = 0; k < DimTraits<Dim>::rot; ++k) s.micro_rotation[i][k] = 2e-4 * std::cos(70.0 * x[0] - 50.0 * x[1] + k);
+  }
+  sim.refresh(false);
+  const auto mesh = sim.mesh();
+  const BondWorkStep<Dim>* no_work = nullptr;
+  compute_internal_forces(mesh, sim.stabilization(), s, true, no_work, ForceSums::per_bond);
+  const auto force = s.force;
+  const auto moment = s.moment;
+  const auto energy = s.energy_density;
+  compute_internal_forces(mesh, sim.stabilization(), s, true, no_work, ForceSums::split);
+  double largest_force = 0.0, largest_moment = 0.0;
+  for (Index i = 0; i < sim.cloud().size(); ++i) {
+    largest_force = std::max(largest_force, force[i].norm());
+    largest_moment = std::max(largest_moment, moment[i].norm());
+  }
+  int cut = 0;
+  for (Index i = 0; i < sim.cloud().size(); ++i) {
+    cut += s.first_moment[i].norm() > 0.1 * sim.cloud().volume[i] * sim.spec().spacing ? 1 : 0;
+    EXPECT_LT((s.force[i] - force[i]).norm(), 1e-12 * largest_force) << i;
+    EXPECT_LT((s.moment[i] - moment[i]).norm(), 1e-12 * largest_moment) << i;
+    EXPECT_EQ(s.energy_density[i], energy[i]) << i;
+  }
+  EXPECT_GT(cut, 20);  // the i halves matter: many families are one-sided
+  std::vector<double> work(mesh.family.neighbor.size(), 0.0);
+  const BondWorkStep<Dim> work_step{s.velocity, s.angular_velocity, 1e-6, work};
+  EXPECT_THROW(compute_internal_forces(mesh, sim.stabilization(), s, false, &work_step, ForceSums::split), std::logic_error);
+}
+
+}  // namespace
+
+TEST(ForceSums, SplitSumsGiveThePerBondForces2D) { split_sums_test<2>(); }
+TEST(ForceSums, SplitSumsGiveThePerBondForces3D) { split_sums_test<3>(); }

@@ -20,7 +20,10 @@ struct SolidState {
 
   // Kinematics (formulation.md §2): inverse solid shape tensor, strain (17), wryness (18).
   Array<M> shape_inv;
+  Array<M> shape;                         // K_i = sum rho w xi(x)xi V_j
   Array<M> shape_weighted;                // K'_i = sum rho w xi(x)xi / |xi| V_j, the stabilization's shape tensor
+  Array<V> first_moment;                  // sum rho w xi V_j over the intact bonds
+  Array<V> first_moment_weighted;         // sum rho w xi / |xi| V_j
   std::vector<unsigned char> shape_ok;    // 0: too few intact bonds, no correspondence stress
   std::vector<double> shape_min_initial;  // lambda_min(K_i) with every bond intact (0: not yet set)
   Array<M> strain;
@@ -64,7 +67,8 @@ struct SolidState {
     ar("displacement", displacement), ar("velocity", velocity), ar("acceleration", acceleration);
     ar("micro_rotation", micro_rotation), ar("angular_velocity", angular_velocity);
     ar("angular_acceleration", angular_acceleration), ar("mass", mass), ar("inertia", inertia);
-    ar("shape_inv", shape_inv), ar("shape_weighted", shape_weighted), ar("shape_ok", shape_ok);
+    ar("shape_inv", shape_inv), ar("shape", shape), ar("shape_weighted", shape_weighted), ar("shape_ok", shape_ok);
+    ar("first_moment", first_moment), ar("first_moment_weighted", first_moment_weighted);
     ar("shape_min_initial", shape_min_initial), ar("strain", strain), ar("wryness", wryness);
     ar("initial_stress", initial_stress), ar("initial_stress_zz", initial_stress_zz), ar("stress", stress);
     ar("couple_stress", couple_stress), ar("stab_stress", stab_stress), ar("stab_couple", stab_couple);
@@ -84,10 +88,12 @@ struct SolidState {
   }
 
   void resize(Index n) {
-    for (auto* a : {&displacement, &velocity, &acceleration, &force, &external_force, &pore_force}) a->assign(n, V::Zero());
+    for (auto* a : {&displacement, &velocity, &acceleration, &force, &external_force, &pore_force, &first_moment,
+                    &first_moment_weighted})
+      a->assign(n, V::Zero());
     for (auto* a : {&micro_rotation, &angular_velocity, &angular_acceleration, &moment, &external_moment, &pore_moment})
       a->assign(n, R::Zero());
-    for (auto* a : {&shape_inv, &shape_weighted, &strain, &initial_stress, &stress, &stab_stress, &stress_shape, &reference_shape,
+    for (auto* a : {&shape_inv, &shape, &shape_weighted, &strain, &initial_stress, &stress, &stab_stress, &stress_shape, &reference_shape,
                     &reference_strain, &reference_strain_change})
       a->assign(n, M::Zero());
     for (auto* a : {&wryness, &couple_stress, &stab_couple, &couple_shape}) a->assign(n, RM::Zero());

@@ -1,5 +1,7 @@
 #include "muppm/kernels/solid_kernels.hpp"
 
+#include <stdexcept>
+
 namespace muppm {
 
 template <int Dim>
@@ -13,15 +15,22 @@ void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const
     const Index i = only ? (*only)[k] : k;
     Mat<Dim> K = Mat<Dim>::Zero();
     Mat<Dim> K_weighted = Mat<Dim>::Zero();
+    Vec<Dim> moment = Vec<Dim>::Zero(), moment_weighted = Vec<Dim>::Zero();
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       if (!mesh.bonds.intact[b]) continue;
       const Index j = fam.neighbor[b];
       const Vec<Dim> xi = X[j] - X[i];
-      const Mat<Dim> outer = (fam.influence(b) * V[j]) * xi * xi.transpose();
+      const double wv = fam.influence(b) * V[j];
+      const Mat<Dim> outer = wv * xi * xi.transpose();
       K += outer;  // K_i = sum rho w xi(x)xi V_j (§2)
       K_weighted += outer / xi.norm();
+      moment += wv * xi;
+      moment_weighted += (wv * fam.inverse_length[b]) * xi;
     }
+    s.shape[i] = K;
     s.shape_weighted[i] = K_weighted;
+    s.first_moment[i] = moment;
+    s.first_moment_weighted[i] = moment_weighted;
     Eigen::SelfAdjointEigenSolver<Mat<Dim>> eig;
     eig.computeDirect(K, Eigen::EigenvaluesOnly);
     const double lmax = eig.eigenvalues().maxCoeff();
@@ -118,12 +127,17 @@ inline double stabilization_energy(const Stabilization& stab, const SolidState<D
   return 0.25 * g_i * w * inv_len * v_j * (stab.c_u * r1.squaredNorm() + stab.c_theta * r2.squaredNorm());
 }
 
+// sum_j xi_j x (B xi_j) from M = B sum_j xi_j (x) xi_j: component a is e_abc M_cb.
+inline Rot<2> cross_sum(const Mat<2>& M) { return Rot<2>(M(1, 0) - M(0, 1)); }
+inline Rot<3> cross_sum(const Mat<3>& M) { return Rot<3>(M(2, 1) - M(1, 2), M(0, 2) - M(2, 0), M(1, 0) - M(0, 1)); }
+
 // The loop of compute_internal_forces, compiled once per choice of the optional outputs so that
 // the common one (no energy, no bond work) carries none of their code. Flattened: without it GCC
 // leaves Eigen's assignment of t_net out of line and the loop runs 1.9x slower.
-template <int Dim, bool with_energy, bool with_work>
+template <int Dim, bool with_energy, bool with_work, bool split>
 [[gnu::flatten]] void internal_forces_loop(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s,
                                            const BondWorkStep<Dim>* work_step) {
+  static_assert(!(with_work && split), "the bond work needs each bond's whole traction");
   const auto& X = mesh.cloud.position;
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
@@ -147,8 +161,21 @@ template <int Dim, bool with_energy, bool with_work>
       const Rot<Dim> mean_rot = 0.5 * (s.micro_rotation[i] + s.micro_rotation[j]);
       const Vec<Dim> composite = (s.displacement[j] - s.displacement[i]) - cross(mean_rot, xi);
       const Rot<Dim> rel_rot = s.micro_rotation[j] - s.micro_rotation[i];
-      // T_ij - T_ji from (29): w ((sigma-Z)_i K_i^-1 + (sigma-Z)_j K_j^-1) xi + stabilization.
       const double g_j = stab.factor(s.shape_ok[j]);
+      if constexpr (split) {
+        // The terms of (29)-(30) that carry i's factors alone, w (sigma-Z)_i K_i^-1 xi and
+        // (c w / 2|xi|) G_i eps_i xi, are summed after the loop from the family's moments.
+        const double g_sum = g_i + g_j;
+        const Vec<Dim> t_rest = w * (s.stress_shape[j] * xi) +
+                                (half_cu * w * inv_len) * (g_sum * composite - g_j * (s.strain[j] * xi));
+        const Rot<Dim> m_rest = w * (s.couple_shape[j] * xi) +
+                                (half_ct * w * inv_len) * (g_sum * rel_rot - g_j * (s.wryness[j] * xi));
+        force += V[j] * t_rest;                              // (8)
+        moment += V[j] * (m_rest + 0.5 * cross(xi, t_rest));  // (11)
+        if constexpr (with_energy) stab_energy += stabilization_energy(stab, s, i, g_i, w, inv_len, V[j], xi, composite, rel_rot);
+        continue;
+      }
+      // T_ij - T_ji from (29): w ((sigma-Z)_i K_i^-1 + (sigma-Z)_j K_j^-1) xi + stabilization.
       const Vec<Dim> t_net =
           w * ((s.stress_shape[i] + s.stress_shape[j]) * xi) +
           (half_cu * w * inv_len) * (g_i * (composite - s.strain[i] * xi) + g_j * (composite - s.strain[j] * xi));
@@ -176,6 +203,13 @@ template <int Dim, bool with_energy, bool with_work>
       }
       if constexpr (with_energy) stab_energy += stabilization_energy(stab, s, i, g_i, w, inv_len, V[j], xi, composite, rel_rot);
     }
+    if constexpr (split) {  // i's own terms over the family: B_i sum w V_j xi, and their moment sum xi x (B_i xi)
+      const Mat<Dim> strain_part = (half_cu * g_i) * s.strain[i];
+      const RotMat<Dim> wryness_part = (half_ct * g_i) * s.wryness[i];
+      force += s.stress_shape[i] * s.first_moment[i] - strain_part * s.first_moment_weighted[i];
+      moment += s.couple_shape[i] * s.first_moment[i] - wryness_part * s.first_moment_weighted[i] +
+                0.5 * cross_sum(Mat<Dim>(s.stress_shape[i] * s.shape[i] - strain_part * s.shape_weighted[i]));
+    }
     s.force[i] = V[i] * force;
     s.moment[i] = V[i] * moment;
     if constexpr (with_energy) s.energy_density[i] = stab_energy;
@@ -186,13 +220,18 @@ template <int Dim, bool with_energy, bool with_work>
 
 template <int Dim>
 void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s, bool with_energy,
-                             const BondWorkStep<Dim>* work_step) {
+                             const BondWorkStep<Dim>* work_step, ForceSums sums) {
+  if (sums == ForceSums::split) {
+    if (work_step) throw std::logic_error("compute_internal_forces: the bond work needs ForceSums::per_bond");
+    return with_energy ? internal_forces_loop<Dim, true, false, true>(mesh, stab, s, work_step)
+                       : internal_forces_loop<Dim, false, false, true>(mesh, stab, s, work_step);
+  }
   if (with_energy)
-    work_step ? internal_forces_loop<Dim, true, true>(mesh, stab, s, work_step)
-              : internal_forces_loop<Dim, true, false>(mesh, stab, s, work_step);
+    work_step ? internal_forces_loop<Dim, true, true, false>(mesh, stab, s, work_step)
+              : internal_forces_loop<Dim, true, false, false>(mesh, stab, s, work_step);
   else
-    work_step ? internal_forces_loop<Dim, false, true>(mesh, stab, s, work_step)
-              : internal_forces_loop<Dim, false, false>(mesh, stab, s, work_step);
+    work_step ? internal_forces_loop<Dim, false, true, false>(mesh, stab, s, work_step)
+              : internal_forces_loop<Dim, false, false, false>(mesh, stab, s, work_step);
 }
 
 template void compute_shape_tensors<2>(const SolidMesh<2>&, SolidState<2>&, const std::vector<Index>*);
@@ -201,7 +240,9 @@ template void compute_deformation<2>(const SolidMesh<2>&, const Stabilization&, 
 template void compute_deformation<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&);
 template void compute_stresses<2>(const SolidModel<2>&, SolidState<2>&);
 template void compute_stresses<3>(const SolidModel<3>&, SolidState<3>&);
-template void compute_internal_forces<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&, bool, const BondWorkStep<2>*);
-template void compute_internal_forces<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&, bool, const BondWorkStep<3>*);
+template void compute_internal_forces<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&, bool, const BondWorkStep<2>*,
+                                          ForceSums);
+template void compute_internal_forces<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&, bool, const BondWorkStep<3>*,
+                                          ForceSums);
 
 }  // namespace muppm

@@ -38,8 +38,9 @@ PointLoop<Dim> point_loop(const SolidMesh<Dim>& mesh) {
   return {mesh.cloud.position, mesh.cloud.volume, mesh.family, mesh.cloud.size()};
 }
 
-// Solid shape tensor K_i over intact bonds, its inverse and the conditioning flag (§2), for every
-// point or, with `only`, for the listed points (those that lost bonds).
+// Solid shape tensor K_i over intact bonds, its inverse, the conditioning flag (§2) and the
+// family's first moments (the force pass's per-point half, ForceSums::split), for every point
+// or, with `only`, for the listed points (those that lost bonds).
 template <int Dim>
 void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const std::vector<Index>* only = nullptr);
 
@@ -65,12 +66,19 @@ struct BondWorkStep {
   bool from_crack_reference = false;
 };
 
+// How the force pass sums a point's bonds (formulation.md §5). `per_bond`: each bond's whole
+// T_ij - T_ji and M_ij - M_ji, which the bond work (44) needs. `split`: the terms that carry only
+// i's factors are summed once per point from the family's moments (sum w V_j xi, sum w V_j xi/|xi|,
+// K_i, K'_i), the bonds carry the rest: the same forces to round-off, about a third fewer
+// operations per bond; without bond work only.
+enum class ForceSums { per_bond, split };
+
 // Net force (8) and moment (11) of each point from the stabilized states (29)-(30); with
 // `with_energy`, also the stored energy density (local + stabilization) of each point; with
-// `work_step`, adds (T_ij - T_ji) . dU~ + (M_ij - M_ji) . dOmega to W_ij of every stretched bond (44),
-// or, from the crack pressure's reference state, (46c).
+// `work_step` (ForceSums::per_bond only), adds (T_ij - T_ji) . dU~ + (M_ij - M_ji) . dOmega to W_ij
+// of every stretched bond (44), or, from the crack pressure's reference state, (46c).
 template <int Dim>
 void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s, bool with_energy,
-                             const BondWorkStep<Dim>* work_step = nullptr);
+                             const BondWorkStep<Dim>* work_step = nullptr, ForceSums sums = ForceSums::per_bond);
 
 }  // namespace muppm

@@ -34,7 +34,11 @@ Simulation<Dim>::Simulation(const Case& c)
       cloud_(generate_points<Dim>(c.grid())),
       family_(build_family<Dim>(cloud_, c.horizon)),
       bonds_(family_, c.fracture.enabled),
-      skeleton_(c.material, c.horizon, cloud_.thickness, c.fracture.contact),
+      // Where bonds can break every step's force pass counts the bond work, which takes each
+      // bond's whole traction; the split sums would change the results' last bits at the steps
+      // (the start, a restart) that count none.
+      skeleton_(c.material, c.horizon, cloud_.thickness, c.fracture.contact,
+                c.fracture.enabled ? ForceSums::per_bond : ForceSums::split),
       loads_(c.boundaries, c.region_loads, c.regions, static_cast<double>(c.layer_rows()) * c.spacing, cloud_) {
   check_regions();
   const Index n = cloud_.size();

@@ -6,11 +6,12 @@
 namespace muppm {
 
 template <int Dim>
-Skeleton<Dim>::Skeleton(const MaterialSpec& material, double horizon, double thickness, bool contact)
+Skeleton<Dim>::Skeleton(const MaterialSpec& material, double horizon, double thickness, bool contact, ForceSums sums)
     : model_(make_solid_model<Dim>(material)),
       stab_(stabilization_micromoduli(Dim, material, horizon, thickness)),
       contact_(contact),
-      contact_micromodulus_(contact_micromodulus<Dim>(material.youngs(), horizon, thickness)) {}
+      contact_micromodulus_(contact_micromodulus<Dim>(material.youngs(), horizon, thickness)),
+      sums_(sums) {}
 
 template <int Dim>
 void Skeleton<Dim>::deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, SolidState<Dim>& s) const {
@@ -22,7 +23,7 @@ void Skeleton<Dim>::deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorP
 template <int Dim>
 void Skeleton<Dim>::add_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, bool with_energy,
                                const BondWorkStep<Dim>* work_step) const {
-  compute_internal_forces(mesh, stab_, s, with_energy, work_step);
+  compute_internal_forces(mesh, stab_, s, with_energy, work_step, sums_);
   if (contact_) add_crack_contact(mesh, contact_micromodulus_, s, with_energy);  // (50)
   if (with_energy) store_energy_density(s);
 }

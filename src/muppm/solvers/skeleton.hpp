@@ -20,8 +20,9 @@ namespace muppm {
 template <int Dim>
 class Skeleton {
  public:
-  // `contact`: fracture.contact, closed crack faces push apart (50).
-  Skeleton(const MaterialSpec& material, double horizon, double thickness, bool contact);
+  // `contact`: fracture.contact, closed crack faces push apart (50). `sums`: how the force pass
+  // sums the bonds (ForceSums::per_bond where bonds can break: the bond work needs it).
+  Skeleton(const MaterialSpec& material, double horizon, double thickness, bool contact, ForceSums sums);
 
   const SolidModel<Dim>& model() const { return *model_; }
   const Stabilization& stabilization() const { return stab_; }
@@ -41,6 +42,7 @@ class Skeleton {
   Stabilization stab_;
   bool contact_;
   double contact_micromodulus_;  // c of (50)
+  ForceSums sums_;
 };
 
 }  // namespace muppm
