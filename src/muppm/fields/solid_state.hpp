@@ -88,13 +88,13 @@ struct SolidState {
   }
 
   void resize(Index n) {
-    for (auto* a : {&displacement, &velocity, &acceleration, &force, &external_force, &pore_force, &first_moment,
-                    &first_moment_weighted})
+    for (auto* a :
+         {&displacement, &velocity, &acceleration, &force, &external_force, &pore_force, &first_moment, &first_moment_weighted})
       a->assign(n, V::Zero());
     for (auto* a : {&micro_rotation, &angular_velocity, &angular_acceleration, &moment, &external_moment, &pore_moment})
       a->assign(n, R::Zero());
-    for (auto* a : {&shape_inv, &shape, &shape_weighted, &strain, &initial_stress, &stress, &stab_stress, &stress_shape, &reference_shape,
-                    &reference_strain, &reference_strain_change})
+    for (auto* a : {&shape_inv, &shape, &shape_weighted, &strain, &initial_stress, &stress, &stab_stress, &stress_shape,
+                    &reference_shape, &reference_strain, &reference_strain_change})
       a->assign(n, M::Zero());
     for (auto* a : {&wryness, &couple_stress, &stab_couple, &couple_shape}) a->assign(n, RM::Zero());
     mass.assign(n, 0.0);

@@ -166,11 +166,11 @@ template <int Dim, bool with_energy, bool with_work, bool split>
         // The terms of (29)-(30) that carry i's factors alone, w (sigma-Z)_i K_i^-1 xi and
         // (c w / 2|xi|) G_i eps_i xi, are summed after the loop from the family's moments.
         const double g_sum = g_i + g_j;
-        const Vec<Dim> t_rest = w * (s.stress_shape[j] * xi) +
-                                (half_cu * w * inv_len) * (g_sum * composite - g_j * (s.strain[j] * xi));
-        const Rot<Dim> m_rest = w * (s.couple_shape[j] * xi) +
-                                (half_ct * w * inv_len) * (g_sum * rel_rot - g_j * (s.wryness[j] * xi));
-        force += V[j] * t_rest;                              // (8)
+        const Vec<Dim> t_rest =
+            w * (s.stress_shape[j] * xi) + (half_cu * w * inv_len) * (g_sum * composite - g_j * (s.strain[j] * xi));
+        const Rot<Dim> m_rest =
+            w * (s.couple_shape[j] * xi) + (half_ct * w * inv_len) * (g_sum * rel_rot - g_j * (s.wryness[j] * xi));
+        force += V[j] * t_rest;                               // (8)
         moment += V[j] * (m_rest + 0.5 * cross(xi, t_rest));  // (11)
         if constexpr (with_energy) stab_energy += stabilization_energy(stab, s, i, g_i, w, inv_len, V[j], xi, composite, rel_rot);
         continue;
@@ -241,8 +241,8 @@ template void compute_deformation<3>(const SolidMesh<3>&, const Stabilization&, 
 template void compute_stresses<2>(const SolidModel<2>&, SolidState<2>&);
 template void compute_stresses<3>(const SolidModel<3>&, SolidState<3>&);
 template void compute_internal_forces<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&, bool, const BondWorkStep<2>*,
-                                          ForceSums);
+                                         ForceSums);
 template void compute_internal_forces<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&, bool, const BondWorkStep<3>*,
-                                          ForceSums);
+                                         ForceSums);
 
 }  // namespace muppm
