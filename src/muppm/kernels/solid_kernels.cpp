@@ -189,17 +189,21 @@ template <int Dim, bool with_energy, bool with_work, bool split>
       force += V[j] * t_net;                              // (8)
       moment += V[j] * (m_net + 0.5 * cross(xi, t_net));  // (11)
       if constexpr (with_work) {
-        const auto& vh = work_step->half_velocity;
-        const auto& wh = work_step->half_angular_velocity;
-        Vec<Dim> d_composite = work_step->dt * ((vh[j] - vh[i]) - cross(Rot<Dim>(0.5 * (wh[i] + wh[j])), xi));
-        const Rot<Dim> d_rel_rot = work_step->dt * (wh[j] - wh[i]);
-        Vec<Dim> opening = composite, t_work = t_net;
-        if (work_step->from_crack_reference) {  // (46c): less the crack pressure's own state
-          t_work -= w * ((s.reference_shape[i] + s.reference_shape[j]) * xi);
-          opening -= 0.5 * ((s.reference_strain[i] + s.reference_strain[j]) * xi);
-          d_composite -= 0.5 * ((s.reference_strain_change[i] + s.reference_strain_change[j]) * xi);
+        const bool reference = work_step->from_crack_reference;  // (46c): less the crack pressure's own state
+        Vec<Dim> opening = composite;
+        if (reference) opening -= 0.5 * ((s.reference_strain[i] + s.reference_strain[j]) * xi);
+        if (opening.dot(xi) > 0.0) {  // (44), while the bond opens: a closing bond's work is not made
+          const auto& vh = work_step->half_velocity;
+          const auto& wh = work_step->half_angular_velocity;
+          Vec<Dim> d_composite = work_step->dt * ((vh[j] - vh[i]) - cross(Rot<Dim>(0.5 * (wh[i] + wh[j])), xi));
+          const Rot<Dim> d_rel_rot = work_step->dt * (wh[j] - wh[i]);
+          Vec<Dim> t_work = t_net;
+          if (reference) {
+            t_work -= w * ((s.reference_shape[i] + s.reference_shape[j]) * xi);
+            d_composite -= 0.5 * ((s.reference_strain_change[i] + s.reference_strain_change[j]) * xi);
+          }
+          work_step->work[b] += t_work.dot(d_composite) + m_net.dot(d_rel_rot);
         }
-        if (opening.dot(xi) > 0.0) work_step->work[b] += t_work.dot(d_composite) + m_net.dot(d_rel_rot);  // (44), while it opens
       }
       if constexpr (with_energy) stab_energy += stabilization_energy(stab, s, i, g_i, w, inv_len, V[j], xi, composite, rel_rot);
     }
