@@ -162,27 +162,21 @@ template <int Dim, bool with_energy, bool with_work, bool split>
       const Vec<Dim> composite = (s.displacement[j] - s.displacement[i]) - cross(mean_rot, xi);
       const Rot<Dim> rel_rot = s.micro_rotation[j] - s.micro_rotation[i];
       const double g_j = stab.factor(s.shape_ok[j]);
+      // T_ij - T_ji from (29): w ((sigma-Z)_i K_i^-1 + (sigma-Z)_j K_j^-1) xi + stabilization, and
+      // M_ij - M_ji from (30). Split: less the terms that carry i's factors alone,
+      // w (sigma-Z)_i K_i^-1 xi and (c w / 2|xi|) G_i eps_i xi, summed after the loop.
+      Vec<Dim> t_net;
+      Rot<Dim> m_net;
       if constexpr (split) {
-        // The terms of (29)-(30) that carry i's factors alone, w (sigma-Z)_i K_i^-1 xi and
-        // (c w / 2|xi|) G_i eps_i xi, are summed after the loop from the family's moments.
         const double g_sum = g_i + g_j;
-        const Vec<Dim> t_rest =
-            w * (s.stress_shape[j] * xi) + (half_cu * w * inv_len) * (g_sum * composite - g_j * (s.strain[j] * xi));
-        const Rot<Dim> m_rest =
-            w * (s.couple_shape[j] * xi) + (half_ct * w * inv_len) * (g_sum * rel_rot - g_j * (s.wryness[j] * xi));
-        force += V[j] * t_rest;                               // (8)
-        moment += V[j] * (m_rest + 0.5 * cross(xi, t_rest));  // (11)
-        if constexpr (with_energy) stab_energy += stabilization_energy(stab, s, i, g_i, w, inv_len, V[j], xi, composite, rel_rot);
-        continue;
+        t_net = w * (s.stress_shape[j] * xi) + (half_cu * w * inv_len) * (g_sum * composite - g_j * (s.strain[j] * xi));
+        m_net = w * (s.couple_shape[j] * xi) + (half_ct * w * inv_len) * (g_sum * rel_rot - g_j * (s.wryness[j] * xi));
+      } else {
+        t_net = w * ((s.stress_shape[i] + s.stress_shape[j]) * xi) +
+                (half_cu * w * inv_len) * (g_i * (composite - s.strain[i] * xi) + g_j * (composite - s.strain[j] * xi));
+        m_net = w * ((s.couple_shape[i] + s.couple_shape[j]) * xi) +
+                (half_ct * w * inv_len) * (g_i * (rel_rot - s.wryness[i] * xi) + g_j * (rel_rot - s.wryness[j] * xi));
       }
-      // T_ij - T_ji from (29): w ((sigma-Z)_i K_i^-1 + (sigma-Z)_j K_j^-1) xi + stabilization.
-      const Vec<Dim> t_net =
-          w * ((s.stress_shape[i] + s.stress_shape[j]) * xi) +
-          (half_cu * w * inv_len) * (g_i * (composite - s.strain[i] * xi) + g_j * (composite - s.strain[j] * xi));
-      // M_ij - M_ji from (30).
-      const Rot<Dim> m_net =
-          w * ((s.couple_shape[i] + s.couple_shape[j]) * xi) +
-          (half_ct * w * inv_len) * (g_i * (rel_rot - s.wryness[i] * xi) + g_j * (rel_rot - s.wryness[j] * xi));
       // (11) with the reference bond xi in place of Y = xi + U: the states are small-deformation
       // ones, and only xi makes the moment the exact derivative of the stored energy
       // (docs/formulation.md §5; V5 fails with Y).

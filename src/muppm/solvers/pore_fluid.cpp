@@ -462,11 +462,13 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
     add_water_work(mesh, h);
     return;
   }
-  const Index n = bulk_water ? static_cast<Index>(state_.pressure.size()) : 0;
+  if (bulk_water) {
+    const Index n = static_cast<Index>(state_.pressure.size());
 #pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    if (state_.prescribed[i]) continue;
-    state_.pressure[i] += h * state_.rate[i] - state_.exchange_integral[i] / state_.storage[i];  // (12) with -Q_s
+    for (Index i = 0; i < n; ++i) {
+      if (state_.prescribed[i]) continue;
+      state_.pressure[i] += h * state_.rate[i] - state_.exchange_integral[i] / state_.storage[i];  // (12) with -Q_s
+    }
   }
   add_water_work(mesh, h);
 }
