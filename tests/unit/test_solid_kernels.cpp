@@ -244,26 +244,44 @@ TEST(InitialStress, UniformInitialStressIsCarriedAndBalancedInside) {
 
 namespace {
 
+// A block with a pre-crack (families cut beside it) and, with `symmetry`, a symmetry face.
+template <int Dim>
+test::Block precracked_block(int side, bool symmetry) {
+  test::Block b;
+  b.dim = Dim;
+  b.nx = b.ny = b.nz = side;
+  b.extra = Dim == 2 ? "fracture:\n  energy_release_rate: 100\n  precracks:\n    - {from: [-0.01, 0.04], to: [0.05, 0.04]}\n"
+                     : "fracture:\n  energy_release_rate: 100\n  precracks:\n"
+                       "    - {origin: [-0.01, 0.02, -0.01], edge_a: [0.035, 0, 0], edge_b: [0, 0, 0.065]}\n";
+  if (symmetry) b.extra += "boundaries:\n  - {face: left, symmetry: true}\n";
+  return b;
+}
+
+// Smooth, non-affine displacements, rotations and their rates.
+template <int Dim>
+void set_smooth_fields(Simulation<Dim>& sim) {
+  auto& s = sim.state();
+  for (Index i = 0; i < sim.cloud().size(); ++i) {
+    const Vec<Dim>& x = sim.cloud().position[i];
+    for (int a = 0; a < Dim; ++a) {
+      s.displacement[i][a] = 1e-5 * std::sin(90.0 * x[a] + 40.0 * x[(a + 1) % Dim] + a);
+      s.velocity[i][a] = 1e-2 * std::cos(60.0 * x[a] - 30.0 * x[(a + 1) % Dim] + a);
+    }
+    for (int k = 0; k < DimTraits<Dim>::rot; ++k) {
+      s.micro_rotation[i][k] = 2e-4 * std::cos(70.0 * x[0] - 50.0 * x[1] + k);
+      s.angular_velocity[i][k] = 0.3 * std::sin(20.0 * x[0] + 80.0 * x[1] + k);
+    }
+  }
+}
+
 // The force pass's two ways of summing the bonds (ForceSums, formulation.md §5) on a deformed
 // block with a pre-crack (families cut, so the first moments are far from zero beside it) and a
 // symmetry face (mirrored points with reflected factors): the same forces and moments.
 template <int Dim>
 void split_sums_test() {
-  test::Block b;
-  b.dim = Dim;
-  b.nx = b.ny = b.nz = (Dim == 2 ? 16 : 9);
-  b.extra = Dim == 2 ? "fracture:\n  energy_release_rate: 100\n  precracks:\n    - {from: [-0.01, 0.04], to: [0.05, 0.04]}\n"
-                       "boundaries:\n  - {face: left, symmetry: true}\n"
-                     : "fracture:\n  energy_release_rate: 100\n  precracks:\n"
-                       "    - {origin: [-0.01, 0.02, -0.01], edge_a: [0.035, 0, 0], edge_b: [0, 0, 0.065]}\n"
-                       "boundaries:\n  - {face: left, symmetry: true}\n";
-  Simulation<Dim> sim(test::block_case(b));
+  Simulation<Dim> sim(test::block_case(precracked_block<Dim>(Dim == 2 ? 16 : 9, true)));
   auto& s = sim.state();
-  for (Index i = 0; i < sim.cloud().size(); ++i) {  // a smooth, non-affine field
-    const Vec<Dim>& x = sim.cloud().position[i];
-    for (int a = 0; a < Dim; ++a) s.displacement[i][a] = 1e-5 * std::sin(90.0 * x[a] + 40.0 * x[(a + 1) % Dim] + a);
-    for (int k = 0; k < DimTraits<Dim>::rot; ++k) s.micro_rotation[i][k] = 2e-4 * std::cos(70.0 * x[0] - 50.0 * x[1] + k);
-  }
+  set_smooth_fields(sim);
   sim.refresh(false);
   const auto mesh = sim.mesh();
   const BondWorkStep<Dim>* no_work = nullptr;
@@ -290,7 +308,115 @@ void split_sums_test() {
   EXPECT_THROW(compute_internal_forces(mesh, sim.stabilization(), s, false, &work_step, ForceSums::split), std::logic_error);
 }
 
+// The deformation sums of point i bond by bond, as one point at a time makes them: the oracle of
+// the lane loop (kernels/point_lanes.hpp, four points side by side), which must give the same bits.
+template <int Dim>
+void plain_deformation_sums(const SolidMesh<Dim>& mesh, const SolidState<Dim>& s, Index i, Mat<Dim>& sum_u, RotMat<Dim>& sum_w) {
+  const auto& X = mesh.cloud.position;
+  sum_u.setZero();
+  sum_w.setZero();
+  for (Index b = mesh.family.begin(i); b < mesh.family.end(i); ++b) {
+    if (!mesh.bonds.intact[b]) continue;
+    const Index j = mesh.family.neighbor[b];
+    const Vec<Dim> xi = X[j] - X[i];
+    const double wv = mesh.family.influence(b) * mesh.cloud.volume[j];
+    const Rot<Dim> mean_rot = 0.5 * (s.micro_rotation[i] + s.micro_rotation[j]);
+    const Vec<Dim> u_scaled = wv * ((s.displacement[j] - s.displacement[i]) - cross(mean_rot, xi));
+    const Rot<Dim> w_scaled = wv * (s.micro_rotation[j] - s.micro_rotation[i]);
+    for (int c = 0; c < Dim; ++c) {
+      sum_u.col(c) += Vec<Dim>(u_scaled * xi[c]);
+      sum_w.col(c) += Rot<Dim>(w_scaled * xi[c]);
+    }
+  }
+}
+
+// Point i's force (29), (8) and moment (30), (11) and the bond work (44) bond by bond.
+template <int Dim>
+void plain_forces(const SolidMesh<Dim>& mesh, const Stabilization& stab, const SolidState<Dim>& s, const BondWorkStep<Dim>& step,
+                  Index i, Vec<Dim>& force, Rot<Dim>& moment, std::vector<double>& work) {
+  const auto& X = mesh.cloud.position;
+  force.setZero();
+  moment.setZero();
+  const double g_i = stab.factor(s.shape_ok[i]);
+  for (Index b = mesh.family.begin(i); b < mesh.family.end(i); ++b) {
+    if (!mesh.bonds.intact[b]) continue;
+    const Index j = mesh.family.neighbor[b];
+    const double w = mesh.family.influence(b), inv_len = mesh.family.inverse_length[b], g_j = stab.factor(s.shape_ok[j]);
+    const Vec<Dim> xi = X[j] - X[i];
+    const Vec<Dim> composite =
+        (s.displacement[j] - s.displacement[i]) - cross(Rot<Dim>(0.5 * (s.micro_rotation[i] + s.micro_rotation[j])), xi);
+    const Rot<Dim> rel_rot = s.micro_rotation[j] - s.micro_rotation[i];
+    const Vec<Dim> t_net =
+        w * ((s.stress_shape[i] + s.stress_shape[j]) * xi) +
+        (0.5 * stab.c_u * w * inv_len) * (g_i * (composite - s.strain[i] * xi) + g_j * (composite - s.strain[j] * xi));
+    const Rot<Dim> m_net =
+        w * ((s.couple_shape[i] + s.couple_shape[j]) * xi) +
+        (0.5 * stab.c_theta * w * inv_len) * (g_i * (rel_rot - s.wryness[i] * xi) + g_j * (rel_rot - s.wryness[j] * xi));
+    force += mesh.cloud.volume[j] * t_net;
+    moment += mesh.cloud.volume[j] * (m_net + 0.5 * cross(xi, t_net));
+    if (composite.dot(xi) <= 0.0) continue;
+    const auto& vh = step.half_velocity;
+    const auto& wh = step.half_angular_velocity;
+    const Vec<Dim> d_composite = step.dt * ((vh[j] - vh[i]) - cross(Rot<Dim>(0.5 * (wh[i] + wh[j])), xi));
+    work[b] += t_net.dot(d_composite) + m_net.dot(Rot<Dim>(step.dt * (wh[j] - wh[i])));
+  }
+  force *= mesh.cloud.volume[i];
+  moment *= mesh.cloud.volume[i];
+}
+
+// The lane loops against the plain sums on the deformed, pre-cracked block of split_sums_test
+// (families of every size, broken bonds, a point count that is no multiple of four, so the last
+// group has empty lanes): every point gets its own bonds, none of another lane's.
+template <int Dim>
+void lanes_test() {
+  Simulation<Dim> sim(test::block_case(precracked_block<Dim>(Dim == 2 ? 15 : 9, false)));
+  auto& s = sim.state();
+  const Index n = sim.cloud().size();
+  ASSERT_NE(n % 4, 0);
+  set_smooth_fields(sim);
+  sim.refresh(false);  // the lanes' deformation, stresses and forces
+  const auto mesh = sim.mesh();
+  int broken = 0;
+  for (std::size_t bond = 0; bond < mesh.bonds.intact.size(); ++bond) broken += mesh.bonds.intact[bond] ? 0 : 1;
+  EXPECT_GT(broken, 20);
+  for (Index i = 0; i < n; ++i) {
+    Mat<Dim> sum_u;
+    RotMat<Dim> sum_w;
+    plain_deformation_sums(mesh, s, i, sum_u, sum_w);
+    const bool ok = s.shape_ok[i];
+    EXPECT_EQ(s.strain[i], ok ? Mat<Dim>(sum_u * s.shape_inv[i]) : Mat<Dim>::Zero()) << i;
+    EXPECT_EQ(s.wryness[i], ok ? RotMat<Dim>(sum_w * s.shape_inv[i]) : RotMat<Dim>::Zero()) << i;
+  }
+  std::vector<double> work(mesh.family.bonds(), 0.0), plain_work = work;
+  const BondWorkStep<Dim> step{s.velocity, s.angular_velocity, 1e-6, work};
+  compute_internal_forces(mesh, sim.stabilization(), s, false, &step, ForceSums::per_bond);
+  double largest_force = 0.0, largest_moment = 0.0, largest_work = 0.0;
+  Array<Vec<Dim>> force(n);
+  Array<Rot<Dim>> moment(n);
+  for (Index i = 0; i < n; ++i) {
+    plain_forces(mesh, sim.stabilization(), s, step, i, force[i], moment[i], plain_work);
+    largest_force = std::max(largest_force, force[i].norm());
+    largest_moment = std::max(largest_moment, moment[i].norm());
+  }
+  int working = 0;
+  for (std::size_t bond = 0; bond < work.size(); ++bond) {
+    largest_work = std::max(largest_work, std::abs(plain_work[bond]));
+    working += plain_work[bond] != 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(working, static_cast<int>(work.size() / 4));
+  for (Index i = 0; i < n; ++i) {
+    EXPECT_LT((s.force[i] - force[i]).norm(), 1e-12 * largest_force) << i;
+    EXPECT_LT((s.moment[i] - moment[i]).norm(), 1e-12 * largest_moment) << i;
+  }
+  for (std::size_t bond = 0; bond < work.size(); ++bond) {
+    EXPECT_LT(std::abs(work[bond] - plain_work[bond]), 1e-12 * largest_work) << bond;
+    EXPECT_EQ(work[bond] != 0.0, plain_work[bond] != 0.0) << bond;
+  }
+}
+
 }  // namespace
 
+TEST(Lanes, EachPointSumsItsOwnBonds2D) { lanes_test<2>(); }
+TEST(Lanes, EachPointSumsItsOwnBonds3D) { lanes_test<3>(); }
 TEST(ForceSums, SplitSumsGiveThePerBondForces2D) { split_sums_test<2>(); }
 TEST(ForceSums, SplitSumsGiveThePerBondForces3D) { split_sums_test<3>(); }

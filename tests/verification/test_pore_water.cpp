@@ -324,6 +324,107 @@ TEST(PoreForces, CrackPressurePushesTheFacesWithItsTraction) {
 
 namespace {
 
+// The pore forces (8), (11) with (37) and (9) summed bond by bond, one point at a time: the
+// oracle of the lane loop (kernels/point_lanes.hpp). The crack pressure a point sees: its own
+// S_rf p_f, else the mean over its broken bonds to fractured points (compute_pore_forces).
+template <int Dim>
+void plain_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, const SolidState<Dim>& s, Array<Vec<Dim>>& force,
+                       Array<Rot<Dim>>& moment) {
+  const auto& X = mesh.cloud.position;
+  const auto& V = mesh.cloud.volume;
+  const Family& fam = mesh.family;
+  const Index n = mesh.cloud.size();
+  std::vector<double> crack(n, std::nan(""));
+  Array<Mat<Dim>> load_shape(n, Mat<Dim>::Zero());
+  bool bulk_loaded = false;
+  for (Index i = 0; i < n; ++i) {
+    if (s.shape_ok[i] && !f.dry[i]) {
+      load_shape[i] = (std::isnan(f.face_load[i]) ? f.saturation[i] * f.pressure[i] : f.face_load[i]) * s.shape_inv[i];
+      bulk_loaded = true;
+    }
+    if (f.has_fracture[i]) {
+      crack[i] = f.fracture_saturation[i] * f.fracture_pressure[i];
+      continue;
+    }
+    double weighted = 0.0, weight = 0.0;
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Index j = fam.neighbor[b];
+      if (!mesh.bonds.broken(b) || !f.has_fracture[j]) continue;
+      weighted += V[j] * f.fracture_saturation[j] * f.fracture_pressure[j];
+      weight += V[j];
+    }
+    if (weight > 0.0) crack[i] = weighted / weight;
+  }
+  for (Index i = 0; i < n; ++i) {
+    Vec<Dim> sum = Vec<Dim>::Zero();
+    Rot<Dim> couple = Rot<Dim>::Zero();
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Index j = fam.neighbor[b];
+      const Vec<Dim> xi = X[j] - X[i];
+      Vec<Dim> p_net;
+      if (mesh.bonds.intact[b] && bulk_loaded)
+        p_net = (load_shape[i] + load_shape[j]) * xi;
+      else if (mesh.bonds.broken(b) && !std::isnan(crack[i]) && !std::isnan(crack[j]))
+        p_net = crack[i] * (f.shape_inv[i] * xi) + crack[j] * (f.shape_inv[j] * xi);
+      else
+        continue;
+      sum += V[j] * p_net;
+      couple += V[j] * (0.5 * cross(xi, p_net));
+    }
+    force[i] = -V[i] * sum;
+    moment[i] = -V[i] * couple;
+  }
+}
+
+// The lanes' pore forces against the plain sums beside a pre-crack with fracture pressures that
+// vary along it and bulk pressures that vary over the body: intact bonds, bonds across the crack
+// from fractured points and from the rows beside them, points with no term.
+template <int Dim>
+void pore_force_lanes_test() {
+  test::Block b;
+  b.dim = Dim;
+  b.nx = b.ny = b.nz = Dim == 2 ? 23 : 9;
+  b.extra = std::string(saturated_fluid) +
+            (Dim == 2 ? "fracture:\n  energy_release_rate: 1.0e6\n  precracks:\n    - {from: [-0.01, 0.06], to: [0.08, 0.06]}\n"
+                      : "fracture:\n  energy_release_rate: 1.0e6\n  precracks:\n"
+                        "    - {origin: [-0.01, 0.02, -0.01], edge_a: [0.035, 0, 0], edge_b: [0, 0, 0.065]}\n");
+  Simulation<Dim> sim(test::block_case(b));
+  PoreFluid<Dim> fluid(pore_water_setup(sim.spec()), sim.mesh());
+  fluid.start(sim.mesh(), sim.state());
+  auto& f = fluid.state();
+  auto& s = sim.state();
+  const Index n = sim.cloud().size();
+  int fractured = 0;
+  for (Index i = 0; i < n; ++i) {
+    const auto& x = sim.cloud().position[i];
+    f.pressure[i] = 2e4 * std::sin(40.0 * x[0] + 25.0 * x[1]);
+    if (!f.has_fracture[i]) continue;
+    f.fracture_pressure[i] = 1e5 * (1.0 + 5.0 * x[0]);
+    ++fractured;
+  }
+  ASSERT_GT(fractured, 10);
+  fluid.pore_forces(sim.mesh(), s);
+  Array<Vec<Dim>> force(n);
+  Array<Rot<Dim>> moment(n);
+  plain_pore_forces(sim.mesh(), f, s, force, moment);
+  double largest_force = 0.0, largest_moment = 0.0;
+  for (Index i = 0; i < n; ++i) {
+    largest_force = std::max(largest_force, force[i].norm());
+    largest_moment = std::max(largest_moment, moment[i].norm());
+  }
+  for (Index i = 0; i < n; ++i) {
+    EXPECT_LT((s.pore_force[i] - force[i]).norm(), 1e-12 * largest_force) << i;
+    EXPECT_LT((s.pore_moment[i] - moment[i]).norm(), 1e-12 * largest_moment) << i;
+  }
+}
+
+}  // namespace
+
+TEST(PoreForces, LanesGiveThePlainSums2D) { pore_force_lanes_test<2>(); }
+TEST(PoreForces, LanesGiveThePlainSums3D) { pore_force_lanes_test<3>(); }
+
+namespace {
+
 double band_flux_ratio(const std::string& mode) {
   const double a = 1e-4, dp = 1e5, mu = 1e-3, length = 0.18;
   test::Block b;

@@ -54,12 +54,16 @@ struct SolidState {
   std::vector<double> work_ratio;  // largest W_ij / W_cr over the point's intact bonds (output)
   std::vector<unsigned char> fractured, can_fail;
   // The crack pressure's own state (46a)-(46b) from which the bond work is counted: its force
-  // factor sigma^r K^-1, its strain eps^r and the strain's change over the last step.
+  // factor sigma^r K^-1, its strain eps^r and the strain's change over the last step (empty
+  // until update_crack_reference first makes them).
   Array<M> reference_shape, reference_strain, reference_strain_change;
   // The solid model's history variables (SolidModel::history_count per point, point-major): the
   // values committed at the end of the last step, and those of the current state.
   int history_count = 0;
   std::vector<double> history, history_updated;
+  // Scratch of the lane loops (kernels/point_lanes.hpp): each point's neighbour record, rebuilt
+  // by every pass that reads it; not state, not checkpointed.
+  std::vector<double> neighbour_records;
 
   // Every array, for checkpoint and restart (core/archive.hpp).
   template <class Archive>
@@ -93,9 +97,9 @@ struct SolidState {
       a->assign(n, V::Zero());
     for (auto* a : {&micro_rotation, &angular_velocity, &angular_acceleration, &moment, &external_moment, &pore_moment})
       a->assign(n, R::Zero());
-    for (auto* a : {&shape_inv, &shape, &shape_weighted, &strain, &initial_stress, &stress, &stab_stress, &stress_shape,
-                    &reference_shape, &reference_strain, &reference_strain_change})
+    for (auto* a : {&shape_inv, &shape, &shape_weighted, &strain, &initial_stress, &stress, &stab_stress, &stress_shape})
       a->assign(n, M::Zero());
+    for (auto* a : {&reference_shape, &reference_strain, &reference_strain_change}) a->clear();  // update_crack_reference's
     for (auto* a : {&wryness, &couple_stress, &stab_couple, &couple_shape}) a->assign(n, RM::Zero());
     mass.assign(n, 0.0);
     inertia.assign(n, 0.0);

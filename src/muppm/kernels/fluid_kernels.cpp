@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "muppm/core/error.hpp"
+#include "muppm/kernels/point_lanes.hpp"
 #include "muppm/loads/symmetry.hpp"
 
 namespace muppm {
@@ -151,36 +152,74 @@ void complete_layer_gradients(const FluidContext<Dim>& ctx, const std::vector<Mi
   }
 }
 
+namespace {
+
+// What the bulk rates read of a neighbour, one record per point: X, V, p, K^-T q (the flux
+// through the shape tensor), the potential gradient and the stabilization's micro-conductivity.
+template <int Dim>
+struct FlowRecord {
+  static constexpr int x = 0, volume = Dim, pressure = Dim + 1, flux_shape = Dim + 2, gradient = 2 * Dim + 2;
+  static constexpr int conductivity = 3 * Dim + 2, size = 12;
+};
+
+}  // namespace
+
+// Four points at a time, one per lane (kernels/point_lanes.hpp).
 template <int Dim>
 void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
-                        FluidState<Dim>& f, Array<Vec<Dim>>* scratch) {
+                        FluidState<Dim>& f, std::vector<double>* scratch) {
+  using lanes::Pack;
+  using Rec = FlowRecord<Dim>;
+  constexpr int W = lanes::width;
   const auto [X, V, fam, n] = point_loop(mesh);
   const double half_g = 0.5 * stab.G;
-  // q_i . K_i^-1 xi = (K_i^-T q_i) . xi: the matrix product once per point, not twice per bond.
-  Array<Vec<Dim>> local;
-  Array<Vec<Dim>>& flux_shape = scratch ? *scratch : local;
-  flux_shape.resize(static_cast<std::size_t>(n));
+  std::vector<double> local;
+  std::vector<double>& records = scratch ? *scratch : local;
+  lanes::fill_records(records, n, Rec::size, [&](Index i, double* r) {
+    // q_i . K_i^-1 xi = (K_i^-T q_i) . xi: the matrix product once per point, not twice per bond.
+    const Vec<Dim> flux_shape = f.shape_inv[i].transpose() * f.flux[i];
+    std::copy_n(X[i].data(), Dim, r + Rec::x);
+    r[Rec::volume] = V[i];
+    r[Rec::pressure] = f.pressure[i];
+    std::copy_n(flux_shape.data(), Dim, r + Rec::flux_shape);
+    std::copy_n(f.gradient[i].data(), Dim, r + Rec::gradient);
+    r[Rec::conductivity] = stab.factor * f.mobility[i];
+  });
+  const Index groups = (n + W - 1) / W;
 #pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) flux_shape[i] = f.shape_inv[i].transpose() * f.flux[i];
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    const double c_i = stab.factor * f.mobility[i];
-    double divergence = 0.0;  // sum_j (Q_ij - Q_ji) V_j, the nonlocal div q (38)
-    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
-      const Index j = fam.neighbor[b];
-      const Vec<Dim> xi = X[j] - X[i];
-      const double dphi = (f.pressure[j] - f.pressure[i]) - ctx.water_weight.dot(xi);
-      const double r_ij = dphi - f.gradient[i].dot(xi);   // (40) at i
-      const double r_ji = -dphi + f.gradient[j].dot(xi);  // (40) at j, bond xi_ji = -xi
-      const double c_j = stab.factor * f.mobility[j];
+  for (Index g = 0; g < groups; ++g) {
+    const lanes::Group lane = lanes::group_at(fam, g * W, n, [](Index) { return true; });
+    Pack own[Rec::size];
+    lanes::gather_records(records, lane.point, own);
+    Pack divergence = {};  // sum_j (Q_ij - Q_ji) V_j, the nonlocal div q (38)
+    for (Index t = 0; t < lane.longest; ++t) {
+      const lanes::Step step = lanes::step_at(lane, fam, t, [](Index) { return true; });
+      Pack other[Rec::size];
+      lanes::gather_records(records, step.neighbour, other);
+      Pack xi[Dim];
+      for (int d = 0; d < Dim; ++d) xi[d] = other[Rec::x + d] - own[Rec::x + d];
+      Pack fall = ctx.water_weight[0] * xi[0], grad_i = own[Rec::gradient] * xi[0], grad_j = other[Rec::gradient] * xi[0];
+      Pack flux = (own[Rec::flux_shape] + other[Rec::flux_shape]) * xi[0];
+      for (int d = 1; d < Dim; ++d) {
+        fall += ctx.water_weight[d] * xi[d];
+        grad_i += own[Rec::gradient + d] * xi[d];
+        grad_j += other[Rec::gradient + d] * xi[d];
+        flux += (own[Rec::flux_shape + d] + other[Rec::flux_shape + d]) * xi[d];
+      }
+      const Pack dphi = (other[Rec::pressure] - own[Rec::pressure]) - fall;
+      const Pack r_ij = dphi - grad_i;   // (40) at i
+      const Pack r_ji = -dphi + grad_j;  // (40) at j, bond xi_ji = -xi
       // (38)-(39): w (q_i K_i^-1 + q_j K_j^-1) . xi less the stabilization's (G/2) w c r / |xi|.
-      const double q_net = fam.influence(b) *
-                           ((flux_shape[i] + flux_shape[j]).dot(xi) - half_g * fam.inverse_length[b] * (c_i * r_ij - c_j * r_ji));
-      divergence += V[j] * q_net;
+      const Pack q_net =
+          step.w() * (flux - half_g * step.inv_len() * (own[Rec::conductivity] * r_ij - other[Rec::conductivity] * r_ji));
+      divergence += other[Rec::volume] * q_net;
     }
-    f.rate[i] =
-        f.prescribed[i] ? 0.0 : (-f.saturation[i] * f.volumetric_rate[i] - divergence + f.source[i]) / f.storage[i];  // (12)
-    f.boundary_inflow[i] = f.prescribed[i] ? -divergence : 0.0;
+    for (int k = 0; k < W && g * W + k < n; ++k) {
+      const Index i = g * W + k;
+      f.rate[i] =
+          f.prescribed[i] ? 0.0 : (-f.saturation[i] * f.volumetric_rate[i] - divergence[k] + f.source[i]) / f.storage[i];  // (12)
+      f.boundary_inflow[i] = f.prescribed[i] ? -divergence[k] : 0.0;
+    }
   }
 }
 
@@ -362,10 +401,30 @@ void crack_pressure_seen(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, s
 
 }  // namespace
 
+namespace {
+
+// What the pore forces read of a neighbour, one record per point: X, V, the bulk load's
+// (S p) K^-1, the crack pressure it sees (0 where none) and, in the blocks after, K^p^-1.
+template <int Dim>
+struct PoreRecord {
+  static constexpr int x = 0, volume = Dim, load_shape = 4, crack = 4 + Dim * Dim;
+  static constexpr int bulk_blocks = (crack + 1 + lanes::width - 1) / lanes::width;
+  static constexpr int fluid_shape = bulk_blocks * lanes::width;
+  static constexpr int size = fluid_shape + (Dim * Dim + lanes::width - 1) / lanes::width * lanes::width;
+};
+
+}  // namespace
+
+// Four points at a time, one per lane (kernels/point_lanes.hpp); the crack's part only where a
+// lane has a bond across a crack.
 template <int Dim>
 void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, const SolidState<Dim>& solid,
-                         std::vector<double>& crack, Array<Mat<Dim>>& bulk_shape, Array<Vec<Dim>>& force,
+                         std::vector<double>& crack, std::vector<double>& records, Array<Vec<Dim>>& force,
                          Array<Rot<Dim>>& moment) {
+  using lanes::Pack;
+  using Rec = PoreRecord<Dim>;
+  constexpr int R = DimTraits<Dim>::rot;
+  constexpr int W = lanes::width;
   const auto [X, V, fam, n] = point_loop(mesh);
   // Intact bonds carry the bulk pressure with the skeleton's own K^-1, the exact counterpart of
   // the volume change tr(eps) that drives the pressure (12): the coupling then stores the water's
@@ -373,43 +432,79 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
   // so no bulk term). Broken bonds carry the crack's pressure (9) with K^p, so a pressurised
   // crack pushes its faces apart.
   crack_pressure_seen(mesh, f, crack);
-  bulk_shape.resize(static_cast<std::size_t>(n));  // (S p)_i K_i^-1 once per point, not twice per bond
-  bool bulk_loaded = false;                        // does any point carry a bulk load?
+  auto bulk_load = [&](Index i) { return solid.shape_ok[i] && !f.dry[i]; };  // a point without one has none
+  bool bulk_loaded = false;                                                  // does any point carry a bulk load?
 #pragma omp parallel for schedule(static) reduction(|| : bulk_loaded)
-  for (Index i = 0; i < n; ++i) {
-    if (!solid.shape_ok[i] || f.dry[i]) {
-      bulk_shape[i].setZero();
-      continue;
-    }
+  for (Index i = 0; i < n; ++i) bulk_loaded = bulk_loaded || bulk_load(i);
+  lanes::fill_records(records, n, Rec::size, [&](Index i, double* r) {
+    std::copy_n(X[i].data(), Dim, r + Rec::x);
+    r[Rec::volume] = V[i];
+    r[Rec::crack] = std::isnan(crack[i]) ? 0.0 : crack[i];
+    std::copy_n(f.shape_inv[i].data(), Dim * Dim, r + Rec::fluid_shape);
+    if (!bulk_load(i)) return;
     const double load = std::isnan(f.face_load[i]) ? f.saturation[i] * f.pressure[i] : f.face_load[i];
-    bulk_shape[i] = load * solid.shape_inv[i];
-    bulk_loaded = true;
-  }
+    const Mat<Dim> load_shape = load * solid.shape_inv[i];  // (S p)_i K_i^-1 once per point, not twice per bond
+    std::copy_n(load_shape.data(), Dim * Dim, r + Rec::load_shape);
+  });
   // With no bulk load anywhere (a dry bulk) the intact bonds carry nothing, and only the points
   // that see a crack pressure have broken bonds that do: the rest are skipped (their terms are
-  // zeros, so the sums are the same bits).
+  // zeros).
+  const Index groups = (n + W - 1) / W;
 #pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    Vec<Dim> sum = Vec<Dim>::Zero();
-    Rot<Dim> couple = Rot<Dim>::Zero();
-    const bool any_term = bulk_loaded || !std::isnan(crack[i]);
-    for (Index b = fam.begin(i); any_term && b < fam.end(i); ++b) {
-      const Index j = fam.neighbor[b];
-      const Vec<Dim> xi = X[j] - X[i];
-      Vec<Dim> p_net;
-      if (mesh.bonds.intact[b]) {  // P_ij - P_ji = w ((S p)_i K_i^-1 + (S p)_j K_j^-1) xi (37)
-        if (!bulk_loaded) continue;
-        p_net = fam.influence(b) * ((bulk_shape[i] + bulk_shape[j]) * xi);
-      } else if (mesh.bonds.broken(b) && !std::isnan(crack[i]) && !std::isnan(crack[j])) {  // (9): across the crack
-        p_net = fam.influence(b) * (crack[i] * (f.shape_inv[i] * xi) + crack[j] * (f.shape_inv[j] * xi));
-      } else {
-        continue;
+  for (Index g = 0; g < groups; ++g) {
+    const lanes::Group lane = lanes::group_at(fam, g * W, n, [&](Index i) { return bulk_loaded || !std::isnan(crack[i]); });
+    Pack own[Rec::size];
+    lanes::gather_records(records, lane.point, own);
+    Pack sum[Dim] = {}, couple[R] = {};
+    for (Index t = 0; t < lane.longest; ++t) {
+      Index j[W];
+      double bulk_weight[W], crack_weight[W];
+      bool any_crack = false;
+      for (int k = 0; k < W; ++k) {
+        const Index i = lane.point[k];
+        const bool walks = t < lane.count[k];
+        const Index b = walks ? lane.begin[k] + t : 0;
+        const Index neighbour = fam.neighbor[b];
+        const bool bulk =
+            walks && bulk_loaded && mesh.bonds.intact[b];  // P_ij - P_ji = w ((S p)_i K_i^-1 + (S p)_j K_j^-1) xi (37)
+        const bool across = walks && mesh.bonds.broken(b) && !std::isnan(crack[i]) && !std::isnan(crack[neighbour]);  // (9)
+        j[k] = bulk || across ? neighbour : i;  // else itself, with no weight
+        bulk_weight[k] = bulk ? fam.influence(b) : 0.0;
+        crack_weight[k] = across ? fam.influence(b) : 0.0;
+        any_crack = any_crack || across;
       }
-      sum += V[j] * p_net;
-      couple += V[j] * (0.5 * cross(xi, p_net));
+      Pack other[Rec::size];
+      lanes::gather_blocks<Rec::bulk_blocks>(records, Rec::size, j, other);
+      Pack xi[Dim], p_net[Dim];
+      for (int d = 0; d < Dim; ++d) xi[d] = other[Rec::x + d] - own[Rec::x + d];
+      const Pack w_bulk = Pack{bulk_weight[0], bulk_weight[1], bulk_weight[2], bulk_weight[3]};
+      for (int a = 0; a < Dim; ++a) {
+        Pack b_xi = (own[Rec::load_shape + a] + other[Rec::load_shape + a]) * xi[0];
+        for (int c = 1; c < Dim; ++c) b_xi += (own[Rec::load_shape + a + Dim * c] + other[Rec::load_shape + a + Dim * c]) * xi[c];
+        p_net[a] = w_bulk * b_xi;
+      }
+      if (any_crack) {
+        lanes::gather_blocks<Rec::size / W - Rec::bulk_blocks>(records, Rec::size, j, other + Rec::fluid_shape, Rec::bulk_blocks);
+        const Pack w_crack = Pack{crack_weight[0], crack_weight[1], crack_weight[2], crack_weight[3]};
+        for (int a = 0; a < Dim; ++a) {
+          Pack k_i = own[Rec::fluid_shape + a] * xi[0], k_j = other[Rec::fluid_shape + a] * xi[0];
+          for (int c = 1; c < Dim; ++c) {
+            k_i += own[Rec::fluid_shape + a + Dim * c] * xi[c];
+            k_j += other[Rec::fluid_shape + a + Dim * c] * xi[c];
+          }
+          p_net[a] += w_crack * (own[Rec::crack] * k_i + other[Rec::crack] * k_j);
+        }
+      }
+      Pack lever[R];
+      lanes::cross(xi, p_net, lever);
+      for (int d = 0; d < Dim; ++d) sum[d] += other[Rec::volume] * p_net[d];
+      for (int r = 0; r < R; ++r) couple[r] += other[Rec::volume] * (0.5 * lever[r]);
     }
-    force[i] = -V[i] * sum;      // (8)
-    moment[i] = -V[i] * couple;  // (11), with xi as in the skeleton's moment
+    for (int k = 0; k < W && g * W + k < n; ++k) {
+      const Index i = g * W + k;
+      for (int d = 0; d < Dim; ++d) force[i][d] = -V[i] * sum[d][k];    // (8)
+      for (int r = 0; r < R; ++r) moment[i][r] = -V[i] * couple[r][k];  // (11), with xi as in the skeleton's moment
+    }
   }
 }
 
@@ -428,9 +523,9 @@ template void compute_potential_gradient<3>(const SolidMesh<3>&, const FluidCont
 template void complete_layer_gradients<2>(const FluidContext<2>&, const std::vector<MirrorPair>&, FluidState<2>&);
 template void complete_layer_gradients<3>(const FluidContext<3>&, const std::vector<MirrorPair>&, FluidState<3>&);
 template void compute_bulk_rates<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, FluidState<2>&,
-                                    Array<Vec<2>>*);
+                                    std::vector<double>*);
 template void compute_bulk_rates<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, FluidState<3>&,
-                                    Array<Vec<3>>*);
+                                    std::vector<double>*);
 template void compute_fracture_rates<2>(const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&, FluidState<2>&);
 template void compute_fracture_rates<3>(const SolidMesh<3>&, const FluidContext<3>&, const std::vector<Index>&, FluidState<3>&);
 template void finish_fracture_step<2>(const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&, FluidState<2>&);
@@ -446,8 +541,8 @@ template FluidStableSteps fluid_stable_steps<2>(const SolidMesh<2>&, const FlowS
 template FluidStableSteps fluid_stable_steps<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&,
                                                 const FluidState<3>&);
 template void compute_pore_forces<2>(const SolidMesh<2>&, const FluidState<2>&, const SolidState<2>&, std::vector<double>&,
-                                     Array<Mat<2>>&, Array<Vec<2>>&, Array<Rot<2>>&);
+                                     std::vector<double>&, Array<Vec<2>>&, Array<Rot<2>>&);
 template void compute_pore_forces<3>(const SolidMesh<3>&, const FluidState<3>&, const SolidState<3>&, std::vector<double>&,
-                                     Array<Mat<3>>&, Array<Vec<3>>&, Array<Rot<3>>&);
+                                     std::vector<double>&, Array<Vec<3>>&, Array<Rot<3>>&);
 
 }  // namespace muppm

@@ -71,10 +71,11 @@ void complete_layer_gradients(const FluidContext<Dim>& ctx, const std::vector<Mi
 
 // dp/dt of (12) at the current pressures without the exchange (the fracture step adds it), the
 // volumetric rate of the solid held over the step; at prescribed points the inflow from the body.
-// `scratch` (kept by the caller between steps, or none) holds K^p^-T q of every point.
+// `scratch` (kept by the caller between steps, or none) holds each point's record for the lane
+// loop (kernels/point_lanes.hpp), K^p^-T q among them.
 template <int Dim>
 void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
-                        FluidState<Dim>& f, Array<Vec<Dim>>* scratch = nullptr);
+                        FluidState<Dim>& f, std::vector<double>* scratch = nullptr);
 
 // dp_f/dt of (13) (without the opening term, see open_fractures) and the exchange Q_s (14) at the
 // listed points with a fracture space, the bulk pressure held.
@@ -112,11 +113,11 @@ FluidStableSteps fluid_stable_steps(const SolidMesh<Dim>& mesh, const FlowStabil
 // (37) over the intact bonds (K the skeleton's shape tensor, so the force is the counterpart of
 // the volume change tr eps), and P_ij = w c_i K^p_i^-1 xi over the broken bonds (9), c_i the crack
 // pressure S_rf p_f a point sees (its own, or the mean of its fractured neighbours across broken
-// bonds; formulation.md §5). `crack` and `bulk_shape` are scratch for c and for (S p)_i K_i^-1 of
-// each point (kept by the caller between steps).
+// bonds; formulation.md §5). `crack` and `records` are scratch for c and for each point's record
+// of the lane loop, (S p)_i K_i^-1 among them (kept by the caller between steps).
 template <int Dim>
 void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, const SolidState<Dim>& solid,
-                         std::vector<double>& crack, Array<Mat<Dim>>& bulk_shape, Array<Vec<Dim>>& force,
+                         std::vector<double>& crack, std::vector<double>& records, Array<Vec<Dim>>& force,
                          Array<Rot<Dim>>& moment);
 
 }  // namespace muppm

@@ -189,6 +189,8 @@ template <int Dim>
 void update_crack_reference(const SolidMesh<Dim>& mesh, const std::vector<double>& excess, double lambda, double mu,
                             SolidState<Dim>& s, bool first) {
   const Index n = mesh.cloud.size();
+  for (auto* a : {&s.reference_shape, &s.reference_strain, &s.reference_strain_change})
+    if (a->size() != static_cast<std::size_t>(n)) a->assign(n, Mat<Dim>::Zero());  // only runs that count from it hold it
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     Mat<Dim> strain = Mat<Dim>::Zero();

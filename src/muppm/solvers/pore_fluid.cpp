@@ -479,7 +479,7 @@ template <int Dim>
 void PoreFluid<Dim>::compute_bulk_flow(const SolidMesh<Dim>& mesh) {
   compute_potential_gradient(mesh, ctx_, state_);
   complete_layer_gradients(ctx_, mirrors_, state_);
-  compute_bulk_rates(mesh, stab_, ctx_, state_, &flux_shape_);
+  compute_bulk_rates(mesh, stab_, ctx_, state_, &flow_records_);
 }
 
 template <int Dim>
@@ -491,7 +491,7 @@ void PoreFluid<Dim>::add_boundary_outflow(const SolidMesh<Dim>& mesh, double h) 
 
 template <int Dim>
 void PoreFluid<Dim>::pore_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid) const {
-  compute_pore_forces(mesh, state_, solid, crack_pressure_, bulk_shape_, solid.pore_force, solid.pore_moment);
+  compute_pore_forces(mesh, state_, solid, crack_pressure_, pore_records_, solid.pore_force, solid.pore_moment);
 }
 
 template <int Dim>

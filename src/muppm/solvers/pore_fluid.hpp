@@ -187,9 +187,9 @@ class PoreFluid {
   std::vector<Index> fracture_points_;          // the points with a fracture space, ascending
   FractureSystem system_;                       // the implicit fracture step's sparse system
   mutable std::vector<double> crack_pressure_;  // compute_pore_forces's scratch (the crack pressure each point sees)
-  mutable Array<Mat<Dim>> bulk_shape_;          // compute_pore_forces's scratch ((S p) K^-1 of each point; not state)
+  mutable std::vector<double> pore_records_;    // compute_pore_forces's scratch (each point's record; not state)
   std::vector<double> evaluated_at_;            // update_fluid_constitutive's: the pressure of each point's S_r, C, M (not state)
-  Array<Vec<Dim>> flux_shape_;                  // compute_bulk_rates's scratch (K^p^-T q of each point; not state)
+  std::vector<double> flow_records_;            // compute_bulk_rates's scratch (each point's record; not state)
   BulkSystem bulk_system_;                      // the implicit bulk step's
   double layer_thickness_ = 0.0;
   double thickness_ = 1.0;  // 2-D: the plate's thickness h (volumes are per h); 3-D: 1

@@ -1,0 +1,155 @@
+// Four points' bond loops walked side by side, one point per SIMD lane (GCC vector extensions,
+// 4 doubles: one AVX register). Lane k runs point i_k's own bonds in the family's order, so each
+// point's sums are made as a loop over one point makes them, whatever the grouping or the thread
+// count. Each pass first copies what its bonds read of a neighbour into one record per point,
+// so that a lane's neighbour is a few contiguous loads, transposed four lanes at a time. A lane
+// past its last bond, or on a bond that does not count, reads its own point as the neighbour with
+// zero weight: every term it adds is a zero, and a sum that starts at +0 is not changed by adding
+// a zero of either sign. (-ffp-contract=off: a multiply and an add stay two roundings, as in
+// scalar code; Eigen's small matrix products fuse some of theirs, so a lane loop that replaces
+// them agrees with them to round-off, not bit for bit.)
+#pragma once
+
+#include <algorithm>
+#include <vector>
+
+#include "muppm/core/types.hpp"
+#include "muppm/discretization/family.hpp"
+
+namespace muppm::lanes {
+
+inline constexpr int width = 4;
+using Pack = double __attribute__((vector_size(32)));
+// Built without AVX (MUPPM_NATIVE=OFF), GCC warns that a Pack passed by value is passed otherwise
+// than with AVX: every such function here is inline, called only within one build.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+// The point lanes of one group: the points, where their bonds start and how many each walks.
+struct Group {
+  Index point[width];
+  Index begin[width];
+  Index count[width];
+  Index longest = 0;
+};
+
+// Points first .. first + width - 1 (those below n); a point with walk(i) false walks no bond.
+template <class Walks>
+Group group_at(const Family& fam, Index first, Index n, Walks walk) {
+  Group g;
+  for (int k = 0; k < width; ++k) {
+    const Index i = std::min<Index>(first + k, n - 1);
+    const bool walks = first + k < n && walk(i);
+    g.point[k] = i;
+    g.begin[k] = fam.begin(i);
+    g.count[k] = walks ? fam.end(i) - fam.begin(i) : 0;
+    g.longest = std::max(g.longest, g.count[k]);
+  }
+  return g;
+}
+
+// Step t of a group's walk: each lane's bond (0 past its last), the neighbour it reads (its own
+// point where the bond does not count) and the bond's weight w and 1/|xi| (0 where it does not
+// count). `counts(b)` says whether a walked bond b counts.
+struct Step {
+  Index bond[width], neighbour[width];
+  double weight[width], inverse_length[width];
+  Pack w() const { return Pack{weight[0], weight[1], weight[2], weight[3]}; }
+  Pack inv_len() const { return Pack{inverse_length[0], inverse_length[1], inverse_length[2], inverse_length[3]}; }
+};
+
+template <class Counts>
+[[gnu::always_inline]] inline Step step_at(const Group& g, const Family& fam, Index t, Counts counts) {
+  Step step;
+  for (int k = 0; k < width; ++k) {
+    const bool walks = t < g.count[k];
+    const Index b = walks ? g.begin[k] + t : 0;
+    const bool counted = walks && counts(b);
+    step.bond[k] = b;
+    step.neighbour[k] = counted ? fam.neighbor[b] : g.point[k];
+    step.weight[k] = counted ? fam.influence(b) : 0.0;
+    step.inverse_length[k] = counted ? fam.inverse_length[b] : 0.0;
+  }
+  return step;
+}
+
+// Each point's record of `size` doubles, zeros and then what fill(i, record) writes.
+template <class Fill>
+void fill_records(std::vector<double>& records, Index n, int size, Fill fill) {
+  records.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(size));
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    double* r = records.data() + static_cast<std::size_t>(i) * static_cast<std::size_t>(size);
+    std::fill(r, r + size, 0.0);
+    fill(i, r);
+  }
+}
+
+// The 4 x 4 block of doubles at rows[k] (one row per lane) transposed: out[c] holds component c
+// of every lane.
+[[gnu::always_inline]] inline void transpose(const double* const (&rows)[width], Pack (&out)[width]) {
+  using Mask = long long __attribute__((vector_size(32)));
+  using Unaligned = double __attribute__((vector_size(32), aligned(8)));  // one load, whatever the alignment
+  Pack r[width];
+  for (int k = 0; k < width; ++k) r[k] = *reinterpret_cast<const Unaligned*>(rows[k]);
+  const Pack lo01 = __builtin_shuffle(r[0], r[1], Mask{0, 4, 2, 6}), hi01 = __builtin_shuffle(r[0], r[1], Mask{1, 5, 3, 7});
+  const Pack lo23 = __builtin_shuffle(r[2], r[3], Mask{0, 4, 2, 6}), hi23 = __builtin_shuffle(r[2], r[3], Mask{1, 5, 3, 7});
+  out[0] = __builtin_shuffle(lo01, lo23, Mask{0, 1, 4, 5});
+  out[1] = __builtin_shuffle(hi01, hi23, Mask{0, 1, 4, 5});
+  out[2] = __builtin_shuffle(lo01, lo23, Mask{2, 3, 6, 7});
+  out[3] = __builtin_shuffle(hi01, hi23, Mask{2, 3, 6, 7});
+}
+
+// Blocks first_block .. first_block + blocks - 1 (of width doubles each) of the records of `size`
+// doubles at record[at[k] * size], lane by lane: out[c] holds entry first_block * width + c of
+// every lane's record.
+template <int blocks>
+[[gnu::always_inline]] inline void gather_blocks(const std::vector<double>& record, int size, const Index (&at)[width], Pack* out,
+                                                 int first_block = 0) {
+  for (int block = first_block; block < first_block + blocks; ++block) {
+    const double* rows[width];
+    for (int k = 0; k < width; ++k)
+      rows[k] = record.data() + static_cast<std::size_t>(at[k]) * static_cast<std::size_t>(size) + block * width;
+    Pack part[width];
+    transpose(rows, part);
+    for (int c = 0; c < width; ++c) out[(block - first_block) * width + c] = part[c];
+  }
+}
+
+// The whole records of `size` doubles (a multiple of width), lane by lane.
+template <int size>
+[[gnu::always_inline]] inline void gather_records(const std::vector<double>& record, const Index (&at)[width],
+                                                  Pack (&out)[size]) {
+  static_assert(size % width == 0);
+  gather_blocks<size / width>(record, size, at, out);
+}
+
+// theta x xi lane by lane, as cross() in core/types.hpp makes it (2-D: theta out of plane).
+inline void cross(const Pack (&t)[1], const Pack (&x)[2], Pack (&out)[2]) {
+  out[0] = -t[0] * x[1];
+  out[1] = t[0] * x[0];
+}
+inline void cross(const Pack (&t)[3], const Pack (&x)[3], Pack (&out)[3]) {
+  out[0] = t[1] * x[2] - t[2] * x[1];
+  out[1] = t[2] * x[0] - t[0] * x[2];
+  out[2] = t[0] * x[1] - t[1] * x[0];
+}
+// a x b of two in-plane vectors: the out-of-plane component.
+inline void cross(const Pack (&a)[2], const Pack (&b)[2], Pack (&out)[1]) { out[0] = a[0] * b[1] - a[1] * b[0]; }
+
+// Component c of the Dim-vector field `field` (an Array of fixed-size Eigen vectors) at the
+// lanes' points `at`.
+template <class Field>
+Pack gather(const Field& field, const Index (&at)[width], int c) {
+  return Pack{field[at[0]][c], field[at[1]][c], field[at[2]][c], field[at[3]][c]};
+}
+inline Pack gather(const std::vector<double>& field, const Index (&at)[width]) {
+  return Pack{field[at[0]], field[at[1]], field[at[2]], field[at[3]]};
+}
+
+// Lane k's value into `out[k]` (Eigen vector component c).
+template <class Field>
+void scatter(const Pack& v, const Index (&at)[width], int c, Field& field) {
+  for (int k = 0; k < width; ++k) field[at[k]][c] = v[k];
+}
+
+}  // namespace muppm::lanes
