@@ -61,9 +61,10 @@ struct SolidState {
   // values committed at the end of the last step, and those of the current state.
   int history_count = 0;
   std::vector<double> history, history_updated;
-  // Scratch of the lane loops (kernels/point_lanes.hpp): each point's neighbour record, rebuilt
-  // by every pass that reads it; not state, not checkpointed.
-  std::vector<double> neighbour_records;
+  // Scratch of the lane loops (kernels/point_lanes.hpp), the skeleton's and the water's: each
+  // point's neighbour record, rebuilt by every pass that reads it; not state, not checkpointed
+  // (mutable: a pass that reads the skeleton only still needs it).
+  mutable std::vector<double> neighbour_records;
 
   // Every array, for checkpoint and restart (core/archive.hpp).
   template <class Archive>

@@ -424,7 +424,7 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
   // A dry bulk (bulk_water: false) has no mobility and no saturation: its flow, rates and
   // pressure change are zero, so they are not computed (the pressures stay as they are).
   const bool bulk_water = spec().bulk_water;
-  if (bulk_water) compute_bulk_flow(mesh);
+  if (bulk_water) compute_bulk_flow(mesh, solid);
   const auto& points = fracture_points_;
   const Index count = static_cast<Index>(points.size());
   for (Index k = 0; k < count; ++k) state_.exchange_integral[points[k]] = 0.0;
@@ -458,7 +458,7 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
     implicit_bulk_step(mesh, stab_, ctx_, mirrors_, h, spec().retention.saturated(), bulk_system_, state_);
     // The water the prescribed layers take from the body, at the new pressures (boundary_outflow).
     apply_images(t + h);
-    compute_bulk_flow(mesh);
+    compute_bulk_flow(mesh, solid);
     add_water_work(mesh, h);
     return;
   }
@@ -476,10 +476,10 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
 // The gradient (20), the flux (24) and the bulk rates (12), (38) at the current pressures; the
 // body sees the mirrored flow of symmetry layers (§7).
 template <int Dim>
-void PoreFluid<Dim>::compute_bulk_flow(const SolidMesh<Dim>& mesh) {
+void PoreFluid<Dim>::compute_bulk_flow(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid) {
   compute_potential_gradient(mesh, ctx_, state_);
   complete_layer_gradients(ctx_, mirrors_, state_);
-  compute_bulk_rates(mesh, stab_, ctx_, state_, &flow_records_);
+  compute_bulk_rates(mesh, stab_, ctx_, state_, &solid.neighbour_records);  // the lanes' scratch
 }
 
 template <int Dim>
@@ -491,7 +491,7 @@ void PoreFluid<Dim>::add_boundary_outflow(const SolidMesh<Dim>& mesh, double h) 
 
 template <int Dim>
 void PoreFluid<Dim>::pore_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid) const {
-  compute_pore_forces(mesh, state_, solid, crack_pressure_, pore_records_, solid.pore_force, solid.pore_moment);
+  compute_pore_forces(mesh, state_, solid, crack_pressure_, solid.neighbour_records, solid.pore_force, solid.pore_moment);
 }
 
 template <int Dim>

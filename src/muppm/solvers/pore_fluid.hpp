@@ -165,7 +165,7 @@ class PoreFluid {
   void update_crack_compliance(const SolidMesh<Dim>& mesh);
   void register_fractures(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid, bool initial);
   void add_boundary_outflow(const SolidMesh<Dim>& mesh, double h);  // budget: h x the fracture outflow
-  void compute_bulk_flow(const SolidMesh<Dim>& mesh);
+  void compute_bulk_flow(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
   long substeps_for(double span, double limit) const;
   void substep(double t, double h, long fracture_steps, const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
 
@@ -187,9 +187,7 @@ class PoreFluid {
   std::vector<Index> fracture_points_;          // the points with a fracture space, ascending
   FractureSystem system_;                       // the implicit fracture step's sparse system
   mutable std::vector<double> crack_pressure_;  // compute_pore_forces's scratch (the crack pressure each point sees)
-  mutable std::vector<double> pore_records_;    // compute_pore_forces's scratch (each point's record; not state)
   std::vector<double> evaluated_at_;            // update_fluid_constitutive's: the pressure of each point's S_r, C, M (not state)
-  std::vector<double> flow_records_;            // compute_bulk_rates's scratch (each point's record; not state)
   BulkSystem bulk_system_;                      // the implicit bulk step's
   double layer_thickness_ = 0.0;
   double thickness_ = 1.0;  // 2-D: the plate's thickness h (volumes are per h); 3-D: 1
