@@ -193,7 +193,7 @@ void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
     lanes::gather_records(records, lane.point, own);
     Pack divergence = {};  // sum_j (Q_ij - Q_ji) V_j, the nonlocal div q (38)
     for (Index t = 0; t < lane.longest; ++t) {
-      const lanes::Step step = lanes::step_at(lane, fam, t, [](Index) { return true; });
+      const lanes::Step step = lanes::step_at(lane, fam, t, [](Index, Index) { return true; });
       Pack other[Rec::size];
       lanes::gather_records(records, step.neighbour, other);
       Pack xi[Dim];
@@ -419,8 +419,7 @@ struct PoreRecord {
 // lane has a bond across a crack.
 template <int Dim>
 void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, const SolidState<Dim>& solid,
-                         std::vector<double>& crack, std::vector<double>& records, Array<Vec<Dim>>& force,
-                         Array<Rot<Dim>>& moment) {
+                         std::vector<double>& crack, Array<Vec<Dim>>& force, Array<Rot<Dim>>& moment) {
   using lanes::Pack;
   using Rec = PoreRecord<Dim>;
   constexpr int R = DimTraits<Dim>::rot;
@@ -432,6 +431,7 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
   // so no bulk term). Broken bonds carry the crack's pressure (9) with K^p, so a pressurised
   // crack pushes its faces apart.
   crack_pressure_seen(mesh, f, crack);
+  std::vector<double>& records = solid.neighbour_records;                    // the lane loops' scratch
   auto bulk_load = [&](Index i) { return solid.shape_ok[i] && !f.dry[i]; };  // a point without one has none
   bool bulk_loaded = false;                                                  // does any point carry a bulk load?
 #pragma omp parallel for schedule(static) reduction(|| : bulk_loaded)
@@ -457,24 +457,22 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
     lanes::gather_records(records, lane.point, own);
     Pack sum[Dim] = {}, couple[R] = {};
     for (Index t = 0; t < lane.longest; ++t) {
-      Index j[W];
+      // P_ij - P_ji = w ((S p)_i K_i^-1 + (S p)_j K_j^-1) xi over the intact bonds (37), and
+      // w (c_i K^p_i^-1 + c_j K^p_j^-1) xi over those across a crack (9).
+      const lanes::Step step = lanes::step_at(lane, fam, t, [&](Index i, Index b) {
+        return mesh.bonds.intact[b] ? bulk_loaded
+                                    : mesh.bonds.broken(b) && !std::isnan(crack[i]) && !std::isnan(crack[fam.neighbor[b]]);
+      });
       double bulk_weight[W], crack_weight[W];
       bool any_crack = false;
       for (int k = 0; k < W; ++k) {
-        const Index i = lane.point[k];
-        const bool walks = t < lane.count[k];
-        const Index b = walks ? lane.begin[k] + t : 0;
-        const Index neighbour = fam.neighbor[b];
-        const bool bulk =
-            walks && bulk_loaded && mesh.bonds.intact[b];  // P_ij - P_ji = w ((S p)_i K_i^-1 + (S p)_j K_j^-1) xi (37)
-        const bool across = walks && mesh.bonds.broken(b) && !std::isnan(crack[i]) && !std::isnan(crack[neighbour]);  // (9)
-        j[k] = bulk || across ? neighbour : i;  // else itself, with no weight
-        bulk_weight[k] = bulk ? fam.influence(b) : 0.0;
-        crack_weight[k] = across ? fam.influence(b) : 0.0;
-        any_crack = any_crack || across;
+        const bool bulk = mesh.bonds.intact[step.bond[k]] != 0;
+        bulk_weight[k] = bulk ? step.weight[k] : 0.0;
+        crack_weight[k] = bulk ? 0.0 : step.weight[k];
+        any_crack = any_crack || crack_weight[k] != 0.0;
       }
       Pack other[Rec::size];
-      lanes::gather_blocks<Rec::bulk_blocks>(records, Rec::size, j, other);
+      lanes::gather_blocks<Rec::bulk_blocks>(records, Rec::size, step.neighbour, other);
       Pack xi[Dim], p_net[Dim];
       for (int d = 0; d < Dim; ++d) xi[d] = other[Rec::x + d] - own[Rec::x + d];
       const Pack w_bulk = Pack{bulk_weight[0], bulk_weight[1], bulk_weight[2], bulk_weight[3]};
@@ -484,7 +482,8 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
         p_net[a] = w_bulk * b_xi;
       }
       if (any_crack) {
-        lanes::gather_blocks<Rec::size / W - Rec::bulk_blocks>(records, Rec::size, j, other + Rec::fluid_shape, Rec::bulk_blocks);
+        lanes::gather_blocks<Rec::size / W - Rec::bulk_blocks>(records, Rec::size, step.neighbour, other + Rec::fluid_shape,
+                                                               Rec::bulk_blocks);
         const Pack w_crack = Pack{crack_weight[0], crack_weight[1], crack_weight[2], crack_weight[3]};
         for (int a = 0; a < Dim; ++a) {
           Pack k_i = own[Rec::fluid_shape + a] * xi[0], k_j = other[Rec::fluid_shape + a] * xi[0];
@@ -541,8 +540,8 @@ template FluidStableSteps fluid_stable_steps<2>(const SolidMesh<2>&, const FlowS
 template FluidStableSteps fluid_stable_steps<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&,
                                                 const FluidState<3>&);
 template void compute_pore_forces<2>(const SolidMesh<2>&, const FluidState<2>&, const SolidState<2>&, std::vector<double>&,
-                                     std::vector<double>&, Array<Vec<2>>&, Array<Rot<2>>&);
+                                     Array<Vec<2>>&, Array<Rot<2>>&);
 template void compute_pore_forces<3>(const SolidMesh<3>&, const FluidState<3>&, const SolidState<3>&, std::vector<double>&,
-                                     std::vector<double>&, Array<Vec<3>>&, Array<Rot<3>>&);
+                                     Array<Vec<3>>&, Array<Rot<3>>&);
 
 }  // namespace muppm

@@ -113,11 +113,10 @@ FluidStableSteps fluid_stable_steps(const SolidMesh<Dim>& mesh, const FlowStabil
 // (37) over the intact bonds (K the skeleton's shape tensor, so the force is the counterpart of
 // the volume change tr eps), and P_ij = w c_i K^p_i^-1 xi over the broken bonds (9), c_i the crack
 // pressure S_rf p_f a point sees (its own, or the mean of its fractured neighbours across broken
-// bonds; formulation.md §5). `crack` and `records` are scratch for c and for each point's record
-// of the lane loop, (S p)_i K_i^-1 among them (kept by the caller between steps).
+// bonds; formulation.md §5). `crack` is scratch for c (kept by the caller between steps); the lane
+// loop's records ((S p)_i K_i^-1 among them) go in solid.neighbour_records.
 template <int Dim>
 void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, const SolidState<Dim>& solid,
-                         std::vector<double>& crack, std::vector<double>& records, Array<Vec<Dim>>& force,
-                         Array<Rot<Dim>>& moment);
+                         std::vector<double>& crack, Array<Vec<Dim>>& force, Array<Rot<Dim>>& moment);
 
 }  // namespace muppm

@@ -49,7 +49,7 @@ Group group_at(const Family& fam, Index first, Index n, Walks walk) {
 
 // Step t of a group's walk: each lane's bond (0 past its last), the neighbour it reads (its own
 // point where the bond does not count) and the bond's weight w and 1/|xi| (0 where it does not
-// count). `counts(b)` says whether a walked bond b counts.
+// count). `counts(i, b)` says whether bond b of point i, walked, counts.
 struct Step {
   Index bond[width], neighbour[width];
   double weight[width], inverse_length[width];
@@ -63,7 +63,7 @@ template <class Counts>
   for (int k = 0; k < width; ++k) {
     const bool walks = t < g.count[k];
     const Index b = walks ? g.begin[k] + t : 0;
-    const bool counted = walks && counts(b);
+    const bool counted = walks && counts(g.point[k], b);
     step.bond[k] = b;
     step.neighbour[k] = counted ? fam.neighbor[b] : g.point[k];
     step.weight[k] = counted ? fam.influence(b) : 0.0;
@@ -135,21 +135,5 @@ inline void cross(const Pack (&t)[3], const Pack (&x)[3], Pack (&out)[3]) {
 }
 // a x b of two in-plane vectors: the out-of-plane component.
 inline void cross(const Pack (&a)[2], const Pack (&b)[2], Pack (&out)[1]) { out[0] = a[0] * b[1] - a[1] * b[0]; }
-
-// Component c of the Dim-vector field `field` (an Array of fixed-size Eigen vectors) at the
-// lanes' points `at`.
-template <class Field>
-Pack gather(const Field& field, const Index (&at)[width], int c) {
-  return Pack{field[at[0]][c], field[at[1]][c], field[at[2]][c], field[at[3]][c]};
-}
-inline Pack gather(const std::vector<double>& field, const Index (&at)[width]) {
-  return Pack{field[at[0]], field[at[1]], field[at[2]], field[at[3]]};
-}
-
-// Lane k's value into `out[k]` (Eigen vector component c).
-template <class Field>
-void scatter(const Pack& v, const Index (&at)[width], int c, Field& field) {
-  for (int k = 0; k < width; ++k) field[at[k]][c] = v[k];
-}
 
 }  // namespace muppm::lanes

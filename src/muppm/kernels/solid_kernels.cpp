@@ -96,7 +96,7 @@ void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, 
     lanes::gather_records(s.neighbour_records, lane.point, own);
     Pack sum_u[Dim][Dim] = {}, sum_u_weighted[Dim][Dim] = {}, sum_w[R][Dim] = {}, sum_w_weighted[R][Dim] = {};
     for (Index t = 0; t < lane.longest; ++t) {
-      const lanes::Step step = lanes::step_at(lane, fam, t, [&](Index b) { return mesh.bonds.intact[b] != 0; });
+      const lanes::Step step = lanes::step_at(lane, fam, t, [&](Index, Index b) { return mesh.bonds.intact[b] != 0; });
       Pack other[Rec::size];
       lanes::gather_records(s.neighbour_records, step.neighbour, other);
       const Pack wv = step.w() * other[Rec::volume];
@@ -317,7 +317,7 @@ void internal_forces_loop(const SolidMesh<Dim>& mesh, const Stabilization& stab,
     Pack force[Dim] = {}, moment[R] = {};
     double stab_energy[W] = {};
     for (Index t = 0; t < lane.longest; ++t) {
-      const lanes::Step step = lanes::step_at(lane, fam, t, [&](Index b) { return mesh.bonds.intact[b] != 0; });
+      const lanes::Step step = lanes::step_at(lane, fam, t, [&](Index, Index b) { return mesh.bonds.intact[b] != 0; });
       Pack other[Rec::size];
       lanes::gather_records(s.neighbour_records, step.neighbour, other);
       const Pack w = step.w(), inv_len = step.inv_len();

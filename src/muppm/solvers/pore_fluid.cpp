@@ -491,7 +491,7 @@ void PoreFluid<Dim>::add_boundary_outflow(const SolidMesh<Dim>& mesh, double h) 
 
 template <int Dim>
 void PoreFluid<Dim>::pore_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid) const {
-  compute_pore_forces(mesh, state_, solid, crack_pressure_, solid.neighbour_records, solid.pore_force, solid.pore_moment);
+  compute_pore_forces(mesh, state_, solid, crack_pressure_, solid.pore_force, solid.pore_moment);
 }
 
 template <int Dim>
