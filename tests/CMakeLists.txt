@@ -68,6 +68,8 @@ add_test(NAME verification.V8_terzaghi
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/terzaghi.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/v8)
 add_test(NAME verification.kgd_toughness
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/kgd_toughness.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/kgd-toughness kgd_toughness.yaml 0.20 0.25 0.50)
+add_test(NAME verification.penny_symmetry
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/penny_symmetry.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/penny-symmetry)
 add_test(NAME verification.griffith_breakdown
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/griffith_breakdown.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/griffith-breakdown 0.45 1.0e+6 17.0)
 add_test(NAME verification.griffith_sneddon
@@ -120,7 +122,7 @@ endforeach()
 # `ctest -j N` never puts more threads on the cores than there are.
 set(muppm_single_thread_tests
     io.vtk_reader_reads_output regression.demo_wave_2d regression.ex2a_smoke regression.ex2b_smoke verification.V8_terzaghi
-    verification.kgd_toughness verification.griffith_breakdown verification.griffith_sneddon verification.injection_budget
+    verification.kgd_toughness verification.penny_symmetry verification.griffith_breakdown verification.griffith_sneddon verification.injection_budget
     verification.quasi_static regression.ex3_smoke regression.ex4_smoke regression.ex1_low_smoke regression.ex1_high_smoke)
 set_tests_properties(${muppm_single_thread_tests} PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 set(muppm_threaded_tests

@@ -71,9 +71,12 @@ TEST(Precrack, BreaksExactlyTheBondsCrossingIt) {
   EXPECT_EQ(sim.state().damage[test::nearest_point(sim, Vec<2>(0.09, 0.055))], 0.0);
 }
 
-TEST(Breakage, BothEndsBreakTogetherAndLayersNeverFail) {
+// Loaded layers (here a traction) and no-fail regions never fail; a symmetry layer breaks like the
+// body it mirrors (a crack in the plane of symmetry runs along its bonds) and takes its image's
+// damage and fracture state (its own family is cut off at its outer rows).
+TEST(Breakage, BothEndsBreakTogetherAndLoadedLayersNeverFail) {
   auto b = cracked_block("regions:\n  keep: {box: {min: [0.08, 0], max: [0.1, 0.06]}, no_fail: true}\n");
-  b.extra += "boundaries:\n  - face: top\n    traction: {y: 1.0e5}\n";
+  b.extra += "boundaries:\n  - face: top\n    traction: {y: 1.0e5}\n  - {face: left, symmetry: true}\n";
   Simulation<2> sim(test::block_case(b));
   auto& bonds = const_cast<BondState&>(sim.bonds());
   const auto& fam = sim.family();
@@ -93,11 +96,25 @@ TEST(Breakage, BothEndsBreakTogetherAndLayersNeverFail) {
         EXPECT_EQ(bonds.intact[k], 1);
       }
     }
+  long symmetric = 0;
   for (Index i = 0; i < sim.cloud().size(); ++i) {
-    if (!sim.cloud().in_body(i) || sim.cloud().position[i][0] > 0.08) {
-      EXPECT_EQ(sim.state().can_fail[i], 0);
+    const bool mirror = !sim.cloud().in_body(i) && sim.cloud().position[i][0] < 0.0 && sim.cloud().position[i][1] < 0.06;
+    symmetric += mirror ? 1 : 0;
+    if (mirror) {
+      EXPECT_EQ(sim.state().can_fail[i], 1) << i;
+    } else if (!sim.cloud().in_body(i) || sim.cloud().position[i][0] > 0.08) {
+      EXPECT_EQ(sim.state().can_fail[i], 0) << i;
     }
   }
+  EXPECT_GT(symmetric, 0);
+  ASSERT_FALSE(sim.cloud().mirrors.empty());
+  long fractured_mirrors = 0;
+  for (const MirrorPair& m : sim.cloud().mirrors) {
+    EXPECT_EQ(sim.state().damage[m.point], sim.state().damage[m.image]) << m.point;
+    EXPECT_EQ(sim.state().fractured[m.point], sim.state().fractured[m.image]) << m.point;
+    fractured_mirrors += sim.state().fractured[m.point];
+  }
+  EXPECT_GT(fractured_mirrors, 0);  // the pre-crack crosses the plane
 }
 
 TEST(Damage, IsTheBrokenShareOfTheFamily) {

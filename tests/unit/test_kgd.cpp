@@ -60,6 +60,31 @@ TEST(Kgd, ToughnessVertexIsAGriffithCrackAtItsToughness) {
   EXPECT_NEAR(f.net_pressure * std::sqrt(std::numbers::pi * f.half_length) / s.toughness, 1.0, 1e-3);
 }
 
+// The radial K vertex checked by what it must be: a penny crack under its uniform pressure p,
+// opened by Sneddon's w(0) = 8 p R / (pi E') (volume 2/3 pi w(0) R^2 = Q0 t: the water fills it),
+// loaded to K_I = 2 p (R / pi)^1/2 = K_Ic at its front, with R ~ t^2/5, w ~ t^1/5, p ~ t^-1/5.
+TEST(Kgd, RadialToughnessVertexIsAPennyCrackAtItsToughness) {
+  KgdInput in = example1();
+  in.total_rate = 2.84e-5;  // m^3/s
+  const KgdScales s = kgd_scales(in);
+  for (double t : {10.0, 64.0, 640.0}) {
+    const RadialFracture f = radial_toughness_vertex(in, t);
+    EXPECT_NEAR(f.centre_width / (8.0 * f.net_pressure * f.radius / (std::numbers::pi * s.plane_strain_modulus)), 1.0, 1e-3);
+    EXPECT_NEAR(2.0 / 3.0 * std::numbers::pi * f.centre_width * f.radius * f.radius / (in.total_rate * t), 1.0, 1e-3);
+    EXPECT_NEAR(2.0 * f.net_pressure * std::sqrt(f.radius / std::numbers::pi) / s.toughness, 1.0, 1e-3);
+  }
+  const RadialFracture a = radial_toughness_vertex(in, 1.0), b = radial_toughness_vertex(in, 32.0);
+  EXPECT_NEAR(b.radius / a.radius, 4.0, 1e-9);
+  EXPECT_NEAR(b.centre_width / a.centre_width, 2.0, 1e-9);
+  EXPECT_NEAR(b.net_pressure / a.net_pressure, 0.5, 1e-9);
+  // K_m grows as t^1/9 at a fixed rate; the same K_m for the same t^2 / Q0^3.
+  EXPECT_NEAR(radial_dimensionless_toughness(in, 1024.0) / radial_dimensionless_toughness(in, 1.0), std::pow(2.0, 10.0 / 9.0),
+              1e-9);
+  KgdInput faster = in;
+  faster.total_rate = 4.0 * in.total_rate;
+  EXPECT_NEAR(radial_dimensionless_toughness(faster, 8.0) / radial_dimensionless_toughness(in, 1.0), 1.0, 1e-12);
+}
+
 TEST(Kgd, PowerLawsInTime) {
   const KgdInput in = example1();
   const KgdFracture k1 = kgd_toughness_vertex(in, 100.0), k8 = kgd_toughness_vertex(in, 800.0);

@@ -76,6 +76,21 @@ KgdFracture kgd_toughness_vertex(const KgdInput& in, double t) {
           0.1831 * std::cbrt(std::pow(k, 4) / (e * qt))};
 }
 
+RadialFracture radial_toughness_vertex(const KgdInput& in, double t) {
+  check_time(t);
+  const KgdScales s = kgd_scales(in);
+  const double e = s.plane_strain_modulus, k = s.toughness_factor, qt = in.total_rate * t;
+  return {0.8546 * std::pow(e * qt / k, 0.4), 0.6537 * std::pow(std::pow(k, 4) * qt / std::pow(e, 4), 0.2),
+          0.3004 * std::pow(std::pow(k, 6) / (e * qt), 0.2)};
+}
+
+double radial_dimensionless_toughness(const KgdInput& in, double t) {
+  check_time(t);
+  const KgdScales s = kgd_scales(in);
+  const double scale = std::pow(s.viscosity_factor, 5) * std::pow(in.total_rate, 3) * std::pow(s.plane_strain_modulus, 13);
+  return s.toughness_factor * std::pow(t * t / scale, 1.0 / 18.0);
+}
+
 KgdFracture kgd_viscosity_vertex(const KgdInput& in, double t) {
   check_time(t);
   const KgdScales s = kgd_scales(in);

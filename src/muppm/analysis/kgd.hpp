@@ -59,4 +59,20 @@ double kgd_viscosity_vertex_shape_pressure(double xi);
 // Net pressure of the M vertex at distance x from the source (x in [0, l); NaN at or past the tip).
 double kgd_viscosity_vertex_net_pressure(const KgdInput& in, double t, double x);
 
+// A radial (penny-shaped) fracture in the same medium, fed at its centre by a total rate Q0 (m^3/s,
+// KgdInput::total_rate): its radius, the opening at the centre and the net pressure.
+struct RadialFracture {
+  double radius;
+  double centre_width;
+  double net_pressure;
+};
+
+// The radial K vertex (zero viscosity; Savitski & Detournay 2002): a uniform pressure with the
+// Sneddon opening w(0) (1 - (r/R)^2)^1/2 and K_I = K_Ic at the front,
+//   R = 0.8546 (E' Q0 t / K')^2/5, w(0) = 0.6537 (K'^4 Q0 t / E'^4)^1/5, p = 0.3004 (K'^6 / (E' Q0 t))^1/5.
+RadialFracture radial_toughness_vertex(const KgdInput& in, double t);
+// The radial fracture's dimensionless toughness K_m = K' (t^2 / (mu'^5 Q0^3 E'^13))^1/18, which grows
+// with time: the K vertex holds for K_m > 3.5, the M vertex for K_m < 1 (Savitski & Detournay 2002).
+double radial_dimensionless_toughness(const KgdInput& in, double t);
+
 }  // namespace muppm

@@ -52,10 +52,14 @@ inline const Region* region_or_all(const std::vector<Region>& regions, const std
   return name == "all" ? nullptr : find_region(regions, name);
 }
 
-// A pre-crack: a segment from `origin` to origin + edge_a (2-D), or the parallelogram
-// origin + s edge_a + t edge_b, s, t in [0, 1] (3-D). Bonds crossing it are broken at t = 0.
+// A pre-crack: a segment from `origin` to origin + edge_a (2-D), or in 3-D the parallelogram
+// origin + s edge_a + t edge_b, s, t in [0, 1], or (radius > 0) the disk of that radius about
+// `origin` in the plane normal to `normal` (a penny crack). Bonds crossing it are broken at t = 0.
 struct Precrack {
   Triple origin{0, 0, 0}, edge_a{0, 0, 0}, edge_b{0, 0, 0};
+  Triple normal{0, 0, 0};
+  double radius = 0.0;
+  bool disk() const { return radius > 0.0; }
 };
 
 // A face of the domain box: axis 0..dim-1 and side -1 (min) or +1 (max).

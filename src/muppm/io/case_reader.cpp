@@ -115,6 +115,18 @@ class CaseReader {
       r.error(key, "required key is missing");
   }
 
+  // A 3-D disk pre-crack {centre, normal, radius} (a penny crack).
+  void read_disk(NodeReader& p, Precrack& crack) {
+    read_required_vector(p, "centre", crack.origin);
+    read_required_vector(p, "normal", crack.normal);
+    crack.radius = p.number("radius", 0.0);
+    p.require_positive("radius", crack.radius);
+    if (p.has("normal") && std::hypot(crack.normal[0], crack.normal[1], crack.normal[2]) <= 0.0)
+      p.error("normal", "a disk pre-crack needs a non-zero normal");
+    for (const char* k : {"origin", "edge_a", "edge_b"})
+      if (p.has(k)) p.error(k, "a disk pre-crack (radius) takes centre, normal and radius, not a parallelogram's keys");
+  }
+
   // A rotation: a number in 2-D (about z), a list of 3 in 3-D.
   std::optional<Triple> read_rotation(NodeReader& r, const std::string& key) {
     if (!r.has(key)) {
@@ -613,12 +625,15 @@ class CaseReader {
           for (int a = 0; a < 2; ++a) crack.edge_a[a] = (*to)[a] - (*from)[a];
           if (std::hypot(crack.edge_a[0], crack.edge_a[1]) <= 0) p.error("to", "a pre-crack needs two distinct ends");
         }
+      } else if (p.has("radius")) {
+        read_disk(p, crack);
       } else {
         auto origin = read_vector(p, "origin");
         auto ea = read_vector(p, "edge_a");
         auto eb = read_vector(p, "edge_b");
         for (const char* k : {"origin", "edge_a", "edge_b"})
-          if (!p.has(k)) p.error(k, "required key is missing (3-D pre-cracks are parallelograms)");
+          if (!p.has(k))
+            p.error(k, "required key is missing (3-D pre-cracks are parallelograms or disks with centre, normal, radius)");
         if (origin && ea && eb) {
           crack.origin = *origin;
           crack.edge_a = *ea;

@@ -81,8 +81,25 @@ bool crosses<2>(const Vec<2>& a, const Vec<2>& b, const Precrack& c) {
   return t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0;
 }
 
+namespace {
+
+// A bond from a to b crosses the disk pre-crack when it passes through its plane within its radius.
+bool crosses_disk(const Vec<3>& a, const Vec<3>& b, const Precrack& c) {
+  const Vec<3> centre(c.origin[0], c.origin[1], c.origin[2]);
+  const Vec<3> normal(c.normal[0], c.normal[1], c.normal[2]);
+  const Vec<3> d = b - a;
+  const double denom = normal.dot(d);
+  if (denom == 0.0) return false;
+  const double t = normal.dot(centre - a) / denom;
+  if (t < 0.0 || t > 1.0) return false;
+  return (a + t * d - centre).squaredNorm() <= c.radius * c.radius;
+}
+
+}  // namespace
+
 template <>
 bool crosses<3>(const Vec<3>& a, const Vec<3>& b, const Precrack& c) {
+  if (c.disk()) return crosses_disk(a, b, c);
   const Vec<3> p(c.origin[0], c.origin[1], c.origin[2]);
   const Vec<3> ea(c.edge_a[0], c.edge_a[1], c.edge_a[2]);
   const Vec<3> eb(c.edge_b[0], c.edge_b[1], c.edge_b[2]);

@@ -38,7 +38,11 @@ void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const
     const double lmax = eig.eigenvalues().maxCoeff();
     const double lmin = eig.eigenvalues().minCoeff();
     if (s.shape_min_initial[i] == 0.0) s.shape_min_initial[i] = lmin;  // first call: the intact family
-    const bool ok = lmax > 0.0 && lmin > shape_rcond_min * lmax && lmin >= shape_retained_min * s.shape_min_initial[i];
+    // A point beside a straight crack between two rows keeps exactly half of its initial lambda_min,
+    // the limit itself: the tolerance keeps round-off from deciding (it dropped 87 of Example 2a's
+    // 190 such points, at random, and an octant's crack plane from its quarter's twin).
+    const bool ok = lmax > 0.0 && lmin > shape_rcond_min * lmax &&
+                    lmin >= shape_retained_min * s.shape_min_initial[i] * (1.0 - shape_limit_tolerance);
     s.shape_ok[i] = ok ? 1 : 0;
     s.shape_inv[i] = ok ? Mat<Dim>(K.inverse()) : Mat<Dim>::Zero();
   }
@@ -184,10 +188,20 @@ inline double stabilization_energy(const Stabilization& stab, const SolidState<D
 inline Rot<2> cross_sum(const Mat<2>& M) { return Rot<2>(M(1, 0) - M(0, 1)); }
 inline Rot<3> cross_sum(const Mat<3>& M) { return Rot<3>(M(2, 1) - M(1, 2), M(0, 2) - M(2, 0), M(1, 0) - M(0, 1)); }
 
+// Whether point i holds a crack reference state (46a)-(46b): a bond between two points without
+// one has the plain work (44), which the lanes make.
+template <int Dim>
+bool has_crack_reference(const SolidState<Dim>& s, Index i) {
+  const auto i_ = static_cast<std::size_t>(i);
+  if (i_ >= s.reference_strain.size()) return false;
+  return !(s.reference_shape[i_].isZero(0.0) && s.reference_strain[i_].isZero(0.0) && s.reference_strain_change[i_].isZero(0.0));
+}
+
 // What the force pass reads of a neighbour, one record per point: X, u, theta, V, the
 // stabilization factor G_j, and the force factors (sigma - Z) K^-1, (m - Z) K^-1 and eps, kappa
 // (column-major, as Eigen keeps them).
-// With the bond work, also the half-step velocities v and omega that moved the point.
+// With the bond work, also the half-step velocities v and omega that moved the point, and 1 where
+// the point holds a crack reference state (46a)-(46b) that the work is counted from, else 0.
 template <int Dim, bool with_work>
 struct ForceRecord {
   static constexpr int R = DimTraits<Dim>::rot;
@@ -195,7 +209,8 @@ struct ForceRecord {
   static constexpr int stress_shape = factor + 1, couple_shape = stress_shape + Dim * Dim;
   static constexpr int strain = couple_shape + R * Dim, wryness = strain + Dim * Dim;
   static constexpr int velocity = wryness + R * Dim, angular_velocity = velocity + Dim;
-  static constexpr int used = with_work ? angular_velocity + R : velocity;
+  static constexpr int reference = angular_velocity + R;
+  static constexpr int used = with_work ? reference + 1 : velocity;
   static constexpr int size = (used + lanes::width - 1) / lanes::width * lanes::width;
 };
 
@@ -216,6 +231,7 @@ void fill_force_records(const SolidMesh<Dim>& mesh, const Stabilization& stab, c
     if constexpr (with_work) {
       std::copy_n(work_step->half_velocity[i].data(), Dim, r + Rec::velocity);
       std::copy_n(work_step->half_angular_velocity[i].data(), Rec::R, r + Rec::angular_velocity);
+      r[Rec::reference] = work_step->from_crack_reference && has_crack_reference(s, i) ? 1.0 : 0.0;
     }
   });
 }
@@ -363,16 +379,21 @@ void internal_forces_loop(const SolidMesh<Dim>& mesh, const Stabilization& stab,
       lanes::cross(xi, t_net, lever);
       for (int d = 0; d < Dim; ++d) force[d] += v_j * t_net[d];                    // (8)
       for (int r = 0; r < R; ++r) moment[r] += v_j * (m_net[r] + 0.5 * lever[r]);  // (11)
-      if constexpr (with_work)
-        if (!work_from_reference)
-          add_bond_work_lanes<Dim, Rec>(*work_step, xi, composite, t_net, m_net, own, other, w, step.bond);
+      // Counted from the crack reference state, only the bonds with an end that holds one need
+      // the scalar (46c); the others (most) take the plain work in the lanes.
+      Pack referenced = {};
+      if constexpr (with_work) {
+        if (work_from_reference) referenced = own[Rec::reference] + other[Rec::reference];
+        const Pack plain_w = work_from_reference ? (referenced == 0.0 ? w : Pack{}) : w;
+        add_bond_work_lanes<Dim, Rec>(*work_step, xi, composite, t_net, m_net, own, other, plain_w, step.bond);
+      }
       if constexpr (with_work || with_energy) {
         for (int k = 0; k < W && (with_energy || work_from_reference); ++k) {
-          if (step.weight[k] == 0.0) continue;
+          if (step.weight[k] == 0.0 || (!with_energy && referenced[k] == 0.0)) continue;
           const Index i = lane.point[k];
           const Vec<Dim> xi_k = lane_of(xi, k), composite_k = lane_of(composite, k);
           if constexpr (with_work)
-            if (work_from_reference)
+            if (referenced[k] != 0.0)
               add_bond_work(*work_step, s, i, step.neighbour[k], step.bond[k], step.weight[k], xi_k, composite_k,
                             lane_of(t_net, k), lane_of(m_net, k));
           if constexpr (with_energy)

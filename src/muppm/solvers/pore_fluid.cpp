@@ -118,6 +118,12 @@ void PoreFluid<Dim>::set_up_mirrors(const PointCloud<Dim>& cloud) {
 
 template <int Dim>
 void PoreFluid<Dim>::apply_boundary(double t) {
+  // A prescribed crack pressure first, so that the mirrors take this step's value (apply_images).
+  if (setup_.crack_pressure) {
+    const double value = setup_.crack_pressure->value(t);
+    for (Index i : fracture_points_)
+      if (!state_.prescribed[i]) state_.fracture_pressure[i] = value;
+  }
   apply_images(t);
   // A flux q_n (m/s) into the body spread over the layer as a source q_n / thickness (§7).
   for (const auto& load : flux_loads_) state_.source[load.point] = load.function->value(t) / layer_thickness_;
@@ -125,11 +131,6 @@ void PoreFluid<Dim>::apply_boundary(double t) {
   if (!injection_points_.empty()) {
     const double per_volume = setup_.injection->rate->value(t) * thickness_ / injection_volume_;
     for (Index i : injection_points_) state_.fracture_source[i] = per_volume;
-  }
-  if (setup_.crack_pressure) {
-    const double value = setup_.crack_pressure->value(t);
-    for (Index i : fracture_points_)
-      if (!state_.prescribed[i]) state_.fracture_pressure[i] = value;
   }
 }
 
@@ -386,6 +387,7 @@ void PoreFluid<Dim>::redistribute(double t, double dt, const SolidMesh<Dim>& mes
   fracture_iterations_ += system_.last_iterations;
   fracture_factorizations_ += system_.last_factorizations;
   add_boundary_outflow(mesh, dt);
+  apply_images(t);  // the mirrors' fracture pressures from the redistributed water
 }
 
 // beta_i = C / sum V: the compliance dV_f/dp_f of a straight crack of the fracture spaces' length

@@ -34,8 +34,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// The case's injection as the monitor takes it (the case must have one): an injection point on a
-// symmetry face feeds one wing.
+// The case's injection as the monitor takes it (the case must have one): each symmetry face through
+// the injection point halves the fracture the model holds.
 InjectionSite injection_site(const Case& c) {
   InjectionSite site;
   site.at = c.injection->at;
@@ -43,7 +43,7 @@ InjectionSite injection_site(const Case& c) {
   for (const auto& b : c.boundaries) {
     if (!b.symmetry) continue;
     const double face = b.face.side < 0 ? c.box.min[b.face.axis] : c.box.max[b.face.axis];
-    if (std::abs(site.at[b.face.axis] - face) < 1e-9 * (1.0 + std::abs(face))) site.one_wing = true;
+    if (std::abs(site.at[b.face.axis] - face) < 1e-9 * (1.0 + std::abs(face))) site.mirrored[b.face.axis] = true;
   }
   if (!c.fracture.precracks.empty()) site.crack = c.fracture.precracks.front();
   site.fracture.youngs_modulus = c.material.youngs();
@@ -511,6 +511,15 @@ class Runner {
     real_column("water_balance_error", [&b] { return b.relative_error(); });
     real_column("crack_volume", [&b] { return b.crack_volume; });
     real_column("wellbore_width", [this] { return injection_->wellbore_width(sim_.state()); });
+    if constexpr (Dim == 3) {
+      const RadialFracture& r = radial_k_;
+      real_column("crack_radius", [this] { return injection_->crack_radius(sim_.state()); });
+      real_column("radial_k_radius", [&r] { return r.radius; });
+      real_column("radial_k_width", [&r] { return r.centre_width; });
+      real_column("radial_k_pressure", [&r] { return r.net_pressure; });
+      real_column("radial_toughness", [this] { return injection_->radial_toughness(sim_.time()); });
+      return;
+    }
     const KgdFracture &k = kgd_k_, &m = kgd_m_;
     real_column("kgd_k_length", [&k] { return k.half_length; });
     real_column("kgd_k_width", [&k] { return k.wellbore_width; });
@@ -540,6 +549,7 @@ class Runner {
         budget_ = fluid->fracture_budget(sim_.mesh());
         kgd_k_ = injection_->toughness_vertex(sim_.time());
         kgd_m_ = injection_->viscosity_vertex(sim_.time());
+        radial_k_ = injection_->radial_vertex(sim_.time());
       }
     }
     series_.record();
@@ -656,6 +666,7 @@ class Runner {
   CrackPressures crack_pressures_;
   FractureWaterBudget budget_;
   KgdFracture kgd_k_, kgd_m_;
+  RadialFracture radial_k_{};
   std::vector<std::pair<double, double>> tip_history_;
   std::string profile_;
   Clock::time_point last_checkpoint_ = Clock::now();

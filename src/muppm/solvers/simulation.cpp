@@ -174,12 +174,17 @@ void Simulation<Dim>::detach_traction_free_layers() {
 }
 
 template <int Dim>
-void Simulation<Dim>::mirror_fracture_into_free_layers() {
+void Simulation<Dim>::mirror_fracture_into_layers() {
   for (Index i = 0; i < cloud_.size(); ++i) {
     const Index image = cloud_.face_image[i];
     if (has_skeleton_[i] || image < 0) continue;
     state_.fractured[i] = state_.fractured[image];
     state_.crack_width[i] = state_.crack_width[image];
+  }
+  for (const MirrorPair& m : cloud_.mirrors) {  // in order: a corner's image is mirrored before it
+    state_.damage[m.point] = state_.damage[m.image];
+    state_.fractured[m.point] = state_.fractured[m.image];
+    state_.crack_width[m.point] = state_.crack_width[m.image];
   }
 }
 
@@ -284,11 +289,14 @@ void Simulation<Dim>::apply_initial_conditions() {
   mirror_velocity(0.0);
 }
 
-// Boundary layers that carry the skeleton's loads (tractions, motions, symmetry) and no-fail
-// regions never fail; a layer with only a pore-water condition (pressure, flux) is ordinary
-// material that breaks like the body, so that it does not tie a crack's faces together where
-// the crack reaches the face (Examples 3-4: the unbreakable side layers held the split plate
-// and it shattered). Pre-cracks are cut before the first step.
+// Boundary layers that carry the skeleton's loads (tractions, motions) and no-fail regions never
+// fail; a layer with only a pore-water condition (pressure, flux) is ordinary material that breaks
+// like the body, so that it does not tie a crack's faces together where the crack reaches the face
+// (Examples 3-4: the unbreakable side layers held the split plate and it shattered). A symmetry
+// layer breaks like the body too: it is the body's mirror image, and a bond across the plane is a
+// bond of the mirrored body (a crack in the plane of symmetry, the penny crack's octant, runs
+// along those bonds; unbreakable, they turned it out of the plane). Pre-cracks are cut before
+// the first step.
 template <int Dim>
 void Simulation<Dim>::set_up_fracture() {
   if (!case_.fracture.enabled) {
@@ -305,14 +313,15 @@ void Simulation<Dim>::set_up_fracture() {
   failure_ = BondFailure<Dim>(params, case_.fracture.precracks);
   for (Index i = 0; i < cloud_.size(); ++i) {
     const int layer = cloud_.layer[i];
-    bool fails = layer < 0 || (case_.boundaries[layer].loads.empty() && !case_.boundaries[layer].symmetry);
+    bool fails = layer < 0 || case_.boundaries[layer].loads.empty();
     for (const auto& r : case_.regions)
       if (r.no_fail && in_region(&r, cloud_, i)) fails = false;
     state_.can_fail[i] = fails ? 1 : 0;
   }
+  for (const MirrorPair& m : cloud_.mirrors) state_.can_fail[m.point] = state_.can_fail[m.image];  // as its image
   failure_.start(cloud_, family_, bonds_, state_);
   failure_.bonds_broken(mesh(), state_, nullptr);
-  mirror_fracture_into_free_layers();
+  mirror_fracture_into_layers();
 }
 
 // A step's breakage and what the bonds it broke change: the skeleton's shape tensors (17), the
@@ -324,7 +333,7 @@ void Simulation<Dim>::fracture_update() {
   if (broken.empty()) return;
   compute_shape_tensors(mesh(), state_, &broken);
   failure_.bonds_broken(mesh(), state_, &broken);
-  mirror_fracture_into_free_layers();
+  mirror_fracture_into_layers();
   if (fluid_) fluid_->bonds_broken(broken);
 }
 

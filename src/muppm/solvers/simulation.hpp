@@ -86,7 +86,7 @@ class Simulation {
   // The crack width (49) or (49') at the current state, by the case's rule.
   void update_crack_width() {
     muppm::update_crack_width(mesh(), state_, failure_.params().normal_opening);
-    mirror_fracture_into_free_layers();
+    mirror_fracture_into_layers();
   }
   double dt() const { return dt_; }
   double time() const { return time_; }
@@ -123,8 +123,10 @@ class Simulation {
   void check_regions() const;
   void detach_traction_free_layers();
   // A traction-free layer (no skeleton, §7) takes its image's fracture state and crack width, so
-  // that a crack which reaches a drained face drains into its layer.
-  void mirror_fracture_into_free_layers();
+  // that a crack which reaches a drained face drains into its layer; a symmetry layer its image's
+  // damage, fracture state and crack width, so that it is the body's mirror image there too (its
+  // own damage counts a family cut off at the layer's outer rows).
+  void mirror_fracture_into_layers();
   void set_up_mirrors();
   void mirror_motion(double t);    // u, theta of the mirrors at t
   void mirror_velocity(double t);  // v, omega of the mirrors at t
