@@ -123,8 +123,6 @@ class CaseReader {
     p.require_positive("radius", crack.radius);
     if (p.has("normal") && std::hypot(crack.normal[0], crack.normal[1], crack.normal[2]) <= 0.0)
       p.error("normal", "a disk pre-crack needs a non-zero normal");
-    for (const char* k : {"origin", "edge_a", "edge_b"})
-      if (p.has(k)) p.error(k, "a disk pre-crack (radius) takes centre, normal and radius, not a parallelogram's keys");
   }
 
   // A rotation: a number in 2-D (about z), a list of 3 in 3-D.

@@ -39,10 +39,11 @@ void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const
     const double lmin = eig.eigenvalues().minCoeff();
     if (s.shape_min_initial[i] == 0.0) s.shape_min_initial[i] = lmin;  // first call: the intact family
     // A point beside a straight crack between two rows keeps exactly half of its initial lambda_min,
-    // the limit itself: the tolerance keeps round-off from deciding (it dropped 87 of Example 2a's
-    // 190 such points, at random, and an octant's crack plane from its quarter's twin).
+    // the limit itself, and loses its correspondence stress: the tolerance keeps round-off from
+    // deciding (it kept 103 of Example 2a's 190 such points, at random, and told an octant's crack
+    // plane from its quarter twin's).
     const bool ok = lmax > 0.0 && lmin > shape_rcond_min * lmax &&
-                    lmin >= shape_retained_min * s.shape_min_initial[i] * (1.0 - shape_limit_tolerance);
+                    lmin > shape_retained_min * s.shape_min_initial[i] * (1.0 + shape_limit_tolerance);
     s.shape_ok[i] = ok ? 1 : 0;
     s.shape_inv[i] = ok ? Mat<Dim>(K.inverse()) : Mat<Dim>::Zero();
   }
