@@ -12,17 +12,15 @@ set -u
 muppm=$1; py=$2; dir=$3; out=$4; case_file=$5; len_tol=$6; width_tol=$7; p_tol=$8
 rm -rf "$out"
 "$muppm" run "$dir/$case_file" --out "$out" --quiet || { echo "FAIL: run"; exit 1; }
-"$py" - "$out" "$len_tol" "$width_tol" "$p_tol" <<'PY'
-import csv, sys
+"$py" - "$out" "$len_tol" "$width_tol" "$p_tol" "$dir" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[5])
+from series_checks import Checks, loglog_slope, series_rows
 out, len_tol, width_tol, p_tol = sys.argv[1], *map(float, sys.argv[2:5])
-rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(f"{out}/series.csv"))]
+rows = series_rows(out)
 horizon, spacing = 0.15, 0.05
 line = rows[0]["tip_y"]
-ok = True
-def check(good, text):
-    global ok
-    ok &= bool(good)
-    print(("ok: " if good else "FAIL: ") + text)
+check = Checks()
 long = [r for r in rows if r["tip_x"] > 5 * horizon]
 check(len(long) >= 3, f"{len(long)} rows with the crack longer than 5 horizons")
 widths, pressures = [], []
@@ -42,11 +40,7 @@ check(abs(mean_dp) < p_tol, f"wellbore pressure {100 * mean_dp:+.1f} % of the K 
 # Trends by least-squares slopes of log(quantity) against log(t) over the rows past 5 horizons (the
 # K vertex: 2/3 and 1/3): a fit over every row, not a comparison of a few, so that a one-spacing
 # advance landing a step earlier or later (round-off) cannot flip it.
-import math
-def slope(key, offset=0.0):
-    xs = [math.log(r["time"]) for r in long]; ys = [math.log(r[key] + offset) for r in long]
-    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
-    return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+def slope(key, offset=0.0): return loglog_slope([r["time"] for r in long], [r[key] + offset for r in long])
 sl, sw = slope("tip_x", 0.5 * spacing), slope("wellbore_width")
 check(0.5 < sl < 0.85, f"length grows as t^{sl:.3f} (K vertex t^0.667; 0.5 .. 0.85)")
 check(0.2 < sw < 0.5, f"wellbore width grows as t^{sw:.3f} (K vertex t^0.333; 0.2 .. 0.5)")
@@ -74,5 +68,5 @@ at_rest = max(lag(b) for a, b in pairs if b["broken_bonds"] == a["broken_bonds"]
 advancing = max(lag(b) for a, b in pairs if b["broken_bonds"] > a["broken_bonds"])
 check(at_rest < 0.02, f"crack volume within {100 * at_rest:.2f} % of the water's between advances from 5 s on (2 %)")
 check(advancing < 0.10, f"crack volume within {100 * advancing:.2f} % of the water's just after an advance (10 %)")
-sys.exit(0 if ok else 1)
+check.finish()
 PY

@@ -11,16 +11,14 @@ set -u
 muppm=$1; py=$2; dir=$3; out=$4; r_tol=$5; w_tol=$6; p_tol=$7
 rm -rf "$out"
 "$muppm" run "$dir/penny.yaml" --out "$out" --quiet || { echo "FAIL: run"; exit 1; }
-"$py" - "$out" "$r_tol" "$w_tol" "$p_tol" <<'PY'
-import csv, math, sys
+"$py" - "$out" "$r_tol" "$w_tol" "$p_tol" "$dir" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[5])
+from series_checks import Checks, loglog_slope, series_rows
 out, r_tol, w_tol, p_tol = sys.argv[1], *map(float, sys.argv[2:5])
-rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(f"{out}/series.csv"))]
+rows = series_rows(out)
 horizon, spacing = 0.3, 0.1
-ok = True
-def check(good, text):
-    global ok
-    ok &= bool(good)
-    print(("ok: " if good else "FAIL: ") + text)
+check = Checks()
 # The fractured points stop about half a spacing short of the front (as V11's tip): the crack's
 # radius is the fractured area's plus half a spacing.
 def radius(r): return r["crack_radius"] + 0.5 * spacing
@@ -38,11 +36,8 @@ for r in late:
 mean_w, mean_p = sum(widths) / len(widths), sum(pressures) / len(pressures)
 check(abs(mean_w) < w_tol, f"centre width {100 * mean_w:+.1f} % of the K vertex over the rows ({100 * w_tol:.0f} %)")
 check(abs(mean_p) < p_tol, f"wellbore pressure {100 * mean_p:+.1f} % of the K vertex over the rows ({100 * p_tol:.0f} %)")
-def slope(key, value):
-    xs = [math.log(r["time"]) for r in late]; ys = [math.log(value(r)) for r in late]
-    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
-    return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
-sr, sw = slope("radius", radius), slope("width", lambda r: r["wellbore_width"])
+def slope(value): return loglog_slope([r["time"] for r in late], [value(r) for r in late])
+sr, sw = slope(radius), slope(lambda r: r["wellbore_width"])
 check(0.25 < sr < 0.55, f"radius grows as t^{sr:.3f} (K vertex t^0.4; 0.25 .. 0.55)")
 check(0.05 < sw < 0.4, f"centre width grows as t^{sw:.3f} (K vertex t^0.2; 0.05 .. 0.4)")
 worst = max(abs(r["water_balance_error"]) for r in rows)
@@ -50,5 +45,5 @@ check(worst < 1e-6, f"fracture water budget closes to {worst:.2e} at every row")
 three = max(abs(r["injected_volume"] - r["fracture_volume"] - r["leaked_off"] - r["compression_storage"]) / r["injected_volume"]
             for r in rows if r["injected_volume"] > 0)
 check(three < 0.02, f"injected = fracture volume + leaked-off + compression storage within {100 * three:.2f} % (2 %)")
-sys.exit(0 if ok else 1)
+check.finish()
 PY

@@ -18,15 +18,13 @@ for part in octant quarter; do
   "$muppm" run "$out/pressure_$part.yaml" --out "$out/pressure-$part" --quiet || { echo "FAIL: run pressure_$part"; exit 1; }
   "$muppm" run "$dir/penny_$part.yaml" --out "$out/injection-$part" --quiet || { echo "FAIL: run penny_$part"; exit 1; }
 done
-"$py" - "$out" <<'PY'
-import csv, sys
+"$py" - "$out" "$dir" <<'PY'
+import sys
+sys.path.insert(0, sys.argv[2])
+from series_checks import Checks, series_rows
 out = sys.argv[1]
-def rows(name): return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(f"{out}/{name}/series.csv"))]
-ok = True
-def check(good, text):
-    global ok
-    ok &= bool(good)
-    print(("ok: " if good else "FAIL: ") + text)
+def rows(name): return series_rows(f"{out}/{name}")
+check = Checks()
 def rel(a, b): return abs(a - b) / max(abs(a), abs(b), 1e-300)
 octant, quarter = rows("pressure-octant"), rows("pressure-quarter")
 check(len(octant) == len(quarter) > 5 and quarter[-1]["strain"] > 0, f"{len(octant)} rows under the crack pressure")
@@ -46,5 +44,5 @@ check(worst < 1e-6, f"injection: crack radius, wellbore width and pressure the s
 check(worst_volume < 1e-6, f"injection: 2 x the octant's fracture water is the quarter's within {worst_volume:.1e} (1e-6)")
 grown = agree[-1]["crack_radius"] > agree[0]["crack_radius"]
 check(grown, f"the crack grew in its plane of symmetry: radius {agree[0]['crack_radius']:.3f} -> {agree[-1]['crack_radius']:.3f} m")
-sys.exit(0 if ok else 1)
+check.finish()
 PY

@@ -190,12 +190,13 @@ inline Rot<2> cross_sum(const Mat<2>& M) { return Rot<2>(M(1, 0) - M(0, 1)); }
 inline Rot<3> cross_sum(const Mat<3>& M) { return Rot<3>(M(2, 1) - M(1, 2), M(0, 2) - M(2, 0), M(1, 0) - M(0, 1)); }
 
 // Whether point i holds a crack reference state (46a)-(46b): a bond between two points without
-// one has the plain work (44), which the lanes make.
+// one has the plain work (44), which the lanes make. Its stress factor sigma^r K^-1 is non-zero
+// only with its strain eps^r, so the strain and the strain's change say it.
 template <int Dim>
 bool has_crack_reference(const SolidState<Dim>& s, Index i) {
   const auto i_ = static_cast<std::size_t>(i);
-  if (i_ >= s.reference_strain.size()) return false;
-  return !(s.reference_shape[i_].isZero(0.0) && s.reference_strain[i_].isZero(0.0) && s.reference_strain_change[i_].isZero(0.0));
+  if (i_ >= s.reference_strain.size()) return false;  // not yet made (update_crack_reference)
+  return !(s.reference_strain[i_].isZero(0.0) && s.reference_strain_change[i_].isZero(0.0));
 }
 
 // What the force pass reads of a neighbour, one record per point: X, u, theta, V, the
@@ -385,7 +386,7 @@ void internal_forces_loop(const SolidMesh<Dim>& mesh, const Stabilization& stab,
       Pack referenced = {};
       if constexpr (with_work) {
         if (work_from_reference) referenced = own[Rec::reference] + other[Rec::reference];
-        const Pack plain_w = work_from_reference ? (referenced == 0.0 ? w : Pack{}) : w;
+        const Pack plain_w = referenced == 0.0 ? w : Pack{};
         add_bond_work_lanes<Dim, Rec>(*work_step, xi, composite, t_net, m_net, own, other, plain_w, step.bond);
       }
       if constexpr (with_work || with_energy) {

@@ -13,12 +13,12 @@ namespace muppm {
 
 // A point carries correspondence stress only while its shape tensor K_i is well conditioned
 // (formulation.md §2): lambda_min(K_i) >= shape_rcond_min lambda_max(K_i), and, once bonds break,
-// lambda_min(K_i) >= shape_retained_min lambda_min(K_i at t = 0). The second keeps a damaged point
-// no stiffer than a free-surface point of the intact body, for which the stable step holds. A
-// point beside a crack along a grid plane sits on the second limit (half its family cut) and loses
-// its correspondence stress: the limit is raised by shape_limit_tolerance, so that round-off does
-// not decide (keeping them instead stiffened a pressurised Griffith crack: −5.9 % of Sneddon's
-// opening against −4.1 %).
+// lambda_min(K_i) > shape_retained_min lambda_min(K_i at t = 0) (1 + shape_limit_tolerance). The
+// second keeps a damaged point no stiffer than a free-surface point of the intact body, for which
+// the stable step holds. A point beside a crack along a grid plane sits on the second limit (half
+// its family cut) and loses its correspondence stress: the tolerance raises the limit so that
+// round-off does not decide (keeping them instead stiffened a pressurised Griffith crack: −5.9 %
+// of Sneddon's opening against −4.1 %).
 inline constexpr double shape_rcond_min = 1e-2;
 inline constexpr double shape_retained_min = 0.5;
 inline constexpr double shape_limit_tolerance = 1e-9;
