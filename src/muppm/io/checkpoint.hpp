@@ -8,7 +8,7 @@
 
 namespace muppm {
 
-inline constexpr std::uint32_t checkpoint_format_version = 2;
+inline constexpr std::uint32_t checkpoint_format_version = 3;
 
 struct Checkpoint {
   std::string case_text;  // the resolved case (YAML) of the run that wrote it

@@ -48,13 +48,14 @@ class FractureStep {
   Index unknown_of(Index j) const { return sys_.unknown[stand_in(j)]; }
   double conductance(Index i, Index j, Index b) const;
   void link_pairs();
-  double start(Eigen::VectorXd& p);
+  void start(Eigen::VectorXd& p, Eigen::VectorXd& water_scale);
   double water(std::size_t m, double q) const;
   double capacity(std::size_t m, double q) const;
   double pressure_of(const Eigen::VectorXd& q, Index j) const {
     return unknown_of(j) >= 0 ? q[unknown_of(j)] : f_.fracture_pressure[j];
   }
   void residual(const Eigen::VectorXd& q, Eigen::VectorXd& r) const;
+  void prepare_pattern();
   void factorize_jacobian(const Eigen::VectorXd& q);
   void store(const Eigen::VectorXd& p);
 
@@ -127,14 +128,13 @@ void FractureStep<Dim>::link_pairs() {
   sys_.link_begin[points_.size()] = sys_.links.size();
 }
 
-// The pressures and water contents of the step's start; returns the water scale (the largest
-// fracture space's V A / h), which sets the tolerance.
+// The pressures and water contents of the step's start, and each unknown's water scale V A / h
+// (its fracture space, at least the residual aperture's), which sets its tolerance.
 template <int Dim>
-double FractureStep<Dim>::start(Eigen::VectorXd& p) {
+void FractureStep<Dim>::start(Eigen::VectorXd& p, Eigen::VectorXd& water_scale) {
   const auto& V = mesh_.cloud.volume;
   water_start_.resize(points_.size());
   p_start_.resize(points_.size());
-  double water_scale = 0.0;
   for (std::size_t m = 0; m < points_.size(); ++m) {
     const Index i = points_[m];
     p_start_[m] = f_.fracture_pressure[i];
@@ -142,9 +142,8 @@ double FractureStep<Dim>::start(Eigen::VectorXd& p) {
                                  : fracture_water(spec_, ctx_.spacing, f_.fracture_fraction[i], f_.fracture_pressure[i]);
     if (sys_.unknown[i] < 0) continue;
     p[sys_.unknown[i]] = f_.fracture_pressure[i];
-    water_scale = std::max(water_scale, V[i] * std::max(f_.fracture_fraction[i], 1e-12) / h_);
+    water_scale[sys_.unknown[i]] = V[i] * std::max({f_.fracture_fraction[i], floor_fraction_, 1e-12}) / h_;
   }
-  return water_scale;
 }
 
 template <int Dim>
@@ -187,28 +186,65 @@ void FractureStep<Dim>::residual(const Eigen::VectorXd& q, Eigen::VectorXd& r) c
   }
 }
 
-// The Jacobian at q: storage slope / h + exchange on the diagonal, the pair conductances.
+// The Jacobian's sparsity pattern (fixed within a step, and from step to step while the fracture
+// spaces and their links are the same): made, with the LDLT's symbolic analysis, only when the
+// step's structure differs from the last one's; the factorisations write values in place.
+template <int Dim>
+void FractureStep<Dim>::prepare_pattern() {
+  std::vector<Index> key;
+  key.reserve(sys_.links.size() + points_.size());
+  for (std::size_t m = 0; m < points_.size(); ++m) {
+    key.push_back(sys_.unknown[points_[m]]);
+    for (std::size_t l = sys_.link_begin[m]; l < sys_.link_begin[m + 1]; ++l) key.push_back(unknown_of(sys_.links[l].neighbor));
+  }
+  if (key == sys_.pattern_key && sys_.matrix.rows() == count_) return;
+  sys_.pattern_key = std::move(key);
+  sys_.entries.clear();
+  for (std::size_t m = 0; m < points_.size(); ++m) {
+    const Index row = sys_.unknown[points_[m]];
+    if (row < 0) continue;
+    for (std::size_t l = sys_.link_begin[m]; l < sys_.link_begin[m + 1]; ++l)
+      if (const Index column = unknown_of(sys_.links[l].neighbor); column >= 0) sys_.entries.emplace_back(row, column, 0.0);
+    sys_.entries.emplace_back(row, row, 0.0);
+  }
+  Eigen::SparseMatrix<double>& a = sys_.matrix;
+  a.resize(count_, count_);
+  a.setFromTriplets(sys_.entries.begin(), sys_.entries.end());
+  a.makeCompressed();
+  const auto entry = [&a](Index row, Index column) {  // column-major: the rows of a column are sorted
+    const int* rows = a.innerIndexPtr();
+    return static_cast<Index>(std::lower_bound(rows + a.outerIndexPtr()[column], rows + a.outerIndexPtr()[column + 1], row) -
+                              rows);
+  };
+  sys_.link_entry.assign(sys_.links.size(), -1);
+  sys_.diagonal_entry.assign(points_.size(), -1);
+  for (std::size_t m = 0; m < points_.size(); ++m) {
+    const Index row = sys_.unknown[points_[m]];
+    if (row < 0) continue;
+    for (std::size_t l = sys_.link_begin[m]; l < sys_.link_begin[m + 1]; ++l)
+      if (const Index column = unknown_of(sys_.links[l].neighbor); column >= 0) sys_.link_entry[l] = entry(row, column);
+    sys_.diagonal_entry[m] = entry(row, row);
+  }
+  sys_.solver.analyzePattern(a);
+}
+
+// The Jacobian at q: storage slope / h + exchange on the diagonal, the pair conductances; a pair
+// that meets one column twice (a layer point and its image) adds up there in the links' order.
 template <int Dim>
 void FractureStep<Dim>::factorize_jacobian(const Eigen::VectorXd& q) {
   const auto& V = mesh_.cloud.volume;
-  sys_.entries.clear();
+  double* values = sys_.matrix.valuePtr();
+  std::fill(values, values + sys_.matrix.nonZeros(), 0.0);
   for (std::size_t m = 0; m < points_.size(); ++m) {
     const Index i = points_[m], row = sys_.unknown[i];
     if (row < 0) continue;
     double diagonal = V[i] * capacity(m, q[row]) / h_ + exchange_factor_ * f_.mobility[i] * V[i];
     for (std::size_t l = sys_.link_begin[m]; l < sys_.link_begin[m + 1]; ++l) {
-      const Index j = sys_.links[l].neighbor;
       const double k = sys_.links[l].conductance;
       diagonal += k;
-      if (unknown_of(j) >= 0) sys_.entries.emplace_back(row, unknown_of(j), -k);
+      if (sys_.link_entry[l] >= 0) values[sys_.link_entry[l]] -= k;
     }
-    sys_.entries.emplace_back(row, row, diagonal);
-  }
-  sys_.matrix.resize(count_, count_);
-  sys_.matrix.setFromTriplets(sys_.entries.begin(), sys_.entries.end());
-  if (sys_.analysed_points != points_) {  // the pattern follows from the set of fracture points
-    sys_.solver.analyzePattern(sys_.matrix);
-    sys_.analysed_points = points_;
+    values[sys_.diagonal_entry[m]] += diagonal;
   }
   sys_.solver.factorize(sys_.matrix);
   if (sys_.solver.info() != Eigen::Success) throw InstabilityError("the implicit fracture-flow system could not be factorised");
@@ -242,25 +278,33 @@ void FractureStep<Dim>::run() {
   count_ = number_unknowns();
   sys_.last_iterations = 0;
   sys_.last_factorizations = 0;
+  sys_.last_evaluations = 0;
   if (count_ == 0) return finish_fracture_step(mesh_, ctx_, points_, f_);
   stand_in_layers();
   link_pairs();
-  Eigen::VectorXd p(count_), r(count_);
-  const double water_scale = start(p);
+  prepare_pattern();
+  Eigen::VectorXd p(count_), r(count_), water_scale(count_);
+  start(p, water_scale);
+  // Converged when no point's water content is off by more than 1e-10 of its own fracture space,
+  // or of a hundredth of the largest where its own is smaller (round-off in its flows sets a
+  // floor). With 1e-9 of the largest for all, the small new spaces at the tips were so loosely
+  // converged that Example 4's broken bonds at 2 ms moved by 10 % with the line search's path.
+  water_scale = water_scale.cwiseMax(0.01 * water_scale.maxCoeff());
   residual(p, r);
-  // Converged when no point's water content is off by more than 1e-9 of its fracture space.
   constexpr int max_iterations = 200;
+  constexpr double tolerance = 1e-10;
   const NewtonResult result = convex_newton(
       p, r, [this](const Eigen::VectorXd& q, Eigen::VectorXd& out) { residual(q, out); },
       [this](const Eigen::VectorXd& q) { factorize_jacobian(q); },
-      [this](const Eigen::VectorXd& rhs) -> Eigen::VectorXd { return sys_.solver.solve(rhs); }, 1e-9 * water_scale,
+      [this](const Eigen::VectorXd& rhs) -> Eigen::VectorXd { return sys_.solver.solve(rhs); }, water_scale, tolerance,
       max_iterations);
-  if (result.residual > 1e-6 * water_scale)
+  if (result.residual > 1e-6)
     throw InstabilityError(
         fmt::format("the implicit fracture-flow step did not converge in {} iterations (water content "
-                    "residual {:.3g} of the fracture space)",
-                    max_iterations, result.residual / std::max(water_scale, 1e-300)));
+                    "residual {:.3g} of a fracture space)",
+                    max_iterations, result.residual));
   sys_.last_iterations = result.iterations;
+  sys_.last_evaluations = 1 + result.evaluations;
   store(p);
 }
 

@@ -26,14 +26,18 @@ struct FractureSystem {
   };
   std::vector<Link> links;
   std::vector<std::size_t> link_begin;
+  // The Jacobian's sparsity pattern, kept while the step's structure is the same: as its key, per
+  // point of the step its unknown and its links' columns (-1: not an unknown); where each link's
+  // conductance and each point's diagonal go among the matrix's values; the triplets that made it.
+  std::vector<Index> pattern_key, link_entry, diagonal_entry;
   std::vector<Eigen::Triplet<double>> entries;
   std::vector<Index> unknown;  // point -> unknown, -1 when the point is not one
   std::vector<Index> image;    // symmetry-layer point -> the body point it stands for, else -1
   Eigen::SparseMatrix<double> matrix;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
-  int last_iterations = 0;             // Newton iterations of the last step
-  int last_factorizations = 0;         // of which refactorised the Jacobian
-  std::vector<Index> analysed_points;  // the points of the solver's symbolic analysis
+  int last_iterations = 0;      // Newton iterations of the last step
+  int last_factorizations = 0;  // of which refactorised the Jacobian
+  int last_evaluations = 0;     // residuals of the last step, its line searches' included
 };
 
 template <int Dim>

@@ -386,6 +386,7 @@ void PoreFluid<Dim>::redistribute(double t, double dt, const SolidMesh<Dim>& mes
   implicit_fracture_step(spec(), mesh, ctx_, fracture_points_, dt, system_, state_, false);
   fracture_iterations_ += system_.last_iterations;
   fracture_factorizations_ += system_.last_factorizations;
+  fracture_evaluations_ += system_.last_evaluations;
   add_boundary_outflow(mesh, dt);
   apply_images(t);  // the mirrors' fracture pressures from the redistributed water
 }
@@ -436,6 +437,7 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
     max_fracture_iterations_ = std::max(max_fracture_iterations_, system_.last_iterations);
     fracture_iterations_ += system_.last_iterations;
     fracture_factorizations_ += system_.last_factorizations;
+    fracture_evaluations_ += system_.last_evaluations;
     for (Index m = 0; m < count; ++m) state_.exchange_integral[points[m]] = h * state_.exchange[points[m]];
     add_boundary_outflow(mesh, h);
     fracture_steps = 0;

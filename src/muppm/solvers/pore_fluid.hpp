@@ -107,6 +107,7 @@ class PoreFluid {
   long fracture_iterations() const { return fracture_iterations_; }
   const BulkSystem& bulk_system() const { return bulk_system_; }  // the implicit bulk step's solver and counts
   long fracture_factorizations() const { return fracture_factorizations_; }
+  long fracture_evaluations() const { return fracture_evaluations_; }  // of the residual, line searches included
   double last_stable_step() const { return last_stable_step_; }
   // The largest stiffness S_r^2 / C the water can add to the skeleton (undrained): K_w / phi for
   // compressible water (S_r <= 1, C >= phi S_r / K_w); for incompressible water the largest value
@@ -139,6 +140,7 @@ class PoreFluid {
     ar("fracture_set_changed", fracture_set_changed_), ar("last_substeps", last_substeps_);
     ar("max_substeps", max_substeps_), ar("max_fracture_iterations", max_fracture_iterations_);
     ar("fracture_iterations", fracture_iterations_), ar("fracture_factorizations", fracture_factorizations_);
+    ar("fracture_evaluations", fracture_evaluations_);
     ar("last_stable_step", last_stable_step_), ar("water_work", water_work_);
   }
 
@@ -201,7 +203,7 @@ class PoreFluid {
   bool fracture_set_changed_ = false;
   int last_substeps_ = 0, max_substeps_ = 0;
   int max_fracture_iterations_ = 0;
-  long fracture_iterations_ = 0, fracture_factorizations_ = 0;
+  long fracture_iterations_ = 0, fracture_factorizations_ = 0, fracture_evaluations_ = 0;
   double last_stable_step_ = 0.0;
   double water_work_ = 0.0;
 };

@@ -394,8 +394,10 @@ class Runner {
                       fluid->max_substeps(), fluid->last_substeps(), fluid->last_stable_step()));
     if (const auto* fluid = sim_.fluid(); fluid && case_.fluid_numerics.fracture_implicit && fluid->fracture_iterations() > 0)
       log_.push_back(
-          fmt::format("implicit fracture flow: {} Newton iterations in all ({} factorisations), at most {} in one step",
-                      fluid->fracture_iterations(), fluid->fracture_factorizations(), fluid->max_fracture_iterations()));
+          fmt::format("implicit fracture flow: {} Newton iterations in all ({} factorisations, {} residuals with the line "
+                      "searches'), at most {} in one step",
+                      fluid->fracture_iterations(), fluid->fracture_factorizations(), fluid->fracture_evaluations(),
+                      fluid->max_fracture_iterations()));
     if (const auto* fluid = sim_.fluid(); fluid && fluid->bulk_system().solves > 0) {
       const BulkSystem& bulk = fluid->bulk_system();
       log_.push_back(fmt::format("implicit bulk flow: BiCGSTAB {} solves, {} iterations in all, at most {} in one solve",
