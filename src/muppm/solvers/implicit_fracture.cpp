@@ -55,6 +55,8 @@ class FractureStep {
     return unknown_of(j) >= 0 ? q[unknown_of(j)] : f_.fracture_pressure[j];
   }
   void residual(const Eigen::VectorXd& q, Eigen::VectorXd& r) const;
+  template <class Visit>
+  void each_entry(Visit&& visit) const;
   void prepare_pattern();
   void factorize_jacobian(const Eigen::VectorXd& q);
   void store(const Eigen::VectorXd& p);
@@ -186,45 +188,48 @@ void FractureStep<Dim>::residual(const Eigen::VectorXd& q, Eigen::VectorXd& r) c
   }
 }
 
+// Visits every entry of the step's Jacobian in the order the factorisation adds to them, as
+// (the point's place m in the step, link index, row, column): per point with an unknown, its links
+// to unknowns, then its diagonal (link index -1).
+template <int Dim>
+template <class Visit>
+void FractureStep<Dim>::each_entry(Visit&& visit) const {
+  for (std::size_t m = 0; m < points_.size(); ++m) {
+    const Index row = sys_.unknown[points_[m]];
+    if (row < 0) continue;
+    for (std::size_t l = sys_.link_begin[m]; l < sys_.link_begin[m + 1]; ++l)
+      if (const Index column = unknown_of(sys_.links[l].neighbor); column >= 0) visit(m, static_cast<Index>(l), row, column);
+    visit(m, Index{-1}, row, row);
+  }
+}
+
 // The Jacobian's sparsity pattern (fixed within a step, and from step to step while the fracture
 // spaces and their links are the same): made, with the LDLT's symbolic analysis, only when the
-// step's structure differs from the last one's; the factorisations write values in place.
+// step's points and links differ from the last one's; the factorisations write values in place.
 template <int Dim>
 void FractureStep<Dim>::prepare_pattern() {
-  std::vector<Index> key;
-  key.reserve(sys_.links.size() + points_.size());
-  for (std::size_t m = 0; m < points_.size(); ++m) {
+  std::vector<Index>& key = sys_.next_pattern_key;  // kept between steps: no allocation per step
+  key.clear();
+  for (std::size_t m = 0; m < points_.size(); ++m) {  // every link, those to prescribed points too
     key.push_back(sys_.unknown[points_[m]]);
     for (std::size_t l = sys_.link_begin[m]; l < sys_.link_begin[m + 1]; ++l) key.push_back(unknown_of(sys_.links[l].neighbor));
   }
   if (key == sys_.pattern_key && sys_.matrix.rows() == count_) return;
-  sys_.pattern_key = std::move(key);
+  std::swap(key, sys_.pattern_key);
   sys_.entries.clear();
-  for (std::size_t m = 0; m < points_.size(); ++m) {
-    const Index row = sys_.unknown[points_[m]];
-    if (row < 0) continue;
-    for (std::size_t l = sys_.link_begin[m]; l < sys_.link_begin[m + 1]; ++l)
-      if (const Index column = unknown_of(sys_.links[l].neighbor); column >= 0) sys_.entries.emplace_back(row, column, 0.0);
-    sys_.entries.emplace_back(row, row, 0.0);
-  }
+  each_entry([this](std::size_t, Index, Index row, Index column) { sys_.entries.emplace_back(row, column, 0.0); });
   Eigen::SparseMatrix<double>& a = sys_.matrix;
   a.resize(count_, count_);
   a.setFromTriplets(sys_.entries.begin(), sys_.entries.end());
   a.makeCompressed();
-  const auto entry = [&a](Index row, Index column) {  // column-major: the rows of a column are sorted
-    const int* rows = a.innerIndexPtr();
-    return static_cast<Index>(std::lower_bound(rows + a.outerIndexPtr()[column], rows + a.outerIndexPtr()[column + 1], row) -
-                              rows);
-  };
   sys_.link_entry.assign(sys_.links.size(), -1);
   sys_.diagonal_entry.assign(points_.size(), -1);
-  for (std::size_t m = 0; m < points_.size(); ++m) {
-    const Index row = sys_.unknown[points_[m]];
-    if (row < 0) continue;
-    for (std::size_t l = sys_.link_begin[m]; l < sys_.link_begin[m + 1]; ++l)
-      if (const Index column = unknown_of(sys_.links[l].neighbor); column >= 0) sys_.link_entry[l] = entry(row, column);
-    sys_.diagonal_entry[m] = entry(row, row);
-  }
+  each_entry([this, &a](std::size_t m, Index l, Index row, Index column) {
+    const int* rows = a.innerIndexPtr();  // column-major: the rows of a column are sorted
+    const auto at =
+        static_cast<Index>(std::lower_bound(rows + a.outerIndexPtr()[column], rows + a.outerIndexPtr()[column + 1], row) - rows);
+    (l >= 0 ? sys_.link_entry[static_cast<std::size_t>(l)] : sys_.diagonal_entry[m]) = at;
+  });
   sys_.solver.analyzePattern(a);
 }
 

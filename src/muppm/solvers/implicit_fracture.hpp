@@ -27,9 +27,10 @@ struct FractureSystem {
   std::vector<Link> links;
   std::vector<std::size_t> link_begin;
   // The Jacobian's sparsity pattern, kept while the step's structure is the same: as its key, per
-  // point of the step its unknown and its links' columns (-1: not an unknown); where each link's
-  // conductance and each point's diagonal go among the matrix's values; the triplets that made it.
-  std::vector<Index> pattern_key, link_entry, diagonal_entry;
+  // point of the step its unknown and its links' columns (-1: not an unknown), and the next
+  // step's, being compared; where each link's conductance and each point's diagonal go among the
+  // matrix's values (-1: a link to a prescribed point); the triplets that made it.
+  std::vector<Index> pattern_key, next_pattern_key, link_entry, diagonal_entry;
   std::vector<Eigen::Triplet<double>> entries;
   std::vector<Index> unknown;  // point -> unknown, -1 when the point is not one
   std::vector<Index> image;    // symmetry-layer point -> the body point it stands for, else -1

@@ -384,9 +384,7 @@ void PoreFluid<Dim>::redistribute(double t, double dt, const SolidMesh<Dim>& mes
   update_crack_compliance(mesh);
   if (fracture_points_.empty()) return;
   implicit_fracture_step(spec(), mesh, ctx_, fracture_points_, dt, system_, state_, false);
-  fracture_iterations_ += system_.last_iterations;
-  fracture_factorizations_ += system_.last_factorizations;
-  fracture_evaluations_ += system_.last_evaluations;
+  count_fracture_step();
   add_boundary_outflow(mesh, dt);
   apply_images(t);  // the mirrors' fracture pressures from the redistributed water
 }
@@ -435,9 +433,7 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
   if (setup_.numerics.fracture_implicit && fracture_steps > 0) {  // none when empty or the crack pressure is prescribed
     implicit_fracture_step(spec(), mesh, ctx_, points, h, system_, state_);
     max_fracture_iterations_ = std::max(max_fracture_iterations_, system_.last_iterations);
-    fracture_iterations_ += system_.last_iterations;
-    fracture_factorizations_ += system_.last_factorizations;
-    fracture_evaluations_ += system_.last_evaluations;
+    count_fracture_step();
     for (Index m = 0; m < count; ++m) state_.exchange_integral[points[m]] = h * state_.exchange[points[m]];
     add_boundary_outflow(mesh, h);
     fracture_steps = 0;

@@ -165,6 +165,12 @@ class PoreFluid {
                      : fracture_water(spec(), ctx_.spacing, state_.fracture_fraction[i], state_.fracture_pressure[i]);
   }
   void update_crack_compliance(const SolidMesh<Dim>& mesh);
+  // The last implicit fracture step's Newton counts into the run's totals (run.log).
+  void count_fracture_step() {
+    fracture_iterations_ += system_.last_iterations;
+    fracture_factorizations_ += system_.last_factorizations;
+    fracture_evaluations_ += system_.last_evaluations;
+  }
   void register_fractures(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid, bool initial);
   void add_boundary_outflow(const SolidMesh<Dim>& mesh, double h);  // budget: h x the fracture outflow
   void compute_bulk_flow(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid);
