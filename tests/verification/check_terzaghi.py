@@ -47,18 +47,19 @@ drainage = H / 2 if double_drained else H  # the longest path to a drained face
 p0 = a_q * sigma / (C + a_p)
 
 
-def step_solution(z, t):  # z: distance from the nearest drained face
-    if t <= 0:
-        return 1.0
-    k = np.arange(400)
-    Mk = np.pi * (2 * k + 1) / 2
-    return float(np.sum(2 / Mk * np.sin(Mk * z / drainage) * np.exp(-Mk**2 * cv * t / drainage**2)))
+MODES = np.pi * (2 * np.arange(400) + 1) / 2  # M_k of the series
 
 
 def reference(y, t):
-    z = min(H - y, y) if double_drained else (H - y if top_drained else y)
-    taus = np.linspace(0, min(t, ramp), 201)
-    return p0 * np.mean([step_solution(z, t - s) for s in taus]) * min(t, ramp) / ramp
+    """The pressures at heights y (an array) under the ramped load: the step load's series
+    p / p0 = sum_k 2 / M_k sin(M_k z / L) exp(-M_k^2 c_v t / L^2), z the distance from the nearest
+    drained face, averaged over the ramp's start times (superposition; 1 where t - s <= 0)."""
+    z = np.minimum(H - y, y) if double_drained else (H - y if top_drained else y)
+    lags = t - np.linspace(0, min(t, ramp), 201)
+    running = lags[lags > 0]
+    decay = (2 / MODES * np.exp(-np.outer(running, MODES**2) * cv / drainage**2)).sum(axis=0)
+    mean = (np.sin(np.outer(z, MODES) / drainage) @ decay + (len(lags) - len(running))) / len(lags)
+    return p0 * mean * min(t, ramp) / ramp
 
 
 failed = False
@@ -73,9 +74,8 @@ for ds in ET.parse(f"{run}/fields.pvd").getroot().iter("DataSet"):
     X = vtk_to_numpy(out.GetPoints().GetData())
     p = vtk_to_numpy(out.GetPointData().GetArray("pore_pressure"))
     body = (X[:, 0] > 0) & (X[:, 0] < W) & (X[:, 1] > 0) & (X[:, 1] < H)
-    cache = {}
-    errors = [abs(pp - cache.setdefault(y, reference(y, t))) / p0 for y, pp in zip(X[body, 1], p[body])]
-    worst = max(errors)
+    errors = np.abs(p[body] - reference(X[body, 1].astype(float), t)) / p0
+    worst = errors.max()
     ok = worst <= bound
     failed |= not ok
     print(f"T_v = {cv * t / drainage**2:.3f}: largest |p - p_series| / p0 = {worst:.4f} over {len(errors)} points "

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "muppm/core/error.hpp"
+#include "muppm/io/atomic_file.hpp"
 #include "muppm/io/case.hpp"
 #include "muppm/solvers/run_case.hpp"
 #include "muppm_git_version.hpp"
@@ -46,6 +47,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   CLI::App* check = app.add_subcommand("check", "validate a case and report every error with its line and key");
   check->add_option("case", check_file, "case file (YAML)")->required();
+  std::string resolved_file;
+  check->add_option("--resolved", resolved_file, "write the resolved case (every default filled in, as a run's case.yaml) here");
 
   CLI11_PARSE(app, argc, argv);
 
@@ -68,6 +71,7 @@ int main(int argc, char** argv) {
     } else if (*check) {
       muppm::Case c = muppm::read_case_file(check_file);
       muppm::check_case(c);
+      if (!resolved_file.empty()) muppm::write_file_atomic(resolved_file, muppm::resolved_case_file_text(c));
       fmt::print("{}: ok\n", check_file);
     }
   } catch (const muppm::InterruptedError& e) {

@@ -168,6 +168,9 @@ class CaseReader {
     auto box = read_box(r, "box");
     auto spacing = r.maybe_number("spacing");
     auto points = r.maybe_numbers("points", static_cast<std::size_t>(dim()));
+    // What a resolved case says of the grid: ignored on input, written again below from points.
+    r.mark_known("spacing_resolved");
+    if (r.has("spacing_resolved")) r.node().remove("spacing_resolved");
     if (dim() == 2) {
       c_.thickness = r.number("thickness", 1.0);
       r.require_positive("thickness", c_.thickness);
@@ -837,7 +840,7 @@ class CaseReader {
     const std::string bulk_solver = r.string("bulk_solver", "auto");
     if (bulk_solver != "auto" && bulk_solver != "direct" && bulk_solver != "iterative")
       r.error("bulk_solver", fmt::format("unknown bulk_solver '{}' (auto, direct or iterative)", bulk_solver));
-    else if (solver_given && !c_.fluid_numerics.bulk_implicit)
+    else if (solver_given && bulk_solver != "auto" && !c_.fluid_numerics.bulk_implicit)
       r.error("bulk_solver", "a solver of the implicit bulk step: needs bulk_flow: implicit");
     c_.fluid_numerics.bulk_iterative = bulk_solver == "iterative" || (bulk_solver == "auto" && dim() == 3);
     c_.fluid_numerics.safety = r.number("safety", 0.5);

@@ -216,10 +216,7 @@ class Runner {
     out << case_.resolved;
     return out.c_str();
   }
-  void write_resolved_case() {
-    write_file_atomic(dir_ + "/case.yaml", std::string("# resolved case: every default filled in by muppm ") + MUPPM_VERSION +
-                                               "\n" + resolved_case_text() + "\n");
-  }
+  void write_resolved_case() { write_file_atomic(dir_ + "/case.yaml", resolved_case_file_text(case_)); }
 
   // Checkpoint and restart (docs/restart.md): the solver's state and what the outputs remember
   // (the log, the series rows, the snapshots written, the tip history, the crack profile).
@@ -690,6 +687,12 @@ void check_case(const Case& c) {
     Simulation<2> sim(c);
   else
     Simulation<3> sim(c);
+}
+
+std::string resolved_case_file_text(const Case& c) {
+  YAML::Emitter out;
+  out << c.resolved;
+  return std::string("# resolved case: every default filled in by muppm ") + MUPPM_VERSION + "\n" + out.c_str() + "\n";
 }
 
 }  // namespace muppm
