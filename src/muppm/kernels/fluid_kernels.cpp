@@ -119,21 +119,60 @@ void compute_fracture_norm(const SolidMesh<Dim>& mesh, FluidState<Dim>& f) {
   }
 }
 
+namespace {
+
+// What the potential gradient reads of a neighbour, one record per point: X, V, p.
 template <int Dim>
-void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, FluidState<Dim>& f) {
+struct GradientRecord {
+  static constexpr int x = 0, volume = Dim, pressure = Dim + 1;
+  static constexpr int size = (Dim + 2 + lanes::width - 1) / lanes::width * lanes::width;
+};
+
+}  // namespace
+
+// Four points at a time, one per lane (kernels/point_lanes.hpp), each summing its bonds in the
+// family's order with the scalar loop's operations.
+template <int Dim>
+void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, FluidState<Dim>& f,
+                                std::vector<double>* scratch) {
+  using lanes::Pack;
+  using Rec = GradientRecord<Dim>;
+  constexpr int W = lanes::width;
   const auto [X, V, fam, n] = point_loop(mesh);
+  std::vector<double> local;
+  std::vector<double>& records = scratch ? *scratch : local;
+  lanes::fill_records(records, n, Rec::size, [&](Index i, double* r) {
+    std::copy_n(X[i].data(), Dim, r + Rec::x);
+    r[Rec::volume] = V[i];
+    r[Rec::pressure] = f.pressure[i];
+  });
+  const Index groups = (n + W - 1) / W;
 #pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    Vec<Dim> sum = Vec<Dim>::Zero();
-    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
-      const Index j = fam.neighbor[b];
-      const Vec<Dim> xi = X[j] - X[i];
+  for (Index g = 0; g < groups; ++g) {
+    const lanes::Group lane = lanes::group_at(fam, g * W, n, [](Index) { return true; });
+    Pack own[Rec::size];
+    lanes::gather_records(records, lane.point, own);
+    Pack sum[Dim] = {};
+    for (Index t = 0; t < lane.longest; ++t) {
+      const lanes::Step step = lanes::step_at(lane, fam, t, [](Index, Index) { return true; });
+      Pack other[Rec::size];
+      lanes::gather_records(records, step.neighbour, other);
+      Pack xi[Dim];
+      for (int d = 0; d < Dim; ++d) xi[d] = other[Rec::x + d] - own[Rec::x + d];
+      Pack fall = ctx.water_weight[0] * xi[0];
+      for (int d = 1; d < Dim; ++d) fall += ctx.water_weight[d] * xi[d];
       // Phi_j - Phi_i with Phi = p - rho_w g . X (the potential of (24)).
-      const double dphi = (f.pressure[j] - f.pressure[i]) - ctx.water_weight.dot(xi);
-      sum += (fam.influence(b) * V[j] * dphi) * xi;
+      const Pack dphi = (other[Rec::pressure] - own[Rec::pressure]) - fall;
+      const Pack scale = step.w() * other[Rec::volume] * dphi;
+      for (int d = 0; d < Dim; ++d) sum[d] += scale * xi[d];
     }
-    f.gradient[i] = f.shape_inv[i] * sum;        // (20)
-    f.flux[i] = -f.mobility[i] * f.gradient[i];  // (24)
+    for (int k = 0; k < W && g * W + k < n; ++k) {
+      const Index i = g * W + k;
+      Vec<Dim> s;
+      for (int d = 0; d < Dim; ++d) s[d] = sum[d][k];
+      f.gradient[i] = f.shape_inv[i] * s;          // (20)
+      f.flux[i] = -f.mobility[i] * f.gradient[i];  // (24)
+    }
   }
 }
 
@@ -375,18 +414,27 @@ void crack_pressure_seen(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, s
   const auto& V = mesh.cloud.volume;
   const Family& fam = mesh.family;
   const Index n = mesh.cloud.size();
-  crack.resize(n);
-  if (std::find(f.has_fracture.begin(), f.has_fracture.end(), 1) == f.has_fracture.end()) {  // no crack anywhere
-    std::fill(crack.begin(), crack.end(), std::numeric_limits<double>::quiet_NaN());
-    return;
+  constexpr double none = std::numeric_limits<double>::quiet_NaN();
+  crack.assign(n, none);
+  // Only a point that a fractured point reaches over a bond that is not intact (the flags are
+  // symmetric) can have a broken bond to one: those are marked with 0 first (the fractured points
+  // are few, the points without a broken bond many), and only they walk their bonds below.
+  bool any_fracture = false;
+  for (Index j = 0; j < n; ++j) {
+    if (!f.has_fracture[j]) continue;
+    any_fracture = true;
+    for (Index b = fam.begin(j); b < fam.end(j); ++b)
+      if (!mesh.bonds.intact[b] && !f.has_fracture[fam.neighbor[b]]) crack[fam.neighbor[b]] = 0.0;
   }
+  if (!any_fracture) return;
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
-    crack[i] = std::numeric_limits<double>::quiet_NaN();
     if (f.has_fracture[i]) {
       crack[i] = f.fracture_saturation[i] * f.fracture_pressure[i];
       continue;
     }
+    if (std::isnan(crack[i])) continue;  // no broken bond to a fractured point
+    crack[i] = none;
     double weighted = 0.0, weight = 0.0;
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       const Index j = fam.neighbor[b];
@@ -404,11 +452,13 @@ void crack_pressure_seen(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, s
 namespace {
 
 // What the pore forces read of a neighbour, one record per point: X, V, the bulk load's
-// (S p) K^-1, the crack pressure it sees (0 where none) and, in the blocks after, K^p^-1.
+// (S p) K^-1, the crack pressure it sees (0 where none; in 2-D in the first block's free slot, so
+// that a bond without a crack reads two blocks) and, in the blocks after, K^p^-1.
 template <int Dim>
 struct PoreRecord {
-  static constexpr int x = 0, volume = Dim, load_shape = 4, crack = 4 + Dim * Dim;
-  static constexpr int bulk_blocks = (crack + 1 + lanes::width - 1) / lanes::width;
+  static constexpr int x = 0, volume = Dim, load_shape = 4, crack = Dim == 2 ? 3 : 4 + Dim * Dim;
+  static constexpr int bulk_end = std::max(crack + 1, load_shape + Dim * Dim);  // what a bond reads without a crack
+  static constexpr int bulk_blocks = (bulk_end + lanes::width - 1) / lanes::width;
   static constexpr int fluid_shape = bulk_blocks * lanes::width;
   static constexpr int size = fluid_shape + (Dim * Dim + lanes::width - 1) / lanes::width * lanes::width;
 };
@@ -517,8 +567,8 @@ template void update_fluid_constitutive<3>(const FluidSpec&, const FluidContext<
                                            std::vector<double>*);
 template void compute_fracture_norm<2>(const SolidMesh<2>&, FluidState<2>&);
 template void compute_fracture_norm<3>(const SolidMesh<3>&, FluidState<3>&);
-template void compute_potential_gradient<2>(const SolidMesh<2>&, const FluidContext<2>&, FluidState<2>&);
-template void compute_potential_gradient<3>(const SolidMesh<3>&, const FluidContext<3>&, FluidState<3>&);
+template void compute_potential_gradient<2>(const SolidMesh<2>&, const FluidContext<2>&, FluidState<2>&, std::vector<double>*);
+template void compute_potential_gradient<3>(const SolidMesh<3>&, const FluidContext<3>&, FluidState<3>&, std::vector<double>*);
 template void complete_layer_gradients<2>(const FluidContext<2>&, const std::vector<MirrorPair>&, FluidState<2>&);
 template void complete_layer_gradients<3>(const FluidContext<3>&, const std::vector<MirrorPair>&, FluidState<3>&);
 template void compute_bulk_rates<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, FluidState<2>&,

@@ -57,9 +57,11 @@ void update_fracture_fractions(const FluidSpec& spec, const FluidContext<Dim>& c
 template <int Dim>
 void compute_fracture_norm(const SolidMesh<Dim>& mesh, FluidState<Dim>& f);
 
-// grad Phi (20) over all bonds and the Darcy flux q = -M grad Phi (24).
+// grad Phi (20) over all bonds and the Darcy flux q = -M grad Phi (24); `scratch` (optional) holds
+// the neighbour records between calls.
 template <int Dim>
-void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, FluidState<Dim>& f);
+void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, FluidState<Dim>& f,
+                                std::vector<double>* scratch = nullptr);
 
 // The layers' potential gradient and flux from the body's (§7), after compute_potential_gradient:
 // a reflected pressure face's point carries the odd reflection of its image's pressure, so its

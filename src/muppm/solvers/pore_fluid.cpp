@@ -477,7 +477,7 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
 // body sees the mirrored flow of symmetry layers (§7).
 template <int Dim>
 void PoreFluid<Dim>::compute_bulk_flow(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid) {
-  compute_potential_gradient(mesh, ctx_, state_);
+  compute_potential_gradient(mesh, ctx_, state_, &solid.neighbour_records);  // the lanes' scratch
   complete_layer_gradients(ctx_, mirrors_, state_);
   compute_bulk_rates(mesh, stab_, ctx_, state_, &solid.neighbour_records);  // the lanes' scratch
 }
