@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <type_traits>
 
 #include "muppm/core/error.hpp"
 #include "muppm/kernels/point_lanes.hpp"
@@ -500,27 +501,40 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
   // that see a crack pressure have broken bonds that do: the rest are skipped (their terms are
   // zeros).
   const Index groups = (n + W - 1) / W;
-#pragma omp parallel for schedule(static)
-  for (Index g = 0; g < groups; ++g) {
-    const lanes::Group lane = lanes::group_at(fam, g * W, n, [&](Index i) { return bulk_loaded || !std::isnan(crack[i]); });
+  // Step t of a group: each lane's neighbour (its own point where the bond does not count) and the
+  // bond's weight as an intact bond (37) or as one across a crack (9). A group none of whose
+  // points sees a crack pressure (most) has no bond of the second kind: `sees_crack` false.
+  struct PoreStep {
+    Index neighbour[W];
+    double bulk[W], crack[W];
+    bool any_crack = false;
+  };
+  auto step_of = [&](const lanes::Group& lane, Index t, auto sees_crack) {
+    PoreStep s;
+    for (int k = 0; k < W; ++k) {
+      const Index i = lane.point[k];
+      const bool walks = t < lane.count[k];
+      const Index b = walks ? lane.begin[k] + t : 0;
+      const bool bulk = walks && bulk_loaded && mesh.bonds.intact[b];
+      const bool across = sees_crack && walks && mesh.bonds.broken(b) && !std::isnan(crack[i]) &&
+                          !std::isnan(crack[fam.neighbor[b]]);
+      s.neighbour[k] = bulk || across ? fam.neighbor[b] : i;
+      s.bulk[k] = bulk ? fam.influence(b) : 0.0;
+      s.crack[k] = across ? fam.influence(b) : 0.0;
+      s.any_crack = s.any_crack || across;
+    }
+    return s;
+  };
+  auto walk_group = [&](const lanes::Group& lane, auto sees_crack, Pack (&sum)[Dim], Pack (&couple)[R]) {
     Pack own[Rec::size];
     lanes::gather_records(records, lane.point, own);
-    Pack sum[Dim] = {}, couple[R] = {};
     for (Index t = 0; t < lane.longest; ++t) {
       // P_ij - P_ji = w ((S p)_i K_i^-1 + (S p)_j K_j^-1) xi over the intact bonds (37), and
       // w (c_i K^p_i^-1 + c_j K^p_j^-1) xi over those across a crack (9).
-      const lanes::Step step = lanes::step_at(lane, fam, t, [&](Index i, Index b) {
-        return mesh.bonds.intact[b] ? bulk_loaded
-                                    : mesh.bonds.broken(b) && !std::isnan(crack[i]) && !std::isnan(crack[fam.neighbor[b]]);
-      });
-      double bulk_weight[W], crack_weight[W];
-      bool any_crack = false;
-      for (int k = 0; k < W; ++k) {
-        const bool bulk = mesh.bonds.intact[step.bond[k]] != 0;
-        bulk_weight[k] = bulk ? step.weight[k] : 0.0;
-        crack_weight[k] = bulk ? 0.0 : step.weight[k];
-        any_crack = any_crack || crack_weight[k] != 0.0;
-      }
+      const PoreStep step = step_of(lane, t, sees_crack);
+      const double(&bulk_weight)[W] = step.bulk;
+      const double(&crack_weight)[W] = step.crack;
+      const bool any_crack = sees_crack && step.any_crack;
       Pack other[Rec::size];
       lanes::gather_blocks<Rec::bulk_blocks>(records, Rec::size, step.neighbour, other);
       Pack xi[Dim], p_net[Dim];
@@ -549,6 +563,17 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
       for (int d = 0; d < Dim; ++d) sum[d] += other[Rec::volume] * p_net[d];
       for (int r = 0; r < R; ++r) couple[r] += other[Rec::volume] * (0.5 * lever[r]);
     }
+  };
+#pragma omp parallel for schedule(static)
+  for (Index g = 0; g < groups; ++g) {
+    const lanes::Group lane = lanes::group_at(fam, g * W, n, [&](Index i) { return bulk_loaded || !std::isnan(crack[i]); });
+    bool sees_crack = false;
+    for (int k = 0; k < W; ++k) sees_crack = sees_crack || !std::isnan(crack[lane.point[k]]);
+    Pack sum[Dim] = {}, couple[R] = {};
+    if (sees_crack)
+      walk_group(lane, std::true_type{}, sum, couple);
+    else
+      walk_group(lane, std::false_type{}, sum, couple);
     for (int k = 0; k < W && g * W + k < n; ++k) {
       const Index i = g * W + k;
       for (int d = 0; d < Dim; ++d) force[i][d] = -V[i] * sum[d][k];    // (8)
