@@ -59,6 +59,32 @@ struct FluidRig {
 
 }  // namespace
 
+// The potential gradient's lane loop (four points side by side) against one point at a time, bond
+// by bond, with the water's weight and a rough pressure on a grid whose point count is no multiple
+// of four: the same bits at every point (a lane that read another point's bonds fails it).
+TEST(PorePressure, GradientLanesGiveEachPointsOwnSumBitForBit) {
+  FluidRig rig(fluid_block(saturated_fluid, 13));
+  auto& f = rig.fluid.state();
+  const auto mesh = rig.sim.mesh();
+  const auto& X = mesh.cloud.position;
+  const auto& fam = mesh.family;
+  const Index n = mesh.cloud.size();
+  ASSERT_NE(n % 4, 0);
+  rig.ctx.water_weight = Vec<2>(0.0, -9810.0);
+  for (Index i = 0; i < n; ++i) f.pressure[i] = 1e5 * std::sin(40.0 * X[i][0]) + 3e4 * ((i * 7919) % 11);
+  compute_potential_gradient(mesh, rig.ctx, f);
+  for (Index i = 0; i < n; ++i) {
+    Vec<2> sum = Vec<2>::Zero();
+    for (Index b = fam.begin(i); b < fam.end(i); ++b) {
+      const Index j = fam.neighbor[b];
+      const Vec<2> xi = X[j] - X[i];
+      const double dphi = (f.pressure[j] - f.pressure[i]) - (rig.ctx.water_weight[0] * xi[0] + rig.ctx.water_weight[1] * xi[1]);
+      sum += (fam.influence(b) * mesh.cloud.volume[j] * dphi) * xi;
+    }
+    EXPECT_EQ(f.gradient[i], Vec<2>(f.shape_inv[i] * sum)) << i;
+  }
+}
+
 TEST(PorePressure, LinearPressureHasExactGradientAndNoNetFlow) {
   FluidRig rig(fluid_block(saturated_fluid));
   auto& f = rig.fluid.state();
