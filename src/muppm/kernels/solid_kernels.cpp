@@ -85,7 +85,8 @@ void fill_deformation_records(const SolidMesh<Dim>& mesh, SolidState<Dim>& s) {
 // Four points at a time, one per lane (point_lanes.hpp): the same sums, bit for bit, as one
 // point at a time, with a quarter of the arithmetic instructions.
 template <int Dim>
-void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s) {
+void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s,
+                         const std::vector<unsigned char>* reflected) {
   using lanes::Pack;
   using Rec = DeformationRecord<Dim>;
   constexpr int R = DimTraits<Dim>::rot;
@@ -94,9 +95,10 @@ void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, 
   const Index n = mesh.cloud.size();
   const Index groups = (n + W - 1) / W;
   fill_deformation_records(mesh, s);
+  auto is_reflected = [&](Index i) { return reflected && (*reflected)[i] != 0; };
 #pragma omp parallel for schedule(static)
   for (Index g = 0; g < groups; ++g) {
-    const lanes::Group lane = lanes::group_at(fam, g * W, n, [&](Index i) { return s.shape_ok[i] != 0; });
+    const lanes::Group lane = lanes::group_at(fam, g * W, n, [&](Index i) { return s.shape_ok[i] != 0 && !is_reflected(i); });
     Pack own[Rec::size];
     lanes::gather_records(s.neighbour_records, lane.point, own);
     Pack sum_u[Dim][Dim] = {}, sum_u_weighted[Dim][Dim] = {}, sum_w[R][Dim] = {}, sum_w_weighted[R][Dim] = {};
@@ -131,6 +133,7 @@ void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, 
     }
     for (int k = 0; k < W && g * W + k < n; ++k) {
       const Index i = g * W + k;
+      if (is_reflected(i)) continue;
       if (!s.shape_ok[i]) {
         s.strain[i].setZero();
         s.wryness[i].setZero();
@@ -442,8 +445,10 @@ void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& st
 
 template void compute_shape_tensors<2>(const SolidMesh<2>&, SolidState<2>&, const std::vector<Index>*);
 template void compute_shape_tensors<3>(const SolidMesh<3>&, SolidState<3>&, const std::vector<Index>*);
-template void compute_deformation<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&);
-template void compute_deformation<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&);
+template void compute_deformation<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&,
+                                     const std::vector<unsigned char>*);
+template void compute_deformation<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&,
+                                     const std::vector<unsigned char>*);
 template void compute_stresses<2>(const SolidModel<2>&, SolidState<2>&);
 template void compute_stresses<3>(const SolidModel<3>&, SolidState<3>&);
 template void compute_internal_forces<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&, bool, const BondWorkStep<2>*,

@@ -50,9 +50,12 @@ template <int Dim>
 void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const std::vector<Index>* only = nullptr);
 
 // Nonlocal strain (17) and wryness (18) from the current u and theta, and the consistency
-// stresses Z of the stabilization (formulation.md §4).
+// stresses Z of the stabilization (formulation.md §4). The points with `reflected` set (a
+// symmetry layer's, whose deformation mirror_solid_state copies from their images) are left as
+// they are.
 template <int Dim>
-void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s);
+void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s,
+                         const std::vector<unsigned char>* reflected = nullptr);
 
 // Effective stress, couple stress (22)-(23) and the factors (sigma - Z) K^-1, (m - Z_theta) K^-1
 // of the force and moment states (29)-(30).

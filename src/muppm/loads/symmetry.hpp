@@ -87,9 +87,11 @@ void mirror_solid_state(const std::vector<MirrorPair>& mirrors, SolidState<Dim>&
     s.strain[l] = reflect<Dim>(s.strain[i], m.axes);
     s.stress[l] = reflect<Dim>(s.stress[i], m.axes);
     s.stress_shape[l] = reflect<Dim>(s.stress_shape[i], m.axes);
+    s.stab_stress[l] = reflect<Dim>(s.stab_stress[i], m.axes);
     s.wryness[l] = reflect_rotation<Dim>(s.wryness[i], m.axes);
     s.couple_stress[l] = reflect_rotation<Dim>(s.couple_stress[i], m.axes);
     s.couple_shape[l] = reflect_rotation<Dim>(s.couple_shape[i], m.axes);
+    s.stab_couple[l] = reflect_rotation<Dim>(s.stab_couple[i], m.axes);
   }
 }
 

@@ -43,6 +43,8 @@ class Skeleton {
   bool contact_;
   double contact_micromodulus_;  // c of (50)
   ForceSums sums_;
+  // deform's scratch: the points whose deformation is their image's (the mirror pairs' layer points).
+  mutable std::vector<unsigned char> reflected_;
 };
 
 }  // namespace muppm
