@@ -122,6 +122,16 @@ void compute_fracture_norm(const SolidMesh<Dim>& mesh, FluidState<Dim>& f) {
 
 namespace {
 
+// Phi_j - Phi_i lane by lane, Phi = p - rho_w g . X (the potential of (24)), from the bond
+// vectors and the records' pressures at `pressure`.
+template <int Dim>
+[[gnu::always_inline]] inline lanes::Pack potential_difference(const lanes::Pack* own, const lanes::Pack* other, int pressure,
+                                                               const lanes::Pack (&xi)[Dim], const Vec<Dim>& water_weight) {
+  lanes::Pack fall = water_weight[0] * xi[0];
+  for (int d = 1; d < Dim; ++d) fall += water_weight[d] * xi[d];
+  return (other[pressure] - own[pressure]) - fall;
+}
+
 // What the potential gradient reads of a neighbour, one record per point: X, V, p.
 template <int Dim>
 struct GradientRecord {
@@ -160,10 +170,7 @@ void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<D
       lanes::gather_records(records, step.neighbour, other);
       Pack xi[Dim];
       for (int d = 0; d < Dim; ++d) xi[d] = other[Rec::x + d] - own[Rec::x + d];
-      Pack fall = ctx.water_weight[0] * xi[0];
-      for (int d = 1; d < Dim; ++d) fall += ctx.water_weight[d] * xi[d];
-      // Phi_j - Phi_i with Phi = p - rho_w g . X (the potential of (24)).
-      const Pack dphi = (other[Rec::pressure] - own[Rec::pressure]) - fall;
+      const Pack dphi = potential_difference<Dim>(own, other, Rec::pressure, xi, ctx.water_weight);
       const Pack scale = step.w() * other[Rec::volume] * dphi;
       for (int d = 0; d < Dim; ++d) sum[d] += scale * xi[d];
     }
@@ -238,15 +245,14 @@ void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
       lanes::gather_records(records, step.neighbour, other);
       Pack xi[Dim];
       for (int d = 0; d < Dim; ++d) xi[d] = other[Rec::x + d] - own[Rec::x + d];
-      Pack fall = ctx.water_weight[0] * xi[0], grad_i = own[Rec::gradient] * xi[0], grad_j = other[Rec::gradient] * xi[0];
+      Pack grad_i = own[Rec::gradient] * xi[0], grad_j = other[Rec::gradient] * xi[0];
       Pack flux = (own[Rec::flux_shape] + other[Rec::flux_shape]) * xi[0];
       for (int d = 1; d < Dim; ++d) {
-        fall += ctx.water_weight[d] * xi[d];
         grad_i += own[Rec::gradient + d] * xi[d];
         grad_j += other[Rec::gradient + d] * xi[d];
         flux += (own[Rec::flux_shape + d] + other[Rec::flux_shape + d]) * xi[d];
       }
-      const Pack dphi = (other[Rec::pressure] - own[Rec::pressure]) - fall;
+      const Pack dphi = potential_difference<Dim>(own, other, Rec::pressure, xi, ctx.water_weight);
       const Pack r_ij = dphi - grad_i;   // (40) at i
       const Pack r_ji = -dphi + grad_j;  // (40) at j, bond xi_ji = -xi
       // (38)-(39): w (q_i K_i^-1 + q_j K_j^-1) . xi less the stabilization's (G/2) w c r / |xi|.

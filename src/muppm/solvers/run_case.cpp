@@ -211,11 +211,7 @@ class Runner {
     return best;
   }
 
-  std::string resolved_case_text() const {
-    YAML::Emitter out;
-    out << case_.resolved;
-    return out.c_str();
-  }
+  std::string resolved_case_text() const { return resolved_case_yaml(case_); }
   void write_resolved_case() { write_file_atomic(dir_ + "/case.yaml", resolved_case_file_text(case_)); }
 
   // Checkpoint and restart (docs/restart.md): the solver's state and what the outputs remember
@@ -689,10 +685,14 @@ void check_case(const Case& c) {
     Simulation<3> sim(c);
 }
 
-std::string resolved_case_file_text(const Case& c) {
+std::string resolved_case_yaml(const Case& c) {
   YAML::Emitter out;
   out << c.resolved;
-  return std::string("# resolved case: every default filled in by muppm ") + MUPPM_VERSION + "\n" + out.c_str() + "\n";
+  return out.c_str();
+}
+
+std::string resolved_case_file_text(const Case& c) {
+  return std::string("# resolved case: every default filled in by muppm ") + MUPPM_VERSION + "\n" + resolved_case_yaml(c) + "\n";
 }
 
 }  // namespace muppm

@@ -31,6 +31,9 @@ RunSummary run_case(const Case& c, const RunOptions& options);
 // Throws CaseError on the first failing check.
 void check_case(const Case& c);
 
+// The resolved case (YAML), as the checkpoint keeps it.
+std::string resolved_case_yaml(const Case& c);
+
 // The resolved case as a run writes it to case.yaml: the input with every default filled in, a
 // case file that reads back to the same case.
 std::string resolved_case_file_text(const Case& c);

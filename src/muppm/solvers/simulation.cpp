@@ -367,7 +367,7 @@ void Simulation<Dim>::choose_time_step() {
 
 template <int Dim>
 void Simulation<Dim>::refresh(bool with_energy) {
-  skeleton_.deform(mesh(), mirrors_, state_);
+  skeleton_.deform(mesh(), mirrors_, mirrored_, state_);
   skeleton_.add_forces(mesh(), state_, with_energy);
   if (fluid_) fluid_->pore_forces(mesh(), state_);
   update_accelerations();
@@ -440,7 +440,7 @@ void Simulation<Dim>::drift(StageList::Clock clock) {
 template <int Dim>
 void Simulation<Dim>::skeleton_forces(bool with_energy) {
   auto& s = state_;
-  skeleton_.deform(mesh(), mirrors_, s);
+  skeleton_.deform(mesh(), mirrors_, mirrored_, s);
   if (!failure_.enabled()) return skeleton_.add_forces(mesh(), s, with_energy);
   const bool from_reference = fluid_ && case_.fracture.crack_pressure_reference;
   if (from_reference) {  // the crack pressure's own state (46a)-(46b), at the pressures the step started with

@@ -14,12 +14,11 @@ Skeleton<Dim>::Skeleton(const MaterialSpec& material, double horizon, double thi
       sums_(sums) {}
 
 template <int Dim>
-void Skeleton<Dim>::deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, SolidState<Dim>& s) const {
+void Skeleton<Dim>::deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors,
+                           const std::vector<unsigned char>& mirrored, SolidState<Dim>& s) const {
   // A symmetry layer's deformation is copied from its image after the pass (its own family is cut
   // at the layer's outer rows): the pass leaves its points alone.
-  reflected_.assign(static_cast<std::size_t>(mesh.cloud.size()), 0);
-  for (const auto& m : mirrors) reflected_[m.point] = 1;
-  compute_deformation(mesh, stab_, s, &reflected_);
+  compute_deformation(mesh, stab_, s, &mirrored);
   compute_stresses(*model_, s);
   mirror_solid_state(mirrors, s);
 }

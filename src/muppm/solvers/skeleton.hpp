@@ -28,8 +28,10 @@ class Skeleton {
   const Stabilization& stabilization() const { return stab_; }
   int history_count() const { return model_->history_count(); }
 
-  // Deformation (17)-(19), (29), stresses by the law, copied into the mirrored layers.
-  void deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, SolidState<Dim>& s) const;
+  // Deformation (17)-(19), (29), stresses by the law, copied into the mirrored layers;
+  // `mirrored` flags the mirrors' layer points (their deformation is their images').
+  void deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, const std::vector<unsigned char>& mirrored,
+              SolidState<Dim>& s) const;
   // Internal forces and moments (8), (11), with `work_step` the step's bond work (44); crack
   // contact (50); with `with_energy` the stored energy density of every point.
   void add_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, bool with_energy,
@@ -43,8 +45,6 @@ class Skeleton {
   bool contact_;
   double contact_micromodulus_;  // c of (50)
   ForceSums sums_;
-  // deform's scratch: the points whose deformation is their image's (the mirror pairs' layer points).
-  mutable std::vector<unsigned char> reflected_;
 };
 
 }  // namespace muppm
