@@ -522,8 +522,8 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
       const bool walks = t < lane.count[k];
       const Index b = walks ? lane.begin[k] + t : 0;
       const bool bulk = walks && bulk_loaded && mesh.bonds.intact[b];
-      const bool across = sees_crack && walks && mesh.bonds.broken(b) && !std::isnan(crack[i]) &&
-                          !std::isnan(crack[fam.neighbor[b]]);
+      const bool across =
+          sees_crack && walks && mesh.bonds.broken(b) && !std::isnan(crack[i]) && !std::isnan(crack[fam.neighbor[b]]);
       s.neighbour[k] = bulk || across ? fam.neighbor[b] : i;
       s.bulk[k] = bulk ? fam.influence(b) : 0.0;
       s.crack[k] = across ? fam.influence(b) : 0.0;
@@ -531,7 +531,7 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
     }
     return s;
   };
-  auto walk_group = [&](const lanes::Group& lane, auto sees_crack, Pack (&sum)[Dim], Pack (&couple)[R]) {
+  auto walk_group = [&](const lanes::Group& lane, auto sees_crack, Pack(&sum)[Dim], Pack(&couple)[R]) {
     Pack own[Rec::size];
     lanes::gather_records(records, lane.point, own);
     for (Index t = 0; t < lane.longest; ++t) {
