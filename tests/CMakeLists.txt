@@ -129,3 +129,16 @@ set(muppm_threaded_tests
     verification.V12_thread_determinism verification.V13_restart_dry_fracture verification.V13_restart_coupled
     verification.V13_restart_hydraulic verification.V13_restart_periodic verification.V13_restart_iterative_bulk)
 set_tests_properties(${muppm_threaded_tests} PROPERTIES PROCESSORS 2 ENVIRONMENT OMP_NUM_THREADS=2)
+
+# Start the long tests first (seconds on this machine, one thread): without ctest's cost data (a
+# fresh clone) tests start in the order above, and a minute-long test started last holds one core
+# alone at the end of `ctest -j 2`.
+foreach(entry verification.griffith_breakdown:60 verification.kgd_toughness:60 regression.ex1_low_smoke:47
+              regression.ex1_high_smoke:39 verification.V8_terzaghi:34 verification.V8_impermeable_load:34
+              regression.ex4_smoke:21 verification.griffith_sneddon:10 regression.ex3_smoke:10
+              verification.penny_symmetry:10)
+  string(REPLACE ":" ";" pair ${entry})
+  list(GET pair 0 name)
+  list(GET pair 1 seconds)
+  set_tests_properties(${name} PROPERTIES COST ${seconds})
+endforeach()
