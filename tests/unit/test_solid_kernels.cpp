@@ -416,7 +416,59 @@ void lanes_test() {
 
 }  // namespace
 
+// A pass over a list of points (Skeleton's: the mirrors left out) on the block of split_sums_test,
+// with a list that shifts every group of four: each listed point gets the bits the pass over
+// every point gives it, with and without the bond work and the energy; the points left out keep
+// their deformation and have zero force, moment and energy.
+template <int Dim>
+void listed_points_test() {
+  Simulation<Dim> sim(test::block_case(precracked_block<Dim>(Dim == 2 ? 15 : 9, true)));
+  auto& s = sim.state();
+  const Index n = sim.cloud().size();
+  set_smooth_fields(sim);
+  sim.refresh(false);
+  const auto mesh = sim.mesh();
+  std::vector<Index> listed;
+  for (Index i = 0; i < n; ++i)
+    if ((i * 7919) % 5 != 0) listed.push_back(i);
+  if (listed.size() % 4 == 0) listed.pop_back();  // the last group has empty lanes
+  compute_deformation(mesh, sim.stabilization(), s);
+  const auto strain = s.strain;
+  const auto wryness = s.wryness;
+  for (auto& e : s.strain) e.setConstant(7.0);
+  compute_deformation(mesh, sim.stabilization(), s, &listed);
+  std::vector<unsigned char> in_list(n, 0);
+  for (Index i : listed) in_list[i] = 1;
+  for (Index i = 0; i < n; ++i) {
+    EXPECT_EQ(s.strain[i], in_list[i] ? strain[i] : Mat<Dim>::Constant(7.0)) << i;
+    if (in_list[i]) {
+      EXPECT_EQ(s.wryness[i], wryness[i]) << i;
+    }
+  }
+  s.strain = strain;
+  compute_stresses(sim.model(), s);
+  for (const bool with_work : {false, true}) {
+    std::vector<double> work(mesh.family.bonds(), 0.0), listed_work = work;
+    const BondWorkStep<Dim> step{s.velocity, s.angular_velocity, 1e-6, work},
+        listed_step{s.velocity, s.angular_velocity, 1e-6, listed_work};
+    compute_internal_forces(mesh, sim.stabilization(), s, true, with_work ? &step : nullptr);
+    const auto force = s.force;
+    const auto moment = s.moment;
+    const auto energy = s.energy_density;
+    compute_internal_forces(mesh, sim.stabilization(), s, true, with_work ? &listed_step : nullptr, ForceSums::per_bond, &listed);
+    for (Index i = 0; i < n; ++i) {
+      EXPECT_EQ(s.force[i], in_list[i] ? force[i] : Vec<Dim>::Zero()) << i;
+      EXPECT_EQ(s.moment[i], in_list[i] ? moment[i] : Rot<Dim>::Zero()) << i;
+      EXPECT_EQ(s.energy_density[i], in_list[i] ? energy[i] : 0.0) << i;
+      for (Index b = mesh.family.begin(i); with_work && b < mesh.family.end(i); ++b)
+        EXPECT_EQ(listed_work[b], in_list[i] ? work[b] : 0.0) << i;
+    }
+  }
+}
+
 TEST(Lanes, EachPointSumsItsOwnBonds2D) { lanes_test<2>(); }
 TEST(Lanes, EachPointSumsItsOwnBonds3D) { lanes_test<3>(); }
+TEST(Lanes, AListedPointGetsTheWholePassesBits2D) { listed_points_test<2>(); }
+TEST(Lanes, AListedPointGetsTheWholePassesBits3D) { listed_points_test<3>(); }
 TEST(ForceSums, SplitSumsGiveThePerBondForces2D) { split_sums_test<2>(); }
 TEST(ForceSums, SplitSumsGiveThePerBondForces3D) { split_sums_test<3>(); }

@@ -85,6 +85,45 @@ TEST(PorePressure, GradientLanesGiveEachPointsOwnSumBitForBit) {
   }
 }
 
+// The gradient and pore-force passes over a list of points (the layers left out) with a list that
+// shifts every group of four, beside a pressurised pre-crack: each listed point gets the bits the
+// pass over every point gives it; the others keep their gradient and have zero pore force.
+TEST(PorePressure, AListedPointGetsTheWholePassesBits) {
+  test::Block block = fluid_block(saturated_fluid, 13);
+  block.extra += "fracture:\n  energy_release_rate: 100\n  precracks:\n    - {from: [-0.01, 0.03], to: [0.05, 0.03]}\n";
+  FluidRig rig(block);
+  auto& f = rig.fluid.state();
+  auto& s = rig.sim.state();
+  const auto mesh = rig.sim.mesh();
+  const auto& X = mesh.cloud.position;
+  const Index n = mesh.cloud.size();
+  int fractured = 0;
+  for (Index i = 0; i < n; ++i) {
+    f.pressure[i] = 1e5 * std::sin(40.0 * X[i][0]) + 3e4 * ((i * 7919) % 11);
+    if (f.has_fracture[i]) f.fracture_pressure[i] = 2e5 * (1.0 + 5.0 * X[i][0]), ++fractured;
+  }
+  ASSERT_GT(fractured, 4);
+  std::vector<Index> listed;
+  std::vector<unsigned char> in_list(n, 0);
+  for (Index i = 0; i < n; ++i)
+    if ((i * 7919) % 5 != 0) listed.push_back(i), in_list[i] = 1;
+  ASSERT_NE(listed.size() % 4, 0u);
+  rig.ctx.water_weight = Vec<2>(0.0, -9810.0);
+  compute_potential_gradient(mesh, rig.ctx, f);
+  const auto gradient = f.gradient;
+  for (auto& g : f.gradient) g.setConstant(7.0);
+  compute_potential_gradient(mesh, rig.ctx, f, nullptr, &listed);
+  for (Index i = 0; i < n; ++i) EXPECT_EQ(f.gradient[i], in_list[i] ? gradient[i] : Vec<2>::Constant(7.0)) << i;
+  rig.fluid.pore_forces(mesh, s);
+  const auto force = s.pore_force;
+  const auto moment = s.pore_moment;
+  rig.fluid.pore_forces(mesh, s, &listed);
+  for (Index i = 0; i < n; ++i) {
+    EXPECT_EQ(s.pore_force[i], in_list[i] ? force[i] : Vec<2>::Zero()) << i;
+    EXPECT_EQ(s.pore_moment[i], in_list[i] ? moment[i] : Rot<2>::Zero()) << i;
+  }
+}
+
 TEST(PorePressure, LinearPressureHasExactGradientAndNoNetFlow) {
   FluidRig rig(fluid_block(saturated_fluid));
   auto& f = rig.fluid.state();

@@ -145,22 +145,24 @@ struct GradientRecord {
 // family's order with the scalar loop's operations.
 template <int Dim>
 void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, FluidState<Dim>& f,
-                                std::vector<double>* scratch) {
+                                std::vector<double>* scratch, const std::vector<Index>* points) {
   using lanes::Pack;
   using Rec = GradientRecord<Dim>;
   constexpr int W = lanes::width;
   const auto [X, V, fam, n] = point_loop(mesh);
   std::vector<double> local;
   std::vector<double>& records = scratch ? *scratch : local;
-  lanes::fill_records(records, n, Rec::size, [&](Index i, double* r) {
+  lanes::fill_records<Rec::size>(records, n, [&](Index i, double* r) {
     std::copy_n(X[i].data(), Dim, r + Rec::x);
     r[Rec::volume] = V[i];
     r[Rec::pressure] = f.pressure[i];
   });
-  const Index groups = (n + W - 1) / W;
+  const Index listed = points ? static_cast<Index>(points->size()) : n;
+  const auto point_of = [points](Index k) { return points ? (*points)[k] : k; };
+  const Index groups = (listed + W - 1) / W;
 #pragma omp parallel for schedule(static)
   for (Index g = 0; g < groups; ++g) {
-    const lanes::Group lane = lanes::group_at(fam, g * W, n, [](Index) { return true; });
+    const lanes::Group lane = lanes::group_of(fam, g * W, listed, point_of, [](Index) { return true; });
     Pack own[Rec::size];
     lanes::gather_records(records, lane.point, own);
     Pack sum[Dim] = {};
@@ -174,8 +176,8 @@ void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<D
       const Pack scale = step.w() * other[Rec::volume] * dphi;
       for (int d = 0; d < Dim; ++d) sum[d] += scale * xi[d];
     }
-    for (int k = 0; k < W && g * W + k < n; ++k) {
-      const Index i = g * W + k;
+    for (int k = 0; k < W && g * W + k < listed; ++k) {
+      const Index i = lane.point[k];
       Vec<Dim> s;
       for (int d = 0; d < Dim; ++d) s[d] = sum[d][k];
       f.gradient[i] = f.shape_inv[i] * s;          // (20)
@@ -222,7 +224,7 @@ void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
   const double half_g = 0.5 * stab.G;
   std::vector<double> local;
   std::vector<double>& records = scratch ? *scratch : local;
-  lanes::fill_records(records, n, Rec::size, [&](Index i, double* r) {
+  lanes::fill_records<Rec::size>(records, n, [&](Index i, double* r) {
     // q_i . K_i^-1 xi = (K_i^-T q_i) . xi: the matrix product once per point, not twice per bond.
     const Vec<Dim> flux_shape = f.shape_inv[i].transpose() * f.flux[i];
     std::copy_n(X[i].data(), Dim, r + Rec::x);
@@ -476,7 +478,8 @@ struct PoreRecord {
 // lane has a bond across a crack.
 template <int Dim>
 void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, const SolidState<Dim>& solid,
-                         std::vector<double>& crack, Array<Vec<Dim>>& force, Array<Rot<Dim>>& moment) {
+                         std::vector<double>& crack, Array<Vec<Dim>>& force, Array<Rot<Dim>>& moment,
+                         const std::vector<Index>* points) {
   using lanes::Pack;
   using Rec = PoreRecord<Dim>;
   constexpr int R = DimTraits<Dim>::rot;
@@ -493,7 +496,7 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
   bool bulk_loaded = false;                                                  // does any point carry a bulk load?
 #pragma omp parallel for schedule(static) reduction(|| : bulk_loaded)
   for (Index i = 0; i < n; ++i) bulk_loaded = bulk_loaded || bulk_load(i);
-  lanes::fill_records(records, n, Rec::size, [&](Index i, double* r) {
+  lanes::fill_records<Rec::size>(records, n, [&](Index i, double* r) {
     std::copy_n(X[i].data(), Dim, r + Rec::x);
     r[Rec::volume] = V[i];
     r[Rec::crack] = std::isnan(crack[i]) ? 0.0 : crack[i];
@@ -506,7 +509,13 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
   // With no bulk load anywhere (a dry bulk) the intact bonds carry nothing, and only the points
   // that see a crack pressure have broken bonds that do: the rest are skipped (their terms are
   // zeros).
-  const Index groups = (n + W - 1) / W;
+  const Index listed = points ? static_cast<Index>(points->size()) : n;
+  const auto point_of = [points](Index k) { return points ? (*points)[k] : k; };
+  if (points) {
+#pragma omp parallel for schedule(static)
+    for (Index i = 0; i < n; ++i) force[i].setZero(), moment[i].setZero();
+  }
+  const Index groups = (listed + W - 1) / W;
   // Step t of a group: each lane's neighbour (its own point where the bond does not count) and the
   // bond's weight as an intact bond (37) or as one across a crack (9). A group none of whose
   // points sees a crack pressure (most) has no bond of the second kind: `sees_crack` false.
@@ -572,7 +581,8 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
   };
 #pragma omp parallel for schedule(static)
   for (Index g = 0; g < groups; ++g) {
-    const lanes::Group lane = lanes::group_at(fam, g * W, n, [&](Index i) { return bulk_loaded || !std::isnan(crack[i]); });
+    const lanes::Group lane =
+        lanes::group_of(fam, g * W, listed, point_of, [&](Index i) { return bulk_loaded || !std::isnan(crack[i]); });
     bool sees_crack = false;
     for (int k = 0; k < W; ++k) sees_crack = sees_crack || !std::isnan(crack[lane.point[k]]);
     Pack sum[Dim] = {}, couple[R] = {};
@@ -580,8 +590,8 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
       walk_group(lane, std::true_type{}, sum, couple);
     else
       walk_group(lane, std::false_type{}, sum, couple);
-    for (int k = 0; k < W && g * W + k < n; ++k) {
-      const Index i = g * W + k;
+    for (int k = 0; k < W && g * W + k < listed; ++k) {
+      const Index i = lane.point[k];
       for (int d = 0; d < Dim; ++d) force[i][d] = -V[i] * sum[d][k];    // (8)
       for (int r = 0; r < R; ++r) moment[i][r] = -V[i] * couple[r][k];  // (11), with xi as in the skeleton's moment
     }
@@ -598,8 +608,10 @@ template void update_fluid_constitutive<3>(const FluidSpec&, const FluidContext<
                                            std::vector<double>*);
 template void compute_fracture_norm<2>(const SolidMesh<2>&, FluidState<2>&);
 template void compute_fracture_norm<3>(const SolidMesh<3>&, FluidState<3>&);
-template void compute_potential_gradient<2>(const SolidMesh<2>&, const FluidContext<2>&, FluidState<2>&, std::vector<double>*);
-template void compute_potential_gradient<3>(const SolidMesh<3>&, const FluidContext<3>&, FluidState<3>&, std::vector<double>*);
+template void compute_potential_gradient<2>(const SolidMesh<2>&, const FluidContext<2>&, FluidState<2>&, std::vector<double>*,
+                                            const std::vector<Index>*);
+template void compute_potential_gradient<3>(const SolidMesh<3>&, const FluidContext<3>&, FluidState<3>&, std::vector<double>*,
+                                            const std::vector<Index>*);
 template void complete_layer_gradients<2>(const FluidContext<2>&, const std::vector<MirrorPair>&, FluidState<2>&);
 template void complete_layer_gradients<3>(const FluidContext<3>&, const std::vector<MirrorPair>&, FluidState<3>&);
 template void compute_bulk_rates<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, FluidState<2>&,
@@ -621,8 +633,8 @@ template FluidStableSteps fluid_stable_steps<2>(const SolidMesh<2>&, const FlowS
 template FluidStableSteps fluid_stable_steps<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&,
                                                 const FluidState<3>&);
 template void compute_pore_forces<2>(const SolidMesh<2>&, const FluidState<2>&, const SolidState<2>&, std::vector<double>&,
-                                     Array<Vec<2>>&, Array<Rot<2>>&);
+                                     Array<Vec<2>>&, Array<Rot<2>>&, const std::vector<Index>*);
 template void compute_pore_forces<3>(const SolidMesh<3>&, const FluidState<3>&, const SolidState<3>&, std::vector<double>&,
-                                     Array<Vec<3>>&, Array<Rot<3>>&);
+                                     Array<Vec<3>>&, Array<Rot<3>>&, const std::vector<Index>*);
 
 }  // namespace muppm

@@ -58,10 +58,11 @@ template <int Dim>
 void compute_fracture_norm(const SolidMesh<Dim>& mesh, FluidState<Dim>& f);
 
 // grad Phi (20) over all bonds and the Darcy flux q = -M grad Phi (24); `scratch` (optional) holds
-// the neighbour records between calls.
+// the neighbour records between calls. With `points` (ascending), at those points only; the
+// others' are left as they are.
 template <int Dim>
 void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, FluidState<Dim>& f,
-                                std::vector<double>* scratch = nullptr);
+                                std::vector<double>* scratch = nullptr, const std::vector<Index>* points = nullptr);
 
 // The layers' potential gradient and flux from the body's (§7), after compute_potential_gradient:
 // a reflected pressure face's point carries the odd reflection of its image's pressure, so its
@@ -116,9 +117,11 @@ FluidStableSteps fluid_stable_steps(const SolidMesh<Dim>& mesh, const FlowStabil
 // the volume change tr eps), and P_ij = w c_i K^p_i^-1 xi over the broken bonds (9), c_i the crack
 // pressure S_rf p_f a point sees (its own, or the mean of its fractured neighbours across broken
 // bonds; formulation.md §5). `crack` is scratch for c (kept by the caller between steps); the lane
-// loop's records ((S p)_i K_i^-1 among them) go in solid.neighbour_records.
+// loop's records ((S p)_i K_i^-1 among them) go in solid.neighbour_records. With `points`
+// (ascending), the forces on those points only; the others' are zero.
 template <int Dim>
 void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, const SolidState<Dim>& solid,
-                         std::vector<double>& crack, Array<Vec<Dim>>& force, Array<Rot<Dim>>& moment);
+                         std::vector<double>& crack, Array<Vec<Dim>>& force, Array<Rot<Dim>>& moment,
+                         const std::vector<Index>* points = nullptr);
 
 }  // namespace muppm

@@ -32,12 +32,13 @@ struct Group {
   Index longest = 0;
 };
 
-// Points first .. first + width - 1 (those below n); a point with walk(i) false walks no bond.
-template <class Walks>
-Group group_at(const Family& fam, Index first, Index n, Walks walk) {
+// The points point_of(first) .. point_of(first + width - 1) of a list of n (lanes past its end
+// repeat its last point and walk nothing); a point with walk(i) false walks no bond.
+template <class PointOf, class Walks>
+Group group_of(const Family& fam, Index first, Index n, PointOf point_of, Walks walk) {
   Group g;
   for (int k = 0; k < width; ++k) {
-    const Index i = std::min<Index>(first + k, n - 1);
+    const Index i = point_of(std::min<Index>(first + k, n - 1));
     const bool walks = first + k < n && walk(i);
     g.point[k] = i;
     g.begin[k] = fam.begin(i);
@@ -45,6 +46,13 @@ Group group_at(const Family& fam, Index first, Index n, Walks walk) {
     g.longest = std::max(g.longest, g.count[k]);
   }
   return g;
+}
+
+// Points first .. first + width - 1 (those below n); a point with walk(i) false walks no bond.
+template <class Walks>
+Group group_at(const Family& fam, Index first, Index n, Walks walk) {
+  return group_of(
+      fam, first, n, [](Index i) { return i; }, walk);
 }
 
 // Step t of a group's walk: each lane's bond (0 past its last), the neighbour it reads (its own
@@ -72,9 +80,9 @@ template <class Counts>
   return step;
 }
 
-// Each point's record of `size` doubles, zeros and then what fill(i, record) writes.
-template <class Fill>
-void fill_records(std::vector<double>& records, Index n, int size, Fill fill) {
+// Each point's record of `size` doubles (a constant), zeros and then what fill(i, record) writes.
+template <int size, class Fill>
+void fill_records(std::vector<double>& records, Index n, Fill fill) {
   records.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(size));
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {

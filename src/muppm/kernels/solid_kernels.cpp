@@ -72,7 +72,7 @@ struct DeformationRecord {
 template <int Dim>
 void fill_deformation_records(const SolidMesh<Dim>& mesh, SolidState<Dim>& s) {
   using Rec = DeformationRecord<Dim>;
-  lanes::fill_records(s.neighbour_records, mesh.cloud.size(), Rec::size, [&](Index i, double* r) {
+  lanes::fill_records<Rec::size>(s.neighbour_records, mesh.cloud.size(), [&](Index i, double* r) {
     std::copy_n(mesh.cloud.position[i].data(), Dim, r + Rec::x);
     std::copy_n(s.displacement[i].data(), Dim, r + Rec::u);
     std::copy_n(s.micro_rotation[i].data(), DimTraits<Dim>::rot, r + Rec::theta);
@@ -86,19 +86,19 @@ void fill_deformation_records(const SolidMesh<Dim>& mesh, SolidState<Dim>& s) {
 // point at a time, with a quarter of the arithmetic instructions.
 template <int Dim>
 void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s,
-                         const std::vector<unsigned char>* reflected) {
+                         const std::vector<Index>* points) {
   using lanes::Pack;
   using Rec = DeformationRecord<Dim>;
   constexpr int R = DimTraits<Dim>::rot;
   constexpr int W = lanes::width;
   const Family& fam = mesh.family;
-  const Index n = mesh.cloud.size();
+  const Index n = points ? static_cast<Index>(points->size()) : mesh.cloud.size();
+  const auto point_of = [points](Index k) { return points ? (*points)[k] : k; };
   const Index groups = (n + W - 1) / W;
   fill_deformation_records(mesh, s);
-  auto is_reflected = [&](Index i) { return reflected && (*reflected)[i] != 0; };
 #pragma omp parallel for schedule(static)
   for (Index g = 0; g < groups; ++g) {
-    const lanes::Group lane = lanes::group_at(fam, g * W, n, [&](Index i) { return s.shape_ok[i] != 0 && !is_reflected(i); });
+    const lanes::Group lane = lanes::group_of(fam, g * W, n, point_of, [&](Index i) { return s.shape_ok[i] != 0; });
     Pack own[Rec::size];
     lanes::gather_records(s.neighbour_records, lane.point, own);
     Pack sum_u[Dim][Dim] = {}, sum_u_weighted[Dim][Dim] = {}, sum_w[R][Dim] = {}, sum_w_weighted[R][Dim] = {};
@@ -132,8 +132,7 @@ void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, 
       }
     }
     for (int k = 0; k < W && g * W + k < n; ++k) {
-      const Index i = g * W + k;
-      if (is_reflected(i)) continue;
+      const Index i = lane.point[k];
       if (!s.shape_ok[i]) {
         s.strain[i].setZero();
         s.wryness[i].setZero();
@@ -223,7 +222,7 @@ template <int Dim, bool with_work>
 void fill_force_records(const SolidMesh<Dim>& mesh, const Stabilization& stab, const BondWorkStep<Dim>* work_step,
                         SolidState<Dim>& s) {
   using Rec = ForceRecord<Dim, with_work>;
-  lanes::fill_records(s.neighbour_records, mesh.cloud.size(), Rec::size, [&](Index i, double* r) {
+  lanes::fill_records<Rec::size>(s.neighbour_records, mesh.cloud.size(), [&](Index i, double* r) {
     std::copy_n(mesh.cloud.position[i].data(), Dim, r + Rec::x);
     std::copy_n(s.displacement[i].data(), Dim, r + Rec::u);
     std::copy_n(s.micro_rotation[i].data(), Rec::R, r + Rec::theta);
@@ -309,29 +308,43 @@ void add_bond_work_lanes(const BondWorkStep<Dim>& step, const lanes::Pack (&xi)[
     if (w[k] != 0.0 && opening[k] > 0.0) step.work[bond[k]] += work[k];
 }
 
+// Every point's force and moment (and energy density) zero, for a pass over some of them.
+template <int Dim, bool with_energy>
+void zero_forces(SolidState<Dim>& s) {
+  const Index n = static_cast<Index>(s.force.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    s.force[i].setZero();
+    s.moment[i].setZero();
+    if constexpr (with_energy) s.energy_density[i] = 0.0;
+  }
+}
+
 // The loop of compute_internal_forces, four points at a time (one per lane, point_lanes.hpp),
 // compiled once per choice of the optional outputs so that the common one (no energy, no bond
 // work) carries none of their code; the energy and the work are made lane by lane.
 template <int Dim, bool with_energy, bool with_work, bool split>
 void internal_forces_loop(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s,
-                          const BondWorkStep<Dim>* work_step) {
+                          const BondWorkStep<Dim>* work_step, const std::vector<Index>* points) {
   static_assert(!(with_work && split), "the bond work needs each bond's whole traction");
   using lanes::Pack;
   using Rec = ForceRecord<Dim, with_work>;
   constexpr int R = DimTraits<Dim>::rot;
   constexpr int W = lanes::width;
   const Family& fam = mesh.family;
-  const Index n = mesh.cloud.size();
+  const Index n = points ? static_cast<Index>(points->size()) : mesh.cloud.size();
+  const auto point_of = [points](Index k) { return points ? (*points)[k] : k; };
   const Index groups = (n + W - 1) / W;
   // T^s_ij - T^s_ji = (c w / 2|xi|) (G_i R1_ij - G_j R1_ji) with R1_ji = -U~_ij + eps_j xi (32)-(33),
   // G_i = G, or the spring-only factor at points without correspondence stress (§4).
   const double half_cu = 0.5 * stab.c_u;
   const double half_ct = 0.5 * stab.c_theta;
   fill_force_records<Dim, with_work>(mesh, stab, work_step, s);
+  if (points) zero_forces<Dim, with_energy>(s);
   const bool work_from_reference = with_work && work_step->from_crack_reference;
 #pragma omp parallel for schedule(static)
   for (Index g = 0; g < groups; ++g) {
-    const lanes::Group lane = lanes::group_at(fam, g * W, n, [](Index) { return true; });
+    const lanes::Group lane = lanes::group_of(fam, g * W, n, point_of, [](Index) { return true; });
     Pack own[Rec::size];
     lanes::gather_records(s.neighbour_records, lane.point, own);
     const Pack g_i = own[Rec::factor];
@@ -408,7 +421,7 @@ void internal_forces_loop(const SolidMesh<Dim>& mesh, const Stabilization& stab,
       }
     }
     for (int k = 0; k < W && g * W + k < n; ++k) {
-      const Index i = g * W + k;
+      const Index i = lane.point[k];
       Vec<Dim> f = lane_of(force, k);
       Rot<Dim> m = lane_of(moment, k);
       if constexpr (split) {  // i's own terms over the family: B_i sum w V_j xi, and their moment sum xi x (B_i xi)
@@ -429,31 +442,29 @@ void internal_forces_loop(const SolidMesh<Dim>& mesh, const Stabilization& stab,
 
 template <int Dim>
 void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s, bool with_energy,
-                             const BondWorkStep<Dim>* work_step, ForceSums sums) {
+                             const BondWorkStep<Dim>* work_step, ForceSums sums, const std::vector<Index>* points) {
   if (sums == ForceSums::split) {
     if (work_step) throw std::logic_error("compute_internal_forces: the bond work needs ForceSums::per_bond");
-    return with_energy ? internal_forces_loop<Dim, true, false, true>(mesh, stab, s, work_step)
-                       : internal_forces_loop<Dim, false, false, true>(mesh, stab, s, work_step);
+    return with_energy ? internal_forces_loop<Dim, true, false, true>(mesh, stab, s, work_step, points)
+                       : internal_forces_loop<Dim, false, false, true>(mesh, stab, s, work_step, points);
   }
   if (with_energy)
-    work_step ? internal_forces_loop<Dim, true, true, false>(mesh, stab, s, work_step)
-              : internal_forces_loop<Dim, true, false, false>(mesh, stab, s, work_step);
+    work_step ? internal_forces_loop<Dim, true, true, false>(mesh, stab, s, work_step, points)
+              : internal_forces_loop<Dim, true, false, false>(mesh, stab, s, work_step, points);
   else
-    work_step ? internal_forces_loop<Dim, false, true, false>(mesh, stab, s, work_step)
-              : internal_forces_loop<Dim, false, false, false>(mesh, stab, s, work_step);
+    work_step ? internal_forces_loop<Dim, false, true, false>(mesh, stab, s, work_step, points)
+              : internal_forces_loop<Dim, false, false, false>(mesh, stab, s, work_step, points);
 }
 
 template void compute_shape_tensors<2>(const SolidMesh<2>&, SolidState<2>&, const std::vector<Index>*);
 template void compute_shape_tensors<3>(const SolidMesh<3>&, SolidState<3>&, const std::vector<Index>*);
-template void compute_deformation<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&,
-                                     const std::vector<unsigned char>*);
-template void compute_deformation<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&,
-                                     const std::vector<unsigned char>*);
+template void compute_deformation<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&, const std::vector<Index>*);
+template void compute_deformation<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&, const std::vector<Index>*);
 template void compute_stresses<2>(const SolidModel<2>&, SolidState<2>&);
 template void compute_stresses<3>(const SolidModel<3>&, SolidState<3>&);
 template void compute_internal_forces<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&, bool, const BondWorkStep<2>*,
-                                         ForceSums);
+                                         ForceSums, const std::vector<Index>*);
 template void compute_internal_forces<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&, bool, const BondWorkStep<3>*,
-                                         ForceSums);
+                                         ForceSums, const std::vector<Index>*);
 
 }  // namespace muppm

@@ -50,12 +50,12 @@ template <int Dim>
 void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const std::vector<Index>* only = nullptr);
 
 // Nonlocal strain (17) and wryness (18) from the current u and theta, and the consistency
-// stresses Z of the stabilization (formulation.md §4). The points with `reflected` set (a
-// symmetry layer's, whose deformation mirror_solid_state copies from their images) are left as
-// they are.
+// stresses Z of the stabilization (formulation.md §4). With `points` (ascending), only those
+// points' are made; the others (the mirrors, whose deformation mirror_solid_state copies from
+// their images) are left as they are.
 template <int Dim>
 void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s,
-                         const std::vector<unsigned char>* reflected = nullptr);
+                         const std::vector<Index>* points = nullptr);
 
 // Effective stress, couple stress (22)-(23) and the factors (sigma - Z) K^-1, (m - Z_theta) K^-1
 // of the force and moment states (29)-(30).
@@ -84,9 +84,12 @@ enum class ForceSums { per_bond, split };
 // Net force (8) and moment (11) of each point from the stabilized states (29)-(30); with
 // `with_energy`, also the stored energy density (local + stabilization) of each point; with
 // `work_step` (ForceSums::per_bond only), adds (T_ij - T_ji) . dU~ + (M_ij - M_ji) . dOmega to W_ij
-// of every stretched bond (44), or, from the crack pressure's reference state, (46c).
+// of every stretched bond (44), or, from the crack pressure's reference state, (46c). With
+// `points` (ascending), only those points' forces, moments and energies are made; the others'
+// are zero.
 template <int Dim>
 void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s, bool with_energy,
-                             const BondWorkStep<Dim>* work_step = nullptr, ForceSums sums = ForceSums::per_bond);
+                             const BondWorkStep<Dim>* work_step = nullptr, ForceSums sums = ForceSums::per_bond,
+                             const std::vector<Index>* points = nullptr);
 
 }  // namespace muppm

@@ -114,6 +114,15 @@ void PoreFluid<Dim>::set_up_mirrors(const PointCloud<Dim>& cloud) {
   for (const auto& load : pressure_loads_)
     if (load.image >= 0) state_.shape_inv[load.point] = reflect<Dim>(state_.shape_inv[load.image], load.axes);
   for (const auto& m : mirrors_) state_.shape_inv[m.point] = reflect<Dim>(state_.shape_inv[m.image], m.axes);
+  // The gradient pass leaves out the layers whose gradient complete_layer_gradients takes from
+  // their images (the images themselves, a corner's among them, it makes).
+  std::vector<unsigned char> copied(cloud.size(), 0), image(cloud.size(), 0);
+  for (Index i = 0; i < cloud.size(); ++i)
+    if (state_.pressure_image[i] >= 0) copied[i] = 1, image[state_.pressure_image[i]] = 1;
+  for (const auto& m : mirrors_) copied[m.point] = 1, image[m.image] = 1;
+  gradient_points_.clear();
+  for (Index i = 0; i < cloud.size(); ++i)
+    if (!copied[i] || image[i]) gradient_points_.push_back(i);
 }
 
 template <int Dim>
@@ -477,7 +486,7 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
 // body sees the mirrored flow of symmetry layers (§7).
 template <int Dim>
 void PoreFluid<Dim>::compute_bulk_flow(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid) {
-  compute_potential_gradient(mesh, ctx_, state_, &solid.neighbour_records);  // the lanes' scratch
+  compute_potential_gradient(mesh, ctx_, state_, &solid.neighbour_records, &gradient_points_);  // the lanes' scratch
   complete_layer_gradients(ctx_, mirrors_, state_);
   compute_bulk_rates(mesh, stab_, ctx_, state_, &solid.neighbour_records);  // the lanes' scratch
 }
@@ -490,8 +499,8 @@ void PoreFluid<Dim>::add_boundary_outflow(const SolidMesh<Dim>& mesh, double h) 
 }
 
 template <int Dim>
-void PoreFluid<Dim>::pore_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid) const {
-  compute_pore_forces(mesh, state_, solid, crack_pressure_, solid.pore_force, solid.pore_moment);
+void PoreFluid<Dim>::pore_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid, const std::vector<Index>* points) const {
+  compute_pore_forces(mesh, state_, solid, crack_pressure_, solid.pore_force, solid.pore_moment, points);
 }
 
 template <int Dim>

@@ -92,8 +92,9 @@ class PoreFluid {
   // max(0, S_r,i p_i)) (46a), c_i the crack pressure its broken bonds carried in the last
   // pore_forces (0 where none): the load of the crack pressure's reference state.
   void crack_excess(std::vector<double>& excess) const;
-  // Pore-pressure force and moment on every point (not per volume), into the solid's arrays.
-  void pore_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid) const;
+  // Pore-pressure force and moment on every point (not per volume), into the solid's arrays; with
+  // `points`, on those (the others' are zero: the skeleton's mirrors, whose motion is their images').
+  void pore_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid, const std::vector<Index>* points = nullptr) const;
   // Mixture density (1) times volume: ((1 - phi) rho_s + S_r phi rho_w) V, times the quasi-static
   // solid's mass scaling.
   void update_masses(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid, double scale = 1.0) const;
@@ -193,6 +194,7 @@ class PoreFluid {
   std::vector<PressureLoad> pressure_loads_, flux_loads_;
   std::vector<MirrorPair> mirrors_;             // impermeable faces' layers, then the symmetry layers
   std::vector<Index> fracture_points_;          // the points with a fracture space, ascending
+  std::vector<Index> gradient_points_;          // the points the gradient pass makes (not the copied layers)
   FractureSystem system_;                       // the implicit fracture step's sparse system
   mutable std::vector<double> crack_pressure_;  // compute_pore_forces's scratch (the crack pressure each point sees)
   std::vector<double> evaluated_at_;            // update_fluid_constitutive's: the pressure of each point's S_r, C, M (not state)

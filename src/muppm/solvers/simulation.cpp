@@ -213,6 +213,10 @@ void Simulation<Dim>::set_up_mirrors() {
   mirrors_.insert(mirrors_.end(), cloud_.mirrors.begin(), cloud_.mirrors.end());
   mirrored_.assign(cloud_.size(), 0);
   for (const auto& m : mirrors_) mirrored_[m.point] = 1;
+  unmirrored_.clear();
+  for (Index i = 0; i < cloud_.size(); ++i)
+    if (!mirrored_[i]) unmirrored_.push_back(i);
+  skeleton_.set_mirrors(cloud_.size(), mirrors_);
 }
 
 template <int Dim>
@@ -256,7 +260,7 @@ void Simulation<Dim>::flow() {
   if (failure_.enabled()) update_crack_width();
   fluid_->advance(drifted_ ? time_ - dt_ : time_, dt_, mesh(), state_);
   fluid_->update_masses(mesh(), state_, quasi_static_.mass_scale());
-  fluid_->pore_forces(mesh(), state_);
+  fluid_->pore_forces(mesh(), state_, &unmirrored_);
 }
 
 template <int Dim>
@@ -367,9 +371,9 @@ void Simulation<Dim>::choose_time_step() {
 
 template <int Dim>
 void Simulation<Dim>::refresh(bool with_energy) {
-  skeleton_.deform(mesh(), mirrors_, mirrored_, state_);
+  skeleton_.deform(mesh(), mirrors_, state_);
   skeleton_.add_forces(mesh(), state_, with_energy);
-  if (fluid_) fluid_->pore_forces(mesh(), state_);
+  if (fluid_) fluid_->pore_forces(mesh(), state_, &unmirrored_);
   update_accelerations();
 }
 
@@ -440,7 +444,7 @@ void Simulation<Dim>::drift(StageList::Clock clock) {
 template <int Dim>
 void Simulation<Dim>::skeleton_forces(bool with_energy) {
   auto& s = state_;
-  skeleton_.deform(mesh(), mirrors_, mirrored_, s);
+  skeleton_.deform(mesh(), mirrors_, s);
   if (!failure_.enabled()) return skeleton_.add_forces(mesh(), s, with_energy);
   const bool from_reference = fluid_ && case_.fracture.crack_pressure_reference;
   if (from_reference) {  // the crack pressure's own state (46a)-(46b), at the pressures the step started with
@@ -458,7 +462,7 @@ template <int Dim>
 void Simulation<Dim>::undrained_response() {
   fluid_->follow_volume_change(time_, dt_, mesh(), state_);
   fluid_->update_masses(mesh(), state_, quasi_static_.mass_scale());
-  fluid_->pore_forces(mesh(), state_);
+  fluid_->pore_forces(mesh(), state_, &unmirrored_);
 }
 
 // A relaxation pseudo-step's water: the crack's water over the new openings (no time passes).
@@ -466,7 +470,7 @@ template <int Dim>
 void Simulation<Dim>::follow_openings() {
   update_crack_width();
   fluid_->redistribute(time_, dt_, mesh(), state_);
-  fluid_->pore_forces(mesh(), state_);
+  fluid_->pore_forces(mesh(), state_, &unmirrored_);
 }
 
 // The velocities at the step's end (damped implicitly), prescribed and mirrored components set.

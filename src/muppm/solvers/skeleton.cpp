@@ -1,5 +1,7 @@
 #include "muppm/solvers/skeleton.hpp"
 
+#include <algorithm>
+
 #include "muppm/kernels/fracture_kernels.hpp"
 #include "muppm/physics/crack_contact.hpp"
 
@@ -14,11 +16,23 @@ Skeleton<Dim>::Skeleton(const MaterialSpec& material, double horizon, double thi
       sums_(sums) {}
 
 template <int Dim>
-void Skeleton<Dim>::deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors,
-                           const std::vector<unsigned char>& mirrored, SolidState<Dim>& s) const {
-  // A symmetry layer's deformation is copied from its image after the pass (its own family is cut
-  // at the layer's outer rows): the pass leaves its points alone.
-  compute_deformation(mesh, stab_, s, &mirrored);
+void Skeleton<Dim>::set_mirrors(Index points, const std::vector<MirrorPair>& mirrors) {
+  std::vector<unsigned char> kind(points, 0);  // 1 a mirror, 2 a fixed one
+  for (const auto& m : mirrors)
+    kind[m.point] = std::none_of(m.plane.begin(), m.plane.end(), [](const TimeFunction* f) { return f != nullptr; }) ? 2 : 1;
+  deformed_.clear();
+  forced_.clear();
+  for (Index i = 0; i < points; ++i) {
+    if (kind[i] == 0) deformed_.push_back(i);
+    if (kind[i] != 2) forced_.push_back(i);
+  }
+}
+
+template <int Dim>
+void Skeleton<Dim>::deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, SolidState<Dim>& s) const {
+  // A mirror's deformation is copied from its image after the pass (its own family is cut at the
+  // layer's outer rows): the pass leaves its points alone.
+  compute_deformation(mesh, stab_, s, &deformed_);
   compute_stresses(*model_, s);
   mirror_solid_state(mirrors, s);
 }
@@ -26,7 +40,7 @@ void Skeleton<Dim>::deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorP
 template <int Dim>
 void Skeleton<Dim>::add_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, bool with_energy,
                                const BondWorkStep<Dim>* work_step) const {
-  compute_internal_forces(mesh, stab_, s, with_energy, work_step, sums_);
+  compute_internal_forces(mesh, stab_, s, with_energy, work_step, sums_, work_step ? nullptr : &forced_);
   if (contact_) add_crack_contact(mesh, contact_micromodulus_, s, with_energy);  // (50)
   if (with_energy) store_energy_density(s);
 }

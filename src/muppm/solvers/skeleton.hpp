@@ -28,12 +28,17 @@ class Skeleton {
   const Stabilization& stabilization() const { return stab_; }
   int history_count() const { return model_->history_count(); }
 
-  // Deformation (17)-(19), (29), stresses by the law, copied into the mirrored layers;
-  // `mirrored` flags the mirrors' layer points (their deformation is their images').
-  void deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, const std::vector<unsigned char>& mirrored,
-              SolidState<Dim>& s) const;
+  // The mirrors of a body of `points` points (§7), before the first pass: a mirror's deformation
+  // is its image's (`deform` copies it), and a mirror whose plane does not move (a symmetry
+  // layer) has no force of its own that anything reads: its motion is its image's, its energy
+  // is not the body's. The passes leave them out.
+  void set_mirrors(Index points, const std::vector<MirrorPair>& mirrors);
+  // Deformation (17)-(19), (29), stresses by the law, copied into the mirrored layers.
+  void deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, SolidState<Dim>& s) const;
   // Internal forces and moments (8), (11), with `work_step` the step's bond work (44); crack
-  // contact (50); with `with_energy` the stored energy density of every point.
+  // contact (50); with `with_energy` the stored energy density of every point. Without the bond
+  // work a fixed mirror's force, moment and energy density are zero (with it they are made: its
+  // bonds' work is).
   void add_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, bool with_energy,
                   const BondWorkStep<Dim>* work_step = nullptr) const;
 
@@ -45,6 +50,8 @@ class Skeleton {
   bool contact_;
   double contact_micromodulus_;  // c of (50)
   ForceSums sums_;
+  std::vector<Index> deformed_;  // the points whose deformation the pass makes: all but the mirrors
+  std::vector<Index> forced_;    // the points whose forces the pass makes: all but the fixed mirrors
 };
 
 }  // namespace muppm
