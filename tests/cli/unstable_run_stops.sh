@@ -15,6 +15,14 @@ for f in case.yaml series.csv fields.pvd fields/step_00000000.vtu; do
 done
 ls "$out"/*.tmp.* "$out"/fields/*.tmp.* 2>/dev/null && { echo "FAIL: temporary files left"; exit 1; }
 
+# A stable run checked at every step is not stopped at its first: the load has put in no work yet
+# by the trapezoid rule (the half-step velocities of a body at rest are zero), while the body has
+# started to move.
+first="$out-first-step"
+rm -rf "$first"
+sed 's/time: {end: 1.0e-4}/time: {end: 1.0e-5}/; s/output: {every: 20}/output: {every: 20, series_every: 1}/' "$dir/base.yaml" > "$first.yaml"
+"$muppm" run "$first.yaml" --out "$first" --quiet || { echo "FAIL: a stable run checked at its first step was stopped"; exit 1; }
+[ "$(wc -l < "$first/series.csv")" -ge 5 ] || { echo "FAIL: the first steps' rows are missing"; exit 1; }
 # A coupled run above its limit: the pore pressure never reaches its limit before the stored
 # energy (kinetic, strain, water) runs far past the work put in; the guard must stop it, say which
 # energy grew and where, and keep the files.

@@ -623,7 +623,11 @@ class Runner {
     std::string why = sim_.find_non_finite();
     const double stored = e.kinetic + e.strain + e.water_energy;
     if (why.empty() && !(std::isfinite(stored) && std::isfinite(e.external_work))) why = "the energy is not finite (NaN or inf)";
-    if (why.empty() && stored > 100.0 * max_scale_ + round_off_energy_) {
+    // A step's work is credited with its half-step velocities (WorkAccount), which are zero in the
+    // first step of a run from rest: a load acting from t = 0 has put in nothing yet that the first
+    // step's kinetic energy could be held to, so that step is not judged by its energy.
+    const bool judged = sim_.steps_done() > 1 || max_scale_ > 0.0;
+    if (why.empty() && judged && stored > 100.0 * max_scale_ + round_off_energy_) {
       const double parts[3] = {e.kinetic, e.strain, e.water_energy};
       const char* names[3] = {"kinetic", "strain", "the water's"};
       const int largest = static_cast<int>(std::max_element(parts, parts + 3) - parts);

@@ -37,8 +37,7 @@ class Skeleton {
   void deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, SolidState<Dim>& s) const;
   // Internal forces and moments (8), (11), with `work_step` the step's bond work (44); crack
   // contact (50); with `with_energy` the stored energy density of every point. Without the bond
-  // work a fixed mirror's force, moment and energy density are zero (with it they are made: its
-  // bonds' work is).
+  // work a symmetry layer's force and moment are zero (with it they are made: its bonds' work is).
   void add_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, bool with_energy,
                   const BondWorkStep<Dim>* work_step = nullptr) const;
 
