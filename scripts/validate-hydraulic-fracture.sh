@@ -3,8 +3,8 @@
 # crack of half-length 6 delta (remote tension, crack pressure, sealed and saturated), and V11 on
 # the 6 x 8 m block against the K vertex with the issue's tolerances (length 10 %, width and
 # pressure 15 %), V14, the viscosity-dominated KGD against the M vertex, and V15, the penny crack
-# against the radial K vertex (radius 10 %, centre width 15 %, pressure 20 %). About an hour on two
-# cores.
+# against the radial K vertex (radius 10 %, centre width 15 %, pressure 20 %) and its breakdown
+# against a remote-tension twin. About an hour on two cores.
 set -u -o pipefail
 muppm=${1:-build/bin/muppm}
 here="$(cd "$(dirname "$0")/.." && pwd)/tests/verification"
@@ -19,4 +19,6 @@ rm -rf "$out/v14"
   /usr/bin/python3 "$here/check_kgd_viscosity.py" "$out/v14" 0.05 0.15 0.15 0.15 0.20; } | tee "$out/v14.log" || status=1
 # V15: an octant of a penny-shaped crack against the radial K vertex (about 20 minutes).
 bash "$here/penny.sh" "$muppm" /usr/bin/python3 "$here" "$out/penny" 0.10 0.15 0.20 | tee "$out/penny.log" || status=1
+# V15's breakdown: remote tension against LEFM, the crack pressure against the remote tension.
+bash "$here/penny_breakdown.sh" "$muppm" /usr/bin/python3 "$here" "$out/penny-breakdown" | tee "$out/penny-breakdown.log" || status=1
 exit $status

@@ -14,24 +14,15 @@ muppm=$1; py=$2; dir=$3; out=$4; a=$5; s0=$6; end=$7
 rm -rf "$out"; mkdir -p "$out"
 s1=$("$py" -c "print($s0 + 1.0e6)")
 sed -e "s/@A@/$a/g" -e "s/@S0@/$s0/g" -e "s/@S1@/$s1/g" -e "s/@END@/$end/g" "$dir/griffith_tension.yaml" > "$out/tension.yaml"
-"$muppm" run "$out/tension.yaml" --out "$out/tension" --quiet || { echo "FAIL: run tension"; exit 1; }
 # The variants of the remote-tension case: the crack pressurised by the same time function in a
 # dry skeleton (faces free), the same confined, and the tension case with saturated, undrained pore
 # water (a sealed, water-filled crack pulled open: its water must cavitate, not stop the run). The
-# pressurised and confined runs are checked only at their first breakage: they end a little past
-# the load their checks allow (from the tension's first breakage), where a crack that has not
-# broken fails its check.
-"$py" - "$out" "$s0" <<'PY'
-import csv, sys, yaml
-out, s0 = sys.argv[1], float(sys.argv[2])
+# pressurised and confined runs are checked only at their first breakage: they stop there
+# (time.stop_at_breakage).
+"$py" - "$out" <<'PY'
+import sys, yaml
+out = sys.argv[1]
 case = yaml.safe_load(open(f"{out}/tension.yaml"))
-rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(f"{out}/tension/series.csv"))]
-first = next((r for r in rows if r["broken_bonds"] > rows[1]["broken_bonds"]), rows[-1])
-sigma = s0 * first["time"] / 4.0 if first["time"] <= 4.0 else s0 + 6.25e4 * (first["time"] - 4.0)
-def time_of(load): return 4.0 * load / s0 if load <= s0 else 4.0 + (load - s0) / 6.25e4
-def ending(variant, end):
-    end = round(min(end, variant["time"]["end"]), 1)
-    return dict(variant, time=dict(variant["time"], end=end), output=dict(variant["output"], times=[end]))
 pressure = dict(case, name="griffith-pressure")
 pressure["fluid"] = {"bulk_water": False, "retention": {"model": "saturated"},
                      "crack_pressure": case["boundaries"][1]["traction"]["y"]}
@@ -49,16 +40,15 @@ confined["fluid"] = {"bulk_water": False, "retention": {"model": "saturated"},
 confined["fracture"] = dict(case["fracture"], contact=True)
 confined["boundaries"] = [case["boundaries"][0], {"face": "top", "traction": {"y": ramp(-sc)}},
                           {"face": "bottom", "traction": {"y": ramp(sc)}}, {"face": "right", "traction": {"x": ramp(-sc)}}]
-confined["time"] = dict(case["time"], end=case["time"]["end"] + delay)
-# Past 1.16 x the tension's breakage (the pressure's 1.05 x its, times the confined check's 1.10 x).
-confined = ending(confined, delay + time_of(1.16 * sigma) + 0.2)
-pressure = ending(pressure, time_of(1.06 * sigma) + 0.2)
+confined["time"] = dict(case["time"], end=case["time"]["end"] + delay, stop_at_breakage=True)
+confined["output"] = dict(case["output"], times=[case["time"]["end"] + delay])
+pressure["time"] = dict(case["time"], stop_at_breakage=True)
 sealed = dict(case, name="griffith-sealed")
 sealed["fluid"] = {"hydraulic_conductivity": 1.0e-14, "retention": {"model": "saturated"}, "order": "fluid_first"}
 for name, variant in (("pressure", pressure), ("sealed", sealed), ("confined", confined)):
     yaml.safe_dump(variant, open(f"{out}/{name}.yaml", "w"), sort_keys=False)
 PY
-for kind in pressure sealed confined; do
+for kind in tension pressure sealed confined; do
   "$muppm" run "$out/$kind.yaml" --out "$out/$kind" --quiet || { echo "FAIL: run $kind"; exit 1; }
 done
 "$py" - "$out" "$a" "$s0" <<'PY'
@@ -90,6 +80,12 @@ if a <= 0.5:
 else:
     print("info: " + text + "; the block's height adds to K_I, not checked)")
 check(last["tip_x"] > 0.9 * width, f"the crack under tension runs through: tip at {last['tip_x']:.3f} m of {width} m")
+# The runs that stop at their first breakage (time.stop_at_breakage) end on it: their last row is
+# the first with more broken bonds than at the start, and run.log says so.
+for kind in ("pressure", "confined"):
+    rows = [float(r["broken_bonds"]) for r in csv.DictReader(open(f"{out}/{kind}/series.csv"))]
+    stopped = "(time.stop_at_breakage)" in open(f"{out}/{kind}/run.log").read()
+    check(stopped and rows[-1] > rows[0] and rows[-2] == rows[0], f"the {kind} run stopped at its first breakage")
 p, _ = run("pressure")
 check(abs(p / sigma - 1) < 0.05, f"the pressurised crack first breaks at {p / 1e6:.4f} MPa: {p / sigma:.3f} x the remote "
       f"tension's ({p / lefm:.3f} x LEFM; 1.00 +- 0.05)")

@@ -42,6 +42,7 @@ struct TimeSpec {
   std::optional<double> step;  // nullopt: automatic, safety x stable limit
   double safety = 0.8;
   bool override_stable_limit = false;  // expert: accept a step above the computed limit
+  bool stop_at_breakage = false;       // end the run after the step that first breaks a bond (a breakdown check)
   // Quasi-static solid (formulation.md §8, docs/hydraulic-fracture.md): mass scaling so that the
   // given step is stable, with viscous damping; 0 / negative: automatic.
   bool quasi_static = false;

@@ -666,6 +666,9 @@ class CaseReader {
     c_.time.safety = r.number("safety", 0.8);
     r.require_range("safety", c_.time.safety, 1e-6, 1.0);
     c_.time.override_stable_limit = r.boolean("override_stable_limit", false);
+    c_.time.stop_at_breakage = r.boolean("stop_at_breakage", false);
+    if (c_.time.stop_at_breakage && !c_.fracture.enabled)
+      r.error("stop_at_breakage", "stopping at the first breakage needs bonds that break: the 'fracture' section");
     read_quasi_static(r);
     r.finish();
   }

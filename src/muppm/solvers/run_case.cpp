@@ -168,6 +168,8 @@ class Runner {
     options_.restart ? resume(schedule) : begin(schedule);
     const auto t0 = Clock::now();
     last_checkpoint_ = t0;
+    const long broken_at_start = sim_.broken_bonds();
+    long last = total;
     for (long k = first; k <= total; ++k) {
       if (interrupt_signal != 0) stop_interrupted(progress);
       const bool series_step = k % case_.output.series_every == 0 || k == total;
@@ -179,19 +181,27 @@ class Runner {
         keep_last_state("unstable");
         throw;
       }
-      if (series_step || snap) {
+      const bool stops = case_.time.stop_at_breakage && sim_.broken_bonds() > broken_at_start;
+      if (stops && !(series_step || snap)) sim_.refresh(true);  // the energies of the step it stops at
+      if (series_step || snap || stops) {
         const Energies e = sim_.energies();
         record(e);
         check_stability(e);
       }
-      if (snap) snapshot();
+      if (snap || stops) snapshot();
+      if (stops) {
+        log_.push_back(fmt::format("stopped after step {} (t = {:.6g} s): it broke the first bond{} (time.stop_at_breakage)", k,
+                                   sim_.time(), first > 1 ? " since the restart" : ""));
+        last = k;
+        break;
+      }
       if (k < total && checkpoint_due(k)) write_checkpoint_now();
       if (k == options_.interrupt_after) std::raise(SIGINT);
       progress.update(k, sim_.time());
     }
-    progress.update(total, sim_.time(), true);
+    progress.update(last, sim_.time(), true);
     progress.finish();
-    const RunSummary summary = summarise(total - first + 1, seconds_since(t0));
+    const RunSummary summary = summarise(last - first + 1, seconds_since(t0));
     log_.push_back("finished");
     write_log();
     write_series();
