@@ -157,12 +157,12 @@ void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<D
     r[Rec::volume] = V[i];
     r[Rec::pressure] = f.pressure[i];
   });
-  const Index listed = points ? static_cast<Index>(points->size()) : n;
-  const auto point_of = [points](Index k) { return points ? (*points)[k] : k; };
+  const lanes::PointList walked{points, n};
+  const Index listed = walked.size();
   const Index groups = (listed + W - 1) / W;
 #pragma omp parallel for schedule(static)
   for (Index g = 0; g < groups; ++g) {
-    const lanes::Group lane = lanes::group_of(fam, g * W, listed, point_of, [](Index) { return true; });
+    const lanes::Group lane = lanes::group_of(fam, walked, g * W, [](Index) { return true; });
     Pack own[Rec::size];
     lanes::gather_records(records, lane.point, own);
     Pack sum[Dim] = {};
@@ -509,8 +509,8 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
   // With no bulk load anywhere (a dry bulk) the intact bonds carry nothing, and only the points
   // that see a crack pressure have broken bonds that do: the rest are skipped (their terms are
   // zeros).
-  const Index listed = points ? static_cast<Index>(points->size()) : n;
-  const auto point_of = [points](Index k) { return points ? (*points)[k] : k; };
+  const lanes::PointList walked{points, n};
+  const Index listed = walked.size();
   if (points) {
 #pragma omp parallel for schedule(static)
     for (Index i = 0; i < n; ++i) force[i].setZero(), moment[i].setZero();
@@ -581,8 +581,7 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
   };
 #pragma omp parallel for schedule(static)
   for (Index g = 0; g < groups; ++g) {
-    const lanes::Group lane =
-        lanes::group_of(fam, g * W, listed, point_of, [&](Index i) { return bulk_loaded || !std::isnan(crack[i]); });
+    const lanes::Group lane = lanes::group_of(fam, walked, g * W, [&](Index i) { return bulk_loaded || !std::isnan(crack[i]); });
     bool sees_crack = false;
     for (int k = 0; k < W; ++k) sees_crack = sees_crack || !std::isnan(crack[lane.point[k]]);
     Pack sum[Dim] = {}, couple[R] = {};

@@ -32,13 +32,22 @@ struct Group {
   Index longest = 0;
 };
 
-// The points point_of(first) .. point_of(first + width - 1) of a list of n (lanes past its end
-// repeat its last point and walk nothing); a point with walk(i) false walks no bond.
-template <class PointOf, class Walks>
-Group group_of(const Family& fam, Index first, Index n, PointOf point_of, Walks walk) {
+// The points a pass walks: those of a list (ascending), or, without one, all n points.
+struct PointList {
+  const std::vector<Index>* list;
+  Index all;
+  Index size() const { return list ? static_cast<Index>(list->size()) : all; }
+  Index operator[](Index k) const { return list ? (*list)[k] : k; }
+};
+
+// Points first .. first + width - 1 of the list (lanes past its end repeat its last point and walk
+// nothing); a point with walk(i) false walks no bond.
+template <class Walks>
+Group group_of(const Family& fam, const PointList& points, Index first, Walks walk) {
   Group g;
+  const Index n = points.size();
   for (int k = 0; k < width; ++k) {
-    const Index i = point_of(std::min<Index>(first + k, n - 1));
+    const Index i = points[std::min<Index>(first + k, n - 1)];
     const bool walks = first + k < n && walk(i);
     g.point[k] = i;
     g.begin[k] = fam.begin(i);
@@ -51,8 +60,7 @@ Group group_of(const Family& fam, Index first, Index n, PointOf point_of, Walks 
 // Points first .. first + width - 1 (those below n); a point with walk(i) false walks no bond.
 template <class Walks>
 Group group_at(const Family& fam, Index first, Index n, Walks walk) {
-  return group_of(
-      fam, first, n, [](Index i) { return i; }, walk);
+  return group_of(fam, PointList{nullptr, n}, first, walk);
 }
 
 // Step t of a group's walk: each lane's bond (0 past its last), the neighbour it reads (its own

@@ -92,13 +92,13 @@ void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, 
   constexpr int R = DimTraits<Dim>::rot;
   constexpr int W = lanes::width;
   const Family& fam = mesh.family;
-  const Index n = points ? static_cast<Index>(points->size()) : mesh.cloud.size();
-  const auto point_of = [points](Index k) { return points ? (*points)[k] : k; };
+  const lanes::PointList walked{points, mesh.cloud.size()};
+  const Index n = walked.size();
   const Index groups = (n + W - 1) / W;
   fill_deformation_records(mesh, s);
 #pragma omp parallel for schedule(static)
   for (Index g = 0; g < groups; ++g) {
-    const lanes::Group lane = lanes::group_of(fam, g * W, n, point_of, [&](Index i) { return s.shape_ok[i] != 0; });
+    const lanes::Group lane = lanes::group_of(fam, walked, g * W, [&](Index i) { return s.shape_ok[i] != 0; });
     Pack own[Rec::size];
     lanes::gather_records(s.neighbour_records, lane.point, own);
     Pack sum_u[Dim][Dim] = {}, sum_u_weighted[Dim][Dim] = {}, sum_w[R][Dim] = {}, sum_w_weighted[R][Dim] = {};
@@ -332,8 +332,8 @@ void internal_forces_loop(const SolidMesh<Dim>& mesh, const Stabilization& stab,
   constexpr int R = DimTraits<Dim>::rot;
   constexpr int W = lanes::width;
   const Family& fam = mesh.family;
-  const Index n = points ? static_cast<Index>(points->size()) : mesh.cloud.size();
-  const auto point_of = [points](Index k) { return points ? (*points)[k] : k; };
+  const lanes::PointList walked{points, mesh.cloud.size()};
+  const Index n = walked.size();
   const Index groups = (n + W - 1) / W;
   // T^s_ij - T^s_ji = (c w / 2|xi|) (G_i R1_ij - G_j R1_ji) with R1_ji = -U~_ij + eps_j xi (32)-(33),
   // G_i = G, or the spring-only factor at points without correspondence stress (§4).
@@ -344,7 +344,7 @@ void internal_forces_loop(const SolidMesh<Dim>& mesh, const Stabilization& stab,
   const bool work_from_reference = with_work && work_step->from_crack_reference;
 #pragma omp parallel for schedule(static)
   for (Index g = 0; g < groups; ++g) {
-    const lanes::Group lane = lanes::group_of(fam, g * W, n, point_of, [](Index) { return true; });
+    const lanes::Group lane = lanes::group_of(fam, walked, g * W, [](Index) { return true; });
     Pack own[Rec::size];
     lanes::gather_records(s.neighbour_records, lane.point, own);
     const Pack g_i = own[Rec::factor];

@@ -213,9 +213,6 @@ void Simulation<Dim>::set_up_mirrors() {
   mirrors_.insert(mirrors_.end(), cloud_.mirrors.begin(), cloud_.mirrors.end());
   mirrored_.assign(cloud_.size(), 0);
   for (const auto& m : mirrors_) mirrored_[m.point] = 1;
-  unmirrored_.clear();
-  for (Index i = 0; i < cloud_.size(); ++i)
-    if (!mirrored_[i]) unmirrored_.push_back(i);
   skeleton_.set_mirrors(cloud_.size(), mirrors_);
 }
 
@@ -260,7 +257,7 @@ void Simulation<Dim>::flow() {
   if (failure_.enabled()) update_crack_width();
   fluid_->advance(drifted_ ? time_ - dt_ : time_, dt_, mesh(), state_);
   fluid_->update_masses(mesh(), state_, quasi_static_.mass_scale());
-  fluid_->pore_forces(mesh(), state_, &unmirrored_);
+  fluid_->pore_forces(mesh(), state_, &skeleton_.unmirrored());
 }
 
 template <int Dim>
@@ -373,7 +370,7 @@ template <int Dim>
 void Simulation<Dim>::refresh(bool with_energy) {
   skeleton_.deform(mesh(), mirrors_, state_);
   skeleton_.add_forces(mesh(), state_, with_energy);
-  if (fluid_) fluid_->pore_forces(mesh(), state_, &unmirrored_);
+  if (fluid_) fluid_->pore_forces(mesh(), state_, &skeleton_.unmirrored());
   update_accelerations();
 }
 
@@ -462,7 +459,7 @@ template <int Dim>
 void Simulation<Dim>::undrained_response() {
   fluid_->follow_volume_change(time_, dt_, mesh(), state_);
   fluid_->update_masses(mesh(), state_, quasi_static_.mass_scale());
-  fluid_->pore_forces(mesh(), state_, &unmirrored_);
+  fluid_->pore_forces(mesh(), state_, &skeleton_.unmirrored());
 }
 
 // A relaxation pseudo-step's water: the crack's water over the new openings (no time passes).
@@ -470,7 +467,7 @@ template <int Dim>
 void Simulation<Dim>::follow_openings() {
   update_crack_width();
   fluid_->redistribute(time_, dt_, mesh(), state_);
-  fluid_->pore_forces(mesh(), state_, &unmirrored_);
+  fluid_->pore_forces(mesh(), state_, &skeleton_.unmirrored());
 }
 
 // The velocities at the step's end (damped implicitly), prescribed and mirrored components set.

@@ -167,7 +167,6 @@ class Simulation {
   typename WorkAccount<Dim>::MotionKinds motion_kind_;  // free, prescribed or mirrored, per component
   std::vector<MirrorPair> mirrors_;                     // reflected rollers' layers, then the symmetry layers
   std::vector<unsigned char> mirrored_;                 // 1: a point of mirrors_
-  std::vector<Index> unmirrored_;                       // the others, whose motion is their own
   double plane_from_ = 0.0, plane_to_ = 0.0;            // the span a moving mirror plane moves over this step
   std::vector<unsigned char> has_skeleton_;             // 0: a point of a traction-free layer (no skeleton, §7)
   VelocityVerlet<Dim> verlet_;

@@ -20,10 +20,10 @@ void Skeleton<Dim>::set_mirrors(Index points, const std::vector<MirrorPair>& mir
   std::vector<unsigned char> kind(points, 0);  // 1 a mirror, 2 a fixed one
   for (const auto& m : mirrors)
     kind[m.point] = std::none_of(m.plane.begin(), m.plane.end(), [](const TimeFunction* f) { return f != nullptr; }) ? 2 : 1;
-  deformed_.clear();
+  unmirrored_.clear();
   forced_.clear();
   for (Index i = 0; i < points; ++i) {
-    if (kind[i] == 0) deformed_.push_back(i);
+    if (kind[i] == 0) unmirrored_.push_back(i);
     if (kind[i] != 2) forced_.push_back(i);
   }
 }
@@ -32,7 +32,7 @@ template <int Dim>
 void Skeleton<Dim>::deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, SolidState<Dim>& s) const {
   // A mirror's deformation is copied from its image after the pass (its own family is cut at the
   // layer's outer rows): the pass leaves its points alone.
-  compute_deformation(mesh, stab_, s, &deformed_);
+  compute_deformation(mesh, stab_, s, &unmirrored_);
   compute_stresses(*model_, s);
   mirror_solid_state(mirrors, s);
 }

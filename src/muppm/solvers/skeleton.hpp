@@ -33,6 +33,7 @@ class Skeleton {
   // layer) has no force of its own that anything reads: its motion is its image's, its energy
   // is not the body's. The passes leave them out.
   void set_mirrors(Index points, const std::vector<MirrorPair>& mirrors);
+  const std::vector<Index>& unmirrored() const { return unmirrored_; }  // the points that are no mirror
   // Deformation (17)-(19), (29), stresses by the law, copied into the mirrored layers.
   void deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, SolidState<Dim>& s) const;
   // Internal forces and moments (8), (11), with `work_step` the step's bond work (44); crack
@@ -49,8 +50,8 @@ class Skeleton {
   bool contact_;
   double contact_micromodulus_;  // c of (50)
   ForceSums sums_;
-  std::vector<Index> deformed_;  // the points whose deformation the pass makes: all but the mirrors
-  std::vector<Index> forced_;    // the points whose forces the pass makes: all but the fixed mirrors
+  std::vector<Index> unmirrored_;  // the points whose deformation the pass makes: all but the mirrors
+  std::vector<Index> forced_;      // the points whose forces the pass makes: all but the fixed mirrors
 };
 
 }  // namespace muppm
