@@ -34,6 +34,15 @@ for name, got, want, tol in checks:
     good = abs(got / want - 1) < tol
     ok &= good
     print(f"{'ok' if good else 'FAIL'}: {name} {got:.5g}, static {want:.5g} ({100 * (got / want - 1):+.2f} %, within {100 * tol:.0f} %)")
+# run.log's crossing time: the plate's 0.2 m at the S wave slowed by the mass scaling's square root.
+import re
+log = open(f"{out}/run.log").read()
+c_s = float(re.search(r"S ([0-9.e+-]+) m/s", log).group(1))
+scale = float(re.search(r"micro-inertias x ([0-9.e+-]+)", log).group(1))
+crossing = float(re.search(r"\(0.2 m\) in ([0-9.e+-]+) s", log).group(1))
+good = abs(crossing / (0.2 * scale**0.5 / c_s) - 1) < 1e-3
+ok &= good
+print(f"{'ok' if good else 'FAIL'}: run.log: the scaled S wave crosses the plate in {crossing:.4g} s (0.2 m x {scale:.4g}^1/2 / {c_s:.6g} m/s)")
 good = kin < 1e-4 * strain
 ok &= good
 print(f"{'ok' if good else 'FAIL'}: kinetic energy at the end {kin:.3g} J against the strain energy {strain:.3g} J (< 1e-4)")

@@ -364,15 +364,32 @@ class Runner {
 
   void describe_quasi_static() {
     const auto& st = sim_.stable_step();
-    if (case_.time.quasi_static)
+    if (case_.time.quasi_static) {
       log_.push_back(
           fmt::format("quasi-static solid: masses and micro-inertias x {:.6g} (the step is {:.3f} of the scaled stable "
                       "limit); damping {}",
                       sim_.quasi_static().mass_scale(), sim_.dt() / (st.value() * std::sqrt(sim_.quasi_static().mass_scale())),
                       case_.time.damping >= 0.0 ? fmt::format("{:.6g} 1/s", case_.time.damping)
                                                 : std::string("adaptive (Kilic-Madenci), from the last step's stiffness")));
-    else if (sim_.dt() > st.value())
+      log_.push_back(scaled_crossing());
+    } else if (sim_.dt() > st.value()) {
       log_.push_back("WARNING: time.override_stable_limit lets the step exceed the stable limit; the run may go unstable");
+    }
+  }
+
+  // The scaled body follows its load only where the load changes slowly against the time a scaled
+  // shear wave takes to cross it (docs/hydraulic-fracture.md, "Quasi-static solid"): the mass
+  // scaling s slows the waves by s^1/2, and the scaling grows as the step squared.
+  std::string scaled_crossing() const {
+    const auto& m = case_.material;
+    double extent = 0.0;
+    for (int a = 0; a < Dim; ++a) extent = std::max(extent, case_.box.max[a] - case_.box.min[a]);
+    const double speed = std::sqrt(m.shear / m.dry_density() / sim_.quasi_static().mass_scale());
+    const double crossing = extent / speed;
+    return fmt::format(
+        "quasi-static solid: the scaled S wave ({:.4g} m/s) crosses the body's largest extent ({:.6g} m) in {:.4g} s "
+        "({:.0f} steps): the solid lags any load that changes faster (a shorter time.step shortens it in proportion)",
+        speed, extent, crossing, crossing / sim_.dt());
   }
 
   // The time loop's figures (steps, rate, memory) and the solvers' counters, into run.log.
