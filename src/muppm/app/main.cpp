@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 #include "muppm/core/error.hpp"
 #include "muppm/io/atomic_file.hpp"
@@ -49,6 +50,9 @@ int main(int argc, char** argv) {
   check->add_option("case", check_file, "case file (YAML)")->required();
   std::string resolved_file;
   check->add_option("--resolved", resolved_file, "write the resolved case (every default filled in, as a run's case.yaml) here");
+  int ranks = 0;
+  check->add_option("--ranks", ranks,
+                    "print the decomposition of the points over this many ranks (owned points, bonds, ghosts, messages)");
 
   CLI11_PARSE(app, argc, argv);
 
@@ -70,7 +74,9 @@ int main(int argc, char** argv) {
                  summary.bond_steps_per_second, options.out_dir);
     } else if (*check) {
       muppm::Case c = muppm::read_case_file(check_file);
-      muppm::check_case(c);
+      const std::string decomposition =
+          muppm::check_case(c, check->count("--ranks") > 0 ? std::optional<int>(ranks) : std::nullopt);
+      if (!decomposition.empty()) fmt::print("{}\n", decomposition);
       if (!resolved_file.empty()) muppm::write_file_atomic(resolved_file, muppm::resolved_case_file_text(c));
       fmt::print("{}: ok\n", check_file);
     }

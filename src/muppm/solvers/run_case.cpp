@@ -21,6 +21,7 @@
 #include "muppm/analysis/crack_pressures.hpp"
 #include "muppm/analysis/injection_monitor.hpp"
 #include "muppm/core/archive.hpp"
+#include "muppm/discretization/decomposition.hpp"
 #include "muppm/io/atomic_file.hpp"
 #include "muppm/io/checkpoint.hpp"
 #include "muppm/io/series_table.hpp"
@@ -709,11 +710,18 @@ RunSummary run_case(const Case& c, const RunOptions& options) {
   return Runner<3>(c, options).run();
 }
 
-void check_case(const Case& c) {
-  if (c.dim == 2)
-    Simulation<2> sim(c);
-  else
-    Simulation<3> sim(c);
+namespace {
+
+template <int Dim>
+std::string check_in(const Case& c, std::optional<int> ranks) {
+  const Simulation<Dim> sim(c);
+  return ranks ? describe_decomposition(decompose(sim.cloud(), sim.family(), *ranks)) : std::string();
+}
+
+}  // namespace
+
+std::string check_case(const Case& c, std::optional<int> ranks) {
+  return c.dim == 2 ? check_in<2>(c, ranks) : check_in<3>(c, ranks);
 }
 
 std::string resolved_case_yaml(const Case& c) {

@@ -2,6 +2,7 @@
 // writes the run directory (case.yaml, run.log, fields/*.vtu, fields.pvd, series.csv).
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "muppm/io/case.hpp"
@@ -28,8 +29,9 @@ struct RunSummary {
 RunSummary run_case(const Case& c, const RunOptions& options);
 
 // Validates a case as far as a run would before its first step (points, families, stable step).
-// Throws CaseError on the first failing check.
-void check_case(const Case& c);
+// Throws CaseError on the first failing check. Given ranks, returns the decomposition of its
+// points over that many ranks (discretization/decomposition.hpp; Error for a bad count).
+std::string check_case(const Case& c, std::optional<int> ranks = std::nullopt);
 
 // The resolved case (YAML), as the checkpoint keeps it.
 std::string resolved_case_yaml(const Case& c);

@@ -1,0 +1,121 @@
+#include "muppm/discretization/decomposition.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "muppm/core/error.hpp"
+
+namespace muppm {
+
+namespace {
+
+// Owners of ids[begin, end) for ranks [first, first + ranks): the cut across the part's longest
+// extent gives the lower half of the ranks its share of the points (floor), the rest the others.
+// With at least as many points as ranks every rank gets at least one point.
+template <int Dim>
+void bisect(const PointCloud<Dim>& cloud, std::vector<Index>& ids, std::size_t begin, std::size_t end, int first, int ranks,
+            std::vector<int>& owner) {
+  if (ranks == 1) {
+    for (std::size_t k = begin; k < end; ++k) owner[ids[k]] = first;
+    return;
+  }
+  Vec<Dim> lo = cloud.position[ids[begin]], hi = lo;
+  for (std::size_t k = begin; k < end; ++k) {
+    lo = lo.cwiseMin(cloud.position[ids[k]]);
+    hi = hi.cwiseMax(cloud.position[ids[k]]);
+  }
+  int axis = 0;
+  for (int a = 1; a < Dim; ++a)
+    if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
+  std::sort(ids.begin() + begin, ids.begin() + end, [&](Index a, Index b) {
+    const double xa = cloud.position[a][axis], xb = cloud.position[b][axis];
+    return xa < xb || (xa == xb && a < b);
+  });
+  const int lower = ranks / 2;
+  const std::size_t cut = begin + (end - begin) * lower / ranks;
+  bisect(cloud, ids, begin, cut, first, lower, owner);
+  bisect(cloud, ids, cut, end, first + lower, ranks - lower, owner);
+}
+
+// What rank r reads of other ranks' points: the partners of its points' bonds, the images its
+// symmetry-layer points mirror and those its reflected face layers copy (formulation.md §7).
+template <int Dim>
+std::vector<Index> ghosts_of(const PointCloud<Dim>& cloud, const Family& family, const Decomposition& d, int r) {
+  std::vector<Index> ghosts;
+  const auto add = [&](Index j) {
+    if (j >= 0 && d.owner[j] != r) ghosts.push_back(j);
+  };
+  for (Index i : d.owned[r]) {
+    for (Index b = family.begin(i); b < family.end(i); ++b) add(family.neighbor[b]);
+    add(cloud.face_image[i]);
+  }
+  for (const MirrorPair& m : cloud.mirrors)
+    if (d.owner[m.point] == r) add(m.image);
+  std::sort(ghosts.begin(), ghosts.end());
+  ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
+  return ghosts;
+}
+
+}  // namespace
+
+template <int Dim>
+Decomposition decompose(const PointCloud<Dim>& cloud, const Family& family, int ranks) {
+  const Index n = cloud.size();
+  if (ranks < 1) throw Error(fmt::format("--ranks {}: a decomposition needs at least one rank", ranks));
+  if (ranks > n)
+    throw Error(
+        fmt::format("--ranks {}: more ranks than the case's {} points; every rank must own at least one point (use at "
+                    "most {} ranks)",
+                    ranks, n, n));
+  Decomposition d;
+  d.ranks = ranks;
+  d.owner.assign(n, 0);
+  std::vector<Index> ids(n);
+  std::iota(ids.begin(), ids.end(), Index{0});
+  bisect(cloud, ids, 0, ids.size(), 0, ranks, d.owner);
+  d.owned.assign(ranks, {});
+  for (Index i = 0; i < n; ++i) d.owned[d.owner[i]].push_back(i);
+  d.ghosts.resize(ranks);
+  d.sources.resize(ranks);
+  d.bonds.assign(ranks, 0);
+  for (int r = 0; r < ranks; ++r) {
+    d.ghosts[r] = ghosts_of(cloud, family, d, r);
+    for (Index j : d.ghosts[r]) d.sources[r].push_back(d.owner[j]);
+    std::sort(d.sources[r].begin(), d.sources[r].end());
+    d.sources[r].erase(std::unique(d.sources[r].begin(), d.sources[r].end()), d.sources[r].end());
+    for (Index i : d.owned[r]) d.bonds[r] += static_cast<std::size_t>(family.end(i) - family.begin(i));
+  }
+  return d;
+}
+
+std::string describe_decomposition(const Decomposition& d) {
+  const int shown = std::min(d.ranks, 16);  // the first ranks in full, then the totals
+  std::string text = fmt::format("decomposition: {} rank(s), recursive coordinate bisection by point count\n", d.ranks);
+  text += "  rank   points      bonds   ghosts  ghosts/point  receives from\n";
+  std::size_t points = 0, bonds = 0, ghosts = 0, messages = 0;
+  std::size_t min_points = d.owned[0].size(), max_points = 0, max_bonds = 0;
+  for (int r = 0; r < d.ranks; ++r) {
+    const std::size_t own = d.owned[r].size(), ghost = d.ghosts[r].size();
+    points += own, bonds += d.bonds[r], ghosts += ghost, messages += d.sources[r].size();
+    min_points = std::min(min_points, own), max_points = std::max(max_points, own);
+    max_bonds = std::max(max_bonds, d.bonds[r]);
+    if (r < shown)
+      text += fmt::format("  {:4d} {:8d} {:10d} {:8d} {:13.3f}  {} rank(s)\n", r, own, d.bonds[r], ghost,
+                          double(ghost) / double(own), d.sources[r].size());
+  }
+  if (shown < d.ranks) text += fmt::format("  ... {} more\n", d.ranks - shown);
+  const double mean_points = double(points) / d.ranks, mean_bonds = double(bonds) / d.ranks;
+  text += fmt::format(
+      "points per rank {} .. {} (max / mean {:.4f}), bonds per rank max / mean {:.4f}; ghosts {} ({:.3f} per owned point); "
+      "{} message(s) per exchange",
+      min_points, max_points, double(max_points) / mean_points, double(max_bonds) / mean_bonds, ghosts,
+      double(ghosts) / double(points), messages);
+  return text;
+}
+
+template Decomposition decompose<2>(const PointCloud<2>&, const Family&, int);
+template Decomposition decompose<3>(const PointCloud<3>&, const Family&, int);
+
+}  // namespace muppm

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# muppm check --ranks R: the decomposition of the case's points over R ranks (owned points, bonds,
+# ghosts, messages; docs/architecture.md, "Distributed runs"): one line per rank, the ranks' points
+# adding up to the case's; a bad rank count refused with its reason and exit status 2.
+set -u
+muppm=$1; dir=$2
+text=$("$muppm" check "$dir/base.yaml" --ranks 3) || { echo "FAIL: check --ranks 3 failed"; exit 1; }
+echo "$text"
+echo "$text" | grep -q "decomposition: 3 rank(s)" || { echo "FAIL: no decomposition header"; exit 1; }
+rank_lines() { awk '$1 ~ /^[0-9]+$/ && NF >= 5'; }
+[ "$(echo "$text" | rank_lines | wc -l)" -eq 3 ] || { echo "FAIL: not one line per rank"; exit 1; }
+points=$("$muppm" check "$dir/base.yaml" --ranks 1 | rank_lines | awk '{print $2}')
+sum=$(echo "$text" | rank_lines | awk '{s += $2} END {print s}')
+[ -n "$points" ] && [ "$sum" -eq "$points" ] || { echo "FAIL: the ranks own $sum points, the case has $points"; exit 1; }
+err=$(mktemp)
+trap 'rm -f "$err"' EXIT
+for bad in 0 $((points + 1)); do
+  "$muppm" check "$dir/base.yaml" --ranks "$bad" > /dev/null 2> "$err"; rc=$?
+  echo "--ranks $bad: exit status $rc: $(cat "$err")"
+  [ $rc -eq 2 ] || { echo "FAIL: --ranks $bad exit status $rc, expected 2"; exit 1; }
+  grep -q -- "--ranks $bad" "$err" || { echo "FAIL: the message does not name --ranks $bad"; exit 1; }
+done
+echo "ok: check --ranks"
