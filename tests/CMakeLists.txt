@@ -23,7 +23,8 @@ add_test(NAME cli.input_keys_documented
 add_test(NAME cli.layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_layering.sh ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}/src)
 add_test(NAME cli.check_good_cases
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_good_cases.sh ${MUPPM_BIN} ${PROJECT_SOURCE_DIR}/cases)
-add_test(NAME cli.check_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_ranks.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+add_test(NAME cli.check_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_ranks.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/cli
+                                        ${PROJECT_SOURCE_DIR}/bench/cases)
 add_test(NAME cli.unstable_run_stops
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/unstable_run_stops.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_BINARY_DIR}/cli-unstable)
 add_test(NAME packaging.install_and_use
