@@ -14,16 +14,14 @@ rank_lines() { awk '$1 ~ /^[0-9]+$/ && NF >= 5'; }
 points=$("$muppm" check "$dir/base.yaml" --ranks 1 | rank_lines | awk '{print $2}')
 sum=$(echo "$text" | rank_lines | awk '{s += $2} END {print s}')
 [ -n "$points" ] && [ "$sum" -eq "$points" ] || { echo "FAIL: the ranks own $sum points, the case has $points"; exit 1; }
-err=$(mktemp)
-trap 'rm -f "$err"' EXIT
+err=$(mktemp); coarse=$(mktemp --suffix=.yaml)
+trap 'rm -f "$err" "$coarse"' EXIT
 for bad in 0 $((points + 1)); do
   "$muppm" check "$dir/base.yaml" --ranks "$bad" > /dev/null 2> "$err"; rc=$?
   echo "--ranks $bad: exit status $rc: $(cat "$err")"
   [ $rc -eq 2 ] || { echo "FAIL: --ranks $bad exit status $rc, expected 2"; exit 1; }
   grep -q -- "--ranks $bad" "$err" || { echo "FAIL: the message does not name --ranks $bad"; exit 1; }
 done
-coarse=$(mktemp --suffix=.yaml)
-trap 'rm -f "$err" "$coarse"' EXIT
 sed 's/^  spacing: 2.5e-3$/  spacing: 2.0e-2/' "$bench/scaling-3d-plate.yaml" > "$coarse"
 grep -q "spacing: 2.0e-2" "$coarse" || { echo "FAIL: the scaling case's spacing line changed"; exit 1; }
 plate=$("$muppm" check "$coarse" --ranks 4) || { echo "FAIL: the scaling case (coarse) does not check"; exit 1; }

@@ -10,7 +10,7 @@ rm -rf "$out"
 "$muppm" run "$dir/quasi_static.yaml" --out "$out" --quiet || { echo "FAIL: run"; exit 1; }
 grep -q "quasi-static solid: masses and micro-inertias x" "$out/run.log" || { echo "FAIL: run.log lacks the mass scaling"; exit 1; }
 "$py" - "$out" <<'PY' || exit 1
-import csv, glob, sys
+import csv, glob, re, sys
 import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
@@ -35,7 +35,6 @@ for name, got, want, tol in checks:
     ok &= good
     print(f"{'ok' if good else 'FAIL'}: {name} {got:.5g}, static {want:.5g} ({100 * (got / want - 1):+.2f} %, within {100 * tol:.0f} %)")
 # run.log's crossing time: the plate's 0.2 m at the S wave slowed by the mass scaling's square root.
-import re
 log = open(f"{out}/run.log").read()
 c_s = float(re.search(r"S ([0-9.e+-]+) m/s", log).group(1))
 scale = float(re.search(r"micro-inertias x ([0-9.e+-]+)", log).group(1))

@@ -11,6 +11,12 @@ namespace muppm {
 
 namespace {
 
+template <class T>
+void sort_unique(std::vector<T>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
 // Owners of ids[begin, end) for ranks [first, first + ranks): the cut across the part's longest
 // extent gives the lower half of the ranks its share of the points (floor), the rest the others.
 // With at least as many points as ranks every rank gets at least one point.
@@ -53,8 +59,7 @@ std::vector<Index> ghosts_of(const PointCloud<Dim>& cloud, const Family& family,
   }
   for (const MirrorPair& m : cloud.mirrors)
     if (d.owner[m.point] == r) add(m.image);
-  std::sort(ghosts.begin(), ghosts.end());
-  ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
+  sort_unique(ghosts);
   return ghosts;
 }
 
@@ -83,8 +88,7 @@ Decomposition decompose(const PointCloud<Dim>& cloud, const Family& family, int 
   for (int r = 0; r < ranks; ++r) {
     d.ghosts[r] = ghosts_of(cloud, family, d, r);
     for (Index j : d.ghosts[r]) d.sources[r].push_back(d.owner[j]);
-    std::sort(d.sources[r].begin(), d.sources[r].end());
-    d.sources[r].erase(std::unique(d.sources[r].begin(), d.sources[r].end()), d.sources[r].end());
+    sort_unique(d.sources[r]);
     for (Index i : d.owned[r]) d.bonds[r] += static_cast<std::size_t>(family.end(i) - family.begin(i));
   }
   return d;

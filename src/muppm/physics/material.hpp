@@ -1,6 +1,7 @@
 // The skeleton's material parameters as read from a case, and the quantities derived from them.
 #pragma once
 
+#include <cmath>
 #include <map>
 #include <string>
 
@@ -25,6 +26,7 @@ struct MaterialSpec {
   double plane_strain_modulus() const { return youngs() / (1.0 - poisson() * poisson()); }  // E' = E / (1 - nu^2)
   // Dry mixture density (1) with S_r = 0: (1 - phi) rho_s.
   double dry_density() const { return (1.0 - porosity) * solid_density; }
+  double shear_wave_speed() const { return std::sqrt(shear / dry_density()); }  // of the dry skeleton
   // Micro-inertia per unit volume (formulation.md §5).
   double micro_inertia() const { return dry_density() * micro_inertia_length * micro_inertia_length; }
 };

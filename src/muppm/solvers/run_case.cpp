@@ -311,7 +311,7 @@ class Runner {
     log_.push_back(fmt::format("density (1-phi) rho_s = {:.6g} kg/m^3; micro-inertia {:.6g} kg/m (l_I = {:.6g} m)",
                                m.dry_density(), m.micro_inertia(), m.micro_inertia_length));
     log_.push_back(fmt::format("stabilization micromoduli: c_u {:.6g}, c_theta {:.6g}", stab.c_u, stab.c_theta));
-    const double cp = std::sqrt(m.p_wave_modulus() / m.dry_density()), cs = std::sqrt(m.shear / m.dry_density());
+    const double cp = std::sqrt(m.p_wave_modulus() / m.dry_density()), cs = m.shear_wave_speed();
     log_.push_back(fmt::format("wave speeds: P {:.6g} m/s, S {:.6g} m/s, Rayleigh {:.6g} m/s", cp, cs, rayleigh_speed(cp, cs)));
     if (sim_.fracture_enabled())
       log_.push_back(fmt::format("fracture: G_cr {:.6g} J/m^2, W_cr {:.6g} J/m^6, D_cr {:.4g}; {} bonds cut by {} pre-crack(s)",
@@ -382,10 +382,9 @@ class Runner {
   // shear wave takes to cross it (docs/hydraulic-fracture.md, "Quasi-static solid"): the mass
   // scaling s slows the waves by s^1/2, and the scaling grows as the step squared.
   std::string scaled_crossing() const {
-    const auto& m = case_.material;
     double extent = 0.0;
     for (int a = 0; a < Dim; ++a) extent = std::max(extent, case_.box.max[a] - case_.box.min[a]);
-    const double speed = std::sqrt(m.shear / m.dry_density() / sim_.quasi_static().mass_scale());
+    const double speed = case_.material.shear_wave_speed() / std::sqrt(sim_.quasi_static().mass_scale());
     const double crossing = extent / speed;
     return fmt::format(
         "quasi-static solid: the scaled S wave ({:.4g} m/s) crosses the body's largest extent ({:.6g} m) in {:.4g} s "
