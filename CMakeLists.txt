@@ -31,6 +31,20 @@ if(MUPPM_OPENMP)
   find_package(OpenMP REQUIRED)
 endif()
 find_package(CLI11 CONFIG QUIET)
+# Distributed runs (mpirun -n R muppm run CASE; docs/architecture.md): AUTO uses MPI where CMake
+# finds it (Debian's libopenmpi-dev, which scripts/install-deps.sh installs), OFF builds the
+# one-process program, ON requires MPI. Without mpirun the MPI build runs as one process.
+set(MUPPM_MPI AUTO CACHE STRING "Build with MPI for distributed runs (AUTO, ON, OFF)")
+set_property(CACHE MUPPM_MPI PROPERTY STRINGS AUTO ON OFF)
+set(MUPPM_HAVE_MPI OFF)
+if(MUPPM_MPI STREQUAL "ON")
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  set(MUPPM_HAVE_MPI ON)
+elseif(MUPPM_MPI STREQUAL "AUTO")
+  find_package(MPI QUIET COMPONENTS CXX)
+  set(MUPPM_HAVE_MPI ${MPI_CXX_FOUND})
+endif()
+message(STATUS "muppm: MPI ${MUPPM_HAVE_MPI}")
 
 add_compile_options(-Wall -Wextra)
 # No implicit fused multiply-adds: the bits of a result follow from the source's arithmetic, not

@@ -117,6 +117,24 @@ foreach(width 3 6 12)
   endforeach()
 endforeach()
 
+# Issue 15, distributed runs (where the build has MPI): a dry 3-D crack, a coupled 2-D case with a
+# pre-crack and a fluid-driven crack write the one-process run's files byte for byte with mpirun -n
+# 2 and -n 4; a run interrupted with R processes restarts with R' and writes the whole run's files.
+if(MUPPM_HAVE_MPI)
+  set(muppm_mpi_identity ${CMAKE_CURRENT_SOURCE_DIR}/mpi/rank_identity.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE}
+                         ${CMAKE_CURRENT_BINARY_DIR}/mpi-identity)
+  add_test(NAME mpi.rank_identity_dry_fracture_3d COMMAND bash ${muppm_mpi_identity} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/fracture_3d.yaml)
+  add_test(NAME mpi.rank_identity_coupled
+           COMMAND bash ${muppm_mpi_identity} ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_fluid.yaml)
+  add_test(NAME mpi.rank_identity_hydraulic
+           COMMAND bash ${muppm_mpi_identity} ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_hydraulic.yaml)
+  add_test(NAME mpi.restart_at_another_process_count
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/restart_ranks.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_fluid.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi-restart 100)
+  set_tests_properties(mpi.rank_identity_dry_fracture_3d mpi.rank_identity_coupled mpi.rank_identity_hydraulic
+                       mpi.restart_at_another_process_count PROPERTIES LABELS mpi PROCESSORS 2 ENVIRONMENT OMP_NUM_THREADS=1)
+endif()
+
 # The case-level tests run one muppm thread each, two tests at a time under `ctest -j 2`: on this
 # machine's 2-D cases a second thread gives 1.3-1.5 x (a barrier per pass on ~10^5 bonds), two
 # single-threaded tests side by side give 2 x. The tests that compare thread counts (V12, the

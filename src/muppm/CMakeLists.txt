@@ -7,7 +7,8 @@ file(GLOB_RECURSE MUPPM_LIB_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/solvers/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/loads/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/parallel/*.cpp)
 
 # The sources compile once: a static library for the executable, the tests and the benchmarks,
 # and a shared one (libmuppm) that `cmake --install` puts in the prefix for other programs, whose
@@ -21,6 +22,10 @@ function(muppm_usage target scope)
     target_compile_options(${target} ${scope} -Wno-unknown-pragmas)  # the loops' pragmas, unused
   endif()
   target_compile_definitions(${target} ${scope} MUPPM_VERSION="${PROJECT_VERSION}")
+  if(MUPPM_HAVE_MPI)
+    target_link_libraries(${target} ${scope} MPI::MPI_CXX)
+    target_compile_definitions(${target} ${scope} MUPPM_HAVE_MPI)
+  endif()
 endfunction()
 
 add_library(muppm_objects OBJECT ${MUPPM_LIB_SOURCES})

@@ -10,6 +10,7 @@
 #include "muppm/core/error.hpp"
 #include "muppm/io/atomic_file.hpp"
 #include "muppm/io/case.hpp"
+#include "muppm/parallel/processes.hpp"
 #include "muppm/solvers/run_case.hpp"
 #include "muppm_git_version.hpp"
 
@@ -25,12 +26,35 @@ void wait_passively_by_default(char** argv) {
   execv("/proc/self/exe", argv);  // returns only if it failed: run on with libgomp's default
 }
 
+// Under mpirun: MPI from the start of main to its end, whichever way main returns.
+struct Processes {
+  Processes(int& argc, char**& argv) { muppm::processes::start(argc, argv); }
+  ~Processes() { muppm::processes::finish(); }
+  Processes(const Processes&) = delete;
+  Processes& operator=(const Processes&) = delete;
+};
+
+// An error that every process meets at the same point (the case, the state: all hold the same) ends
+// each with its status; another (a file only the first process writes) may have met only this
+// one, and the others would wait for it: it ends the whole run.
+int fail(int status, bool met_by_all, const std::string& message) {
+  if (muppm::processes::root()) fmt::print(stderr, "{}\n", message);
+  if (!met_by_all && muppm::processes::count() > 1) {
+    if (!muppm::processes::root()) fmt::print(stderr, "muppm (process {}): {}\n", muppm::processes::rank(), message);
+    muppm::processes::abort(status);
+  }
+  return status;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   wait_passively_by_default(argv);
+  const Processes processes(argc, argv);
+  const bool root = muppm::processes::root();
   CLI::App app{"muppm: coupled micro-periporomechanics (dynamic fracture of unsaturated porous media)"};
-  app.set_version_flag("--version", std::string("muppm ") + MUPPM_VERSION + " (git " + MUPPM_GIT_COMMIT + ")");
+  app.set_version_flag("--version", std::string("muppm ") + MUPPM_VERSION + " (git " + MUPPM_GIT_COMMIT + ")" +
+                                        (muppm::processes::compiled_with_mpi() ? "; MPI" : ""));
   app.require_subcommand(1);
 
   std::string run_file, out_dir, check_file;
@@ -70,28 +94,27 @@ int main(int argc, char** argv) {
       options.threads = threads;
       options.progress = !quiet;
       auto summary = muppm::run_case(c, options);
-      fmt::print("muppm: {} steps in {:.2f} s, {:.3e} bond-steps/s; results in {}\n", summary.steps, summary.loop_seconds,
-                 summary.bond_steps_per_second, options.out_dir);
+      if (root)
+        fmt::print("muppm: {} steps in {:.2f} s, {:.3e} bond-steps/s; results in {}\n", summary.steps, summary.loop_seconds,
+                   summary.bond_steps_per_second, options.out_dir);
     } else if (*check) {
       muppm::Case c = muppm::read_case_file(check_file);
       const std::string decomposition =
           muppm::check_case(c, check->count("--ranks") > 0 ? std::optional<int>(ranks) : std::nullopt);
-      if (!decomposition.empty()) fmt::print("{}\n", decomposition);
-      if (!resolved_file.empty()) muppm::write_file_atomic(resolved_file, muppm::resolved_case_file_text(c));
-      fmt::print("{}: ok\n", check_file);
+      if (root && !decomposition.empty()) fmt::print("{}\n", decomposition);
+      if (root && !resolved_file.empty()) muppm::write_file_atomic(resolved_file, muppm::resolved_case_file_text(c));
+      if (root) fmt::print("{}: ok\n", check_file);
     }
   } catch (const muppm::InterruptedError& e) {
-    fmt::print(stderr, "\nmuppm: {}\n", e.what());
-    return 128 + e.signal();
+    return fail(128 + e.signal(), true, fmt::format("\nmuppm: {}", e.what()));
   } catch (const muppm::InstabilityError& e) {
-    fmt::print(stderr, "muppm: {}\n", e.what());
-    return 3;
+    return fail(3, true, fmt::format("muppm: {}", e.what()));
+  } catch (const muppm::CaseError& e) {
+    return fail(2, true, fmt::format("muppm: {}", e.what()));
   } catch (const muppm::Error& e) {
-    fmt::print(stderr, "muppm: {}\n", e.what());
-    return 2;
+    return fail(2, false, fmt::format("muppm: {}", e.what()));
   } catch (const std::exception& e) {
-    fmt::print(stderr, "muppm: unexpected error: {}\n", e.what());
-    return 4;
+    return fail(4, false, fmt::format("muppm: unexpected error: {}", e.what()));
   }
   return 0;
 }

@@ -27,6 +27,7 @@
 #include "muppm/io/series_table.hpp"
 #include "muppm/io/snapshot.hpp"
 #include "muppm/io/vtu_writer.hpp"
+#include "muppm/parallel/processes.hpp"
 #include "muppm/solvers/simulation.hpp"
 
 namespace muppm {
@@ -161,18 +162,19 @@ class Runner {
   RunSummary run() {
     InterruptHandlers interrupts;     // before run.log exists: a signal after it is always noted
     if (options_.restart) restore();  // before anything is written: a bad checkpoint leaves the directory as it was
-    std::filesystem::create_directories(std::filesystem::path(dir_) / "fields");
+    if (writes_) std::filesystem::create_directories(std::filesystem::path(dir_) / "fields");
     write_resolved_case();
     const long first = sim_.steps_done() + 1, total = sim_.total_steps();
     SnapshotSchedule schedule(case_.output, total, sim_.dt());
-    Progress progress(options_.progress, total);
+    Progress progress(options_.progress && writes_, total);
     options_.restart ? resume(schedule) : begin(schedule);
     const auto t0 = Clock::now();
     last_checkpoint_ = t0;
     const long broken_at_start = sim_.broken_bonds();
     long last = total;
     for (long k = first; k <= total; ++k) {
-      if (interrupt_signal != 0) stop_interrupted(progress);
+      // Every process stops after the same step (a signal may reach them at different ones).
+      if (const int signal = processes::largest(interrupt_signal); signal != 0) stop_interrupted(progress, signal);
       const bool series_step = k % case_.output.series_every == 0 || k == total;
       const bool snap = schedule.due(k, k * sim_.dt());
       try {
@@ -223,7 +225,11 @@ class Runner {
   }
 
   std::string resolved_case_text() const { return resolved_case_yaml(case_); }
-  void write_resolved_case() { write_file_atomic(dir_ + "/case.yaml", resolved_case_file_text(case_)); }
+  void write_resolved_case() { put("case.yaml", resolved_case_file_text(case_)); }
+  // A file of the run directory, written whole; by the first process only (all hold the same state).
+  void put(const std::string& name, std::string_view text) const {
+    if (writes_) write_file_atomic(dir_ + "/" + name, text);
+  }
 
   // Checkpoint and restart (docs/restart.md): the solver's state and what the outputs remember
   // (the log, the series rows, the snapshots written, the tip history, the crack profile).
@@ -242,6 +248,7 @@ class Runner {
            (every.minutes > 0.0 && seconds_since(last_checkpoint_) >= 60.0 * every.minutes);
   }
   void write_checkpoint_now() {
+    if (!writes_) return;
     checkpoint_buffer_.clear();
     checkpoint(checkpoint_buffer_);
     write_checkpoint(checkpoint_path(dir_), resolved_case_text(), checkpoint_buffer_.bytes());
@@ -265,6 +272,7 @@ class Runner {
   // After a restart: the snapshots the interrupted run wrote after its checkpoint (the last
   // state at an interruption) go, and the files that list the outputs are those of the checkpoint.
   void remove_files_after_checkpoint() {
+    if (!writes_) return;
     std::set<std::string> kept;
     for (const auto& [t, name] : snapshots_) kept.insert(std::filesystem::path(name).filename().string());
     for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(dir_) / "fields")) {
@@ -272,7 +280,7 @@ class Runner {
       if (name.rfind("step_", 0) == 0 && entry.path().extension() == ".vtu" && !kept.count(name))
         std::filesystem::remove(entry.path());
     }
-    write_file_atomic(dir_ + "/fields.pvd", pvd_document(snapshots_));
+    put("fields.pvd", pvd_document(snapshots_));
     if (sim_.fracture_enabled()) write_crack_profile_file();
   }
 
@@ -290,6 +298,15 @@ class Runner {
     if (!sim_.plan().relaxation.stages.empty()) log_.push_back("relaxation pseudo-step: " + stage_order(sim_.plan().relaxation));
   }
 
+  // A distributed run: how the skeleton's passes are split (run.log).
+  void describe_processes(const PointExchange& exchange) {
+    const auto [fewest, most] = std::minmax_element(exchange.point_counts().begin(), exchange.point_counts().end());
+    log_.push_back(
+        fmt::format("processes {} (MPI): the skeleton's bond passes split by recursive bisection, {}-{} points "
+                    "each; every process holds the whole state, the first writes the files",
+                    exchange.processes(), *fewest, *most));
+  }
+
   void describe_skeleton() {
     const auto& m = case_.material;
     const auto& st = sim_.stable_step();
@@ -298,6 +315,7 @@ class Runner {
     for (Index i = 0; i < sim_.cloud().size(); ++i) body += sim_.cloud().in_body(i) ? 1 : 0;
     log_.push_back(fmt::format("muppm {} run of {}", MUPPM_VERSION, case_.file));
     log_.push_back(fmt::format("dimension {}; threads {}", Dim, max_threads()));
+    if (const PointExchange* exchange = sim_.exchange()) describe_processes(*exchange);
     log_.push_back(fmt::format("points: {} ({} body, {} in boundary layers of {} rows)", sim_.cloud().size(), body,
                                sim_.cloud().size() - body, case_.layer_rows()));
     log_.push_back(fmt::format("spacing {:.6g} m; horizon {:.6g} m ({:.4g} spacings){}", case_.spacing, case_.horizon,
@@ -460,7 +478,7 @@ class Runner {
   void write_log() {
     std::string text;
     for (const auto& line : log_) text += line + "\n";
-    write_file_atomic(dir_ + "/run.log", text);
+    put("run.log", text);
   }
 
   // series.csv's columns (docs/case-format.md), in order: the skeleton's and the fracture's, the
@@ -578,24 +596,24 @@ class Runner {
     max_scale_ = std::max(max_scale_, std::abs(initial_stored_) + std::abs(e.load_work) + e.water_work);
   }
 
-  void write_series() { write_file_atomic(dir_ + "/series.csv", series_.csv()); }
+  void write_series() { put("series.csv", series_.csv()); }
 
   void snapshot() {
     if (sim_.fracture_enabled()) sim_.update_fracture_output();
     const std::string name = fmt::format("fields/step_{:08d}.vtu", sim_.steps_done());
-    write_file_atomic(dir_ + "/" + name, snapshot_vtu(sim_.cloud(), sim_.state(), sim_.model(), case_.output.fields,
-                                                      sim_.fluid() ? &sim_.fluid()->state() : nullptr));
+    if (writes_)
+      put(name, snapshot_vtu(sim_.cloud(), sim_.state(), sim_.model(), case_.output.fields,
+                             sim_.fluid() ? &sim_.fluid()->state() : nullptr));
     snapshots_.emplace_back(sim_.time(), name);
-    write_file_atomic(dir_ + "/fields.pvd", pvd_document(snapshots_));
+    put("fields.pvd", pvd_document(snapshots_));
     if (sim_.fracture_enabled()) write_crack_profile();
     write_series();
   }
 
   // Stopped by a signal between two steps: a series row and a snapshot of the state it stopped at,
   // and where and how to go on, in run.log and on stderr.
-  [[noreturn]] void stop_interrupted(Progress& progress) {
+  [[noreturn]] void stop_interrupted(Progress& progress, int signal) {
     progress.finish();
-    const int signal = interrupt_signal;
     const char* name = signal == SIGTERM ? "SIGTERM" : "SIGINT";
     const std::string where = fmt::format("step {} of {} (t = {:.6g} s of {:.6g} s)", sim_.steps_done(), sim_.total_steps(),
                                           sim_.time(), case_.time.end);
@@ -632,7 +650,7 @@ class Runner {
     for (const auto& [x, bands] : last_cracks_.profile) profile_ += fmt::format("{:.9e},{:.9e},{}\n", sim_.time(), x, bands);
     write_crack_profile_file();
   }
-  void write_crack_profile_file() { write_file_atomic(dir_ + "/crack_profile.csv", "time,x,bands\n" + profile_); }
+  void write_crack_profile_file() { put("crack_profile.csv", "time,x,bands\n" + profile_); }
 
   // The instability guard (formulation.md §8): a value of the state that is not finite, or the
   // stored energy (kinetic, strain and the bulk water's) far above all the energy ever put in
@@ -671,6 +689,7 @@ class Runner {
                                        sim_.steps_done(), sim_.time(), why, dir_));
   }
 
+  const bool writes_ = processes::root();  // the process that writes the run directory
   const Case& case_;
   const GridSpec grid_ = case_.grid();  // the crack metrics' cells
   RunOptions options_;

@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "muppm/core/deterministic_sum.hpp"
+#include "muppm/discretization/decomposition.hpp"
 #include "muppm/physics/bond_breakage.hpp"
 
 namespace muppm {
@@ -50,6 +51,7 @@ Simulation<Dim>::Simulation(const Case& c)
   }
   detach_traction_free_layers();
   set_up_mirrors();
+  distribute();
   motion_kind_.assign(n, {});
   loads_.for_each_prescribed([&](Index i, int a) { motion_kind_[i][a] = 1; });
   for (const auto& m : mirrors_) motion_kind_[m.point].fill(2);
@@ -214,6 +216,16 @@ void Simulation<Dim>::set_up_mirrors() {
   mirrored_.assign(cloud_.size(), 0);
   for (const auto& m : mirrors_) mirrored_[m.point] = 1;
   skeleton_.set_mirrors(cloud_.size(), mirrors_);
+}
+
+// Several processes (mpirun): the skeleton's bond passes are split over them by the decomposition
+// (recursive bisection by point count); the rest of the step runs on every process, on the whole
+// state, which the passes' exchange keeps the same everywhere (docs/architecture.md).
+template <int Dim>
+void Simulation<Dim>::distribute() {
+  if (processes::count() == 1) return;
+  exchange_.emplace(decompose(cloud_, family_, processes::count()), family_);
+  skeleton_.distribute(&*exchange_);
 }
 
 template <int Dim>

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "muppm/discretization/family.hpp"
 #include "muppm/discretization/point_cloud.hpp"
@@ -18,6 +19,7 @@
 #include "muppm/kernels/fracture_kernels.hpp"
 #include "muppm/kernels/solid_kernels.hpp"
 #include "muppm/loads/boundary_loads.hpp"
+#include "muppm/parallel/point_exchange.hpp"
 #include "muppm/solvers/bond_failure.hpp"
 #include "muppm/solvers/pore_fluid.hpp"
 #include "muppm/solvers/quasi_static.hpp"
@@ -71,6 +73,8 @@ class Simulation {
   const SolidModel<Dim>& model() const { return skeleton_.model(); }
   const Stabilization& stabilization() const { return skeleton_.stabilization(); }
   const StableStep& stable_step() const { return stable_; }
+  // A distributed run's exchange (parallel/point_exchange.hpp); null on one process.
+  const PointExchange* exchange() const { return exchange_ ? &*exchange_ : nullptr; }
   const BondState& bonds() const { return bonds_; }
   bool fracture_enabled() const { return failure_.enabled(); }
   const PoreFluid<Dim>* fluid() const { return fluid_.get(); }
@@ -128,6 +132,7 @@ class Simulation {
   // own damage counts a family cut off at the layer's outer rows).
   void mirror_fracture_into_layers();
   void set_up_mirrors();
+  void distribute();
   void mirror_motion(double t);    // u, theta of the mirrors at t
   void mirror_velocity(double t);  // v, omega of the mirrors at t
   void apply_initial_conditions();
@@ -154,6 +159,7 @@ class Simulation {
   BondState bonds_;
   SolidState<Dim> state_;
   Skeleton<Dim> skeleton_;
+  std::optional<PointExchange> exchange_;  // several processes: the skeleton's passes are split over them
   BoundaryLoads<Dim> loads_;
   StableStep stable_;
   std::unique_ptr<PoreFluid<Dim>> fluid_;  // null: the dry skeleton

@@ -26,13 +26,37 @@ void Skeleton<Dim>::set_mirrors(Index points, const std::vector<MirrorPair>& mir
     if (kind[i] == 0) unmirrored_.push_back(i);
     if (kind[i] != 2) forced_.push_back(i);
   }
+  choose_pass_points();
+}
+
+template <int Dim>
+void Skeleton<Dim>::distribute(const PointExchange* exchange) {
+  exchange_ = exchange;
+  choose_pass_points();
+}
+
+template <int Dim>
+void Skeleton<Dim>::choose_pass_points() {
+  const auto here = [&](const std::vector<Index>& points) {
+    std::vector<Index> mine;
+    for (Index i : points)
+      if (!exchange_ || exchange_->owns()[i]) mine.push_back(i);
+    return mine;
+  };
+  deformed_here_ = here(unmirrored_);
+  forced_here_ = here(forced_);
+  all_here_ = exchange_ ? &exchange_->owned() : nullptr;
 }
 
 template <int Dim>
 void Skeleton<Dim>::deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, SolidState<Dim>& s) const {
   // A mirror's deformation is copied from its image after the pass (its own family is cut at the
   // layer's outer rows): the pass leaves its points alone.
-  compute_deformation(mesh, stab_, s, &unmirrored_);
+  compute_deformation(mesh, stab_, s, &deformed_here_);
+  if (exchange_) {
+    exchange_->share(s.strain), exchange_->share(s.wryness);
+    exchange_->share(s.stab_stress), exchange_->share(s.stab_couple);
+  }
   compute_stresses(*model_, s);
   mirror_solid_state(mirrors, s);
 }
@@ -40,7 +64,12 @@ void Skeleton<Dim>::deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorP
 template <int Dim>
 void Skeleton<Dim>::add_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, bool with_energy,
                                const BondWorkStep<Dim>* work_step) const {
-  compute_internal_forces(mesh, stab_, s, with_energy, work_step, sums_, work_step ? nullptr : &forced_);
+  compute_internal_forces(mesh, stab_, s, with_energy, work_step, sums_, work_step ? all_here_ : &forced_here_);
+  if (exchange_) {
+    exchange_->share(s.force), exchange_->share(s.moment);
+    if (with_energy) exchange_->share(s.energy_density);
+    if (work_step) exchange_->share_bonds(work_step->work);
+  }
   if (contact_) add_crack_contact(mesh, contact_micromodulus_, s, with_energy);  // (50)
   if (with_energy) store_energy_density(s);
 }

@@ -11,6 +11,7 @@
 #include "muppm/fields/solid_state.hpp"
 #include "muppm/kernels/solid_kernels.hpp"
 #include "muppm/loads/symmetry.hpp"
+#include "muppm/parallel/point_exchange.hpp"
 #include "muppm/physics/material.hpp"
 #include "muppm/physics/solid_model.hpp"
 #include "muppm/physics/stabilization.hpp"
@@ -34,6 +35,9 @@ class Skeleton {
   // is not the body's. The passes leave them out.
   void set_mirrors(Index points, const std::vector<MirrorPair>& mirrors);
   const std::vector<Index>& unmirrored() const { return unmirrored_; }  // the points that are no mirror
+  // A distributed run (parallel/point_exchange.hpp): each pass makes its results for this
+  // process's points and shares them, so that every process holds them all. Null: one process.
+  void distribute(const PointExchange* exchange);
   // Deformation (17)-(19), (29), stresses by the law, copied into the mirrored layers.
   void deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, SolidState<Dim>& s) const;
   // Internal forces and moments (8), (11), with `work_step` the step's bond work (44); crack
@@ -44,6 +48,7 @@ class Skeleton {
 
  private:
   void store_energy_density(SolidState<Dim>& s) const;
+  void choose_pass_points();  // the passes' point lists, from the mirrors and the exchange's owned points
 
   std::unique_ptr<SolidModel<Dim>> model_;
   Stabilization stab_;
@@ -52,6 +57,11 @@ class Skeleton {
   ForceSums sums_;
   std::vector<Index> unmirrored_;  // the points whose deformation the pass makes: all but the mirrors
   std::vector<Index> forced_;      // the points whose forces the pass makes: all but the fixed mirrors
+  const PointExchange* exchange_ = nullptr;
+  // This process's part of unmirrored_ and forced_, and of all the points (the force pass with the
+  // bond work makes every point's); one process: unmirrored_, forced_ and null.
+  std::vector<Index> deformed_here_, forced_here_;
+  const std::vector<Index>* all_here_ = nullptr;
 };
 
 }  // namespace muppm

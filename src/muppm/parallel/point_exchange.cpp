@@ -1,0 +1,51 @@
+#include "muppm/parallel/point_exchange.hpp"
+
+#include <stdexcept>
+
+namespace muppm {
+
+namespace {
+
+// Where each process's block starts in the gathered buffer, for its element counts.
+std::vector<int> block_starts(const std::vector<int>& counts) {
+  std::vector<int> first(counts.size(), 0);
+  for (std::size_t r = 1; r < counts.size(); ++r) first[r] = first[r - 1] + counts[r - 1];
+  return first;
+}
+
+}  // namespace
+
+PointExchange::PointExchange(const Decomposition& d, const Family& family)
+    : rank_(processes::rank()), owned_(d.owned), family_(&family) {
+  if (d.ranks != processes::count()) throw std::logic_error("PointExchange: the decomposition is not over this run's processes");
+  owns_.assign(d.owner.size(), 0);
+  for (Index i : owned()) owns_[i] = 1;
+  for (int r = 0; r < d.ranks; ++r) {
+    point_counts_.push_back(static_cast<int>(owned_[r].size()));
+    bond_counts_.push_back(static_cast<int>(d.bonds[r]));
+  }
+  point_first_ = block_starts(point_counts_);
+  bond_first_ = block_starts(bond_counts_);
+}
+
+// As share_elements, a point's bonds at a time (its family's range, contiguous in both).
+void PointExchange::share_bonds(std::vector<double>& values) const {
+  if (owned_.size() == 1) return;
+  constexpr std::size_t size = sizeof(double);
+  buffer_.resize((static_cast<std::size_t>(bond_first_.back()) + static_cast<std::size_t>(bond_counts_.back())) * size);
+  const auto copy_blocks = [&](int r, bool pack) {
+    unsigned char* at = buffer_.data() + static_cast<std::size_t>(bond_first_[r]) * size;
+    for (Index i : owned_[r]) {
+      const std::size_t bytes = static_cast<std::size_t>(family_->end(i) - family_->begin(i)) * size;
+      double* own = values.data() + family_->begin(i);
+      pack ? std::memcpy(at, own, bytes) : std::memcpy(own, at, bytes);
+      at += bytes;
+    }
+  };
+  copy_blocks(rank_, true);
+  processes::gather_blocks(buffer_.data(), size, bond_counts_, bond_first_);
+  for (int r = 0; r < static_cast<int>(owned_.size()); ++r)
+    if (r != rank_) copy_blocks(r, false);
+}
+
+}  // namespace muppm

@@ -1,0 +1,35 @@
+// The processes of a distributed run (docs/architecture.md, "Distributed runs"): MPI when the
+// build has it (CMake option MUPPM_MPI) and the program was started by mpirun; one process
+// otherwise. Nothing else in muppm names MPI: the passes that are split over the processes share
+// their results through PointExchange (point_exchange.hpp), the driver asks `root()` before it
+// writes a file.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace muppm::processes {
+
+// Starts MPI if this process was launched by mpirun (OpenMPI's or a PMI launcher's environment);
+// a program run by itself stays one process and never initialises MPI.
+void start(int& argc, char**& argv);
+// Ends MPI (if started): every process must call it once, after its last exchange.
+void finish();
+// Ends every process of the run at once (an error only some of them met, e.g. a file rank 0
+// could not write): the others would wait for it forever.
+[[noreturn]] void abort(int status);
+
+int rank();   // this process, 0 ... count() - 1
+int count();  // the run's processes (1 without MPI)
+inline bool root() { return rank() == 0; }
+// Whether MPI was compiled in (muppm --version says so).
+bool compiled_with_mpi();
+
+// The largest of `value` over the processes (every process gets it).
+int largest(int value);
+
+// Every process's block of `element_bytes`-sized elements to every process, in place: process r's
+// `counts[r]` elements start at element `first[r]` of `buffer`, which holds them all.
+void gather_blocks(void* buffer, std::size_t element_bytes, const std::vector<int>& counts, const std::vector<int>& first);
+
+}  // namespace muppm::processes
