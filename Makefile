@@ -20,8 +20,9 @@ demo: build
 	$(PY) tools/plot_fields.py out/demo-wave-2d
 	@echo "demo: results in out/demo-wave-2d (fields.pvd for ParaView, figures/*.png, series.csv, run.log)"
 
+# The verification cases on 2 processes (label mpi_validate) are make validate's.
 test: build
-	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) -LE mpi_validate
 
 bench: build
 	bash bench/run.sh $(BUILD)/bin/muppm
@@ -31,6 +32,7 @@ bench-cases: build
 
 validate: build
 	cd $(BUILD) && ctest --output-on-failure -L verification -V | grep -E "^[0-9]-D|^dim|Passed|Failed|tests passed"
+	cd $(BUILD) && ctest --output-on-failure -L mpi_validate
 	bash scripts/fuzz-case-reader.sh
 	bash scripts/validate-v8-matrix.sh $(BUILD)/bin/muppm
 	bash scripts/validate-hydraulic-fracture.sh $(BUILD)/bin/muppm

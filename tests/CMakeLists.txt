@@ -3,9 +3,9 @@ include(GoogleTest)
 
 function(muppm_gtest name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
-  add_executable(muppm_${name} ${sources})
+  add_executable(muppm_${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/gtest_main.cpp)
   target_include_directories(muppm_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(muppm_${name} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,muppm_lib>" GTest::gtest_main)
+  target_link_libraries(muppm_${name} PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,muppm_lib>" GTest::gtest)
   gtest_discover_tests(muppm_${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS ${name} ENVIRONMENT OMP_NUM_THREADS=1)
 endfunction()
@@ -133,6 +133,27 @@ if(MUPPM_HAVE_MPI)
                    ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_fluid.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi-restart 100)
   set_tests_properties(mpi.rank_identity_dry_fracture_3d mpi.rank_identity_coupled mpi.rank_identity_hydraulic
                        mpi.restart_at_another_process_count PROPERTIES LABELS mpi PROCESSORS 2 ENVIRONMENT OMP_NUM_THREADS=1)
+  # V4, V7, V8 and V11 with 2 processes, against their own tolerances (make validate: ctest -L
+  # mpi_validate; make test leaves them out, they take 4 minutes). muppm-2-processes is muppm
+  # under mpirun -n 2, for the scripts that take a muppm to run.
+  set(muppm_2_processes ${CMAKE_CURRENT_BINARY_DIR}/muppm-2-processes)
+  file(GENERATE OUTPUT ${muppm_2_processes}
+       CONTENT "#!/bin/sh\n# muppm on 2 processes (tests/CMakeLists.txt)\nexport OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader\nexec ${MPIEXEC_EXECUTABLE} -n 2 --bind-to none $<TARGET_FILE:muppm> \"$@\"\n"
+       FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE)
+  set(muppm_verification_2_processes ${MPIEXEC_EXECUTABLE} -n 2 --bind-to none $<TARGET_FILE:muppm_verification>)
+  add_test(NAME mpi_validate.V4_waves_2_processes COMMAND ${muppm_verification_2_processes} --gtest_filter=V4ElasticWaves.*)
+  add_test(NAME mpi_validate.V7_fracture_energy_2_processes
+           COMMAND ${muppm_verification_2_processes} --gtest_filter=V7FractureEnergy.*)
+  add_test(NAME mpi_validate.V8_terzaghi_2_processes
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/terzaghi.sh ${muppm_2_processes} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification
+                   ${CMAKE_CURRENT_BINARY_DIR}/v8-2-processes)
+  add_test(NAME mpi_validate.V11_kgd_toughness_2_processes
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/kgd_toughness.sh ${muppm_2_processes} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification
+                   ${CMAKE_CURRENT_BINARY_DIR}/kgd-toughness-2-processes kgd_toughness.yaml 0.20 0.25 0.50)
+  set_tests_properties(mpi_validate.V4_waves_2_processes mpi_validate.V7_fracture_energy_2_processes
+                       mpi_validate.V8_terzaghi_2_processes mpi_validate.V11_kgd_toughness_2_processes
+                       PROPERTIES LABELS mpi_validate PROCESSORS 2 ENVIRONMENT
+                       "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl=self,vader")
 endif()
 
 # The case-level tests run one muppm thread each, two tests at a time under `ctest -j 2`: on this

@@ -216,7 +216,7 @@ struct FlowRecord {
 // Four points at a time, one per lane (kernels/point_lanes.hpp).
 template <int Dim>
 void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
-                        FluidState<Dim>& f, std::vector<double>* scratch) {
+                        FluidState<Dim>& f, std::vector<double>* scratch, const std::vector<Index>* points) {
   using lanes::Pack;
   using Rec = FlowRecord<Dim>;
   constexpr int W = lanes::width;
@@ -234,10 +234,12 @@ void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
     std::copy_n(f.gradient[i].data(), Dim, r + Rec::gradient);
     r[Rec::conductivity] = stab.factor * f.mobility[i];
   });
-  const Index groups = (n + W - 1) / W;
+  const lanes::PointList walked{points, n};
+  const Index walked_count = walked.size();
+  const Index groups = (walked_count + W - 1) / W;
 #pragma omp parallel for schedule(static)
   for (Index g = 0; g < groups; ++g) {
-    const lanes::Group lane = lanes::group_at(fam, g * W, n, [](Index) { return true; });
+    const lanes::Group lane = lanes::group_of(fam, walked, g * W, [](Index) { return true; });
     Pack own[Rec::size];
     lanes::gather_records(records, lane.point, own);
     Pack divergence = {};  // sum_j (Q_ij - Q_ji) V_j, the nonlocal div q (38)
@@ -262,8 +264,8 @@ void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
           step.w() * (flux - half_g * step.inv_len() * (own[Rec::conductivity] * r_ij - other[Rec::conductivity] * r_ji));
       divergence += other[Rec::volume] * q_net;
     }
-    for (int k = 0; k < W && g * W + k < n; ++k) {
-      const Index i = g * W + k;
+    for (int k = 0; k < W && g * W + k < walked_count; ++k) {
+      const Index i = lane.point[k];
       f.rate[i] =
           f.prescribed[i] ? 0.0 : (-f.saturation[i] * f.volumetric_rate[i] - divergence[k] + f.source[i]) / f.storage[i];  // (12)
       f.boundary_inflow[i] = f.prescribed[i] ? -divergence[k] : 0.0;
@@ -614,9 +616,9 @@ template void compute_potential_gradient<3>(const SolidMesh<3>&, const FluidCont
 template void complete_layer_gradients<2>(const FluidContext<2>&, const std::vector<MirrorPair>&, FluidState<2>&);
 template void complete_layer_gradients<3>(const FluidContext<3>&, const std::vector<MirrorPair>&, FluidState<3>&);
 template void compute_bulk_rates<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, FluidState<2>&,
-                                    std::vector<double>*);
+                                    std::vector<double>*, const std::vector<Index>*);
 template void compute_bulk_rates<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, FluidState<3>&,
-                                    std::vector<double>*);
+                                    std::vector<double>*, const std::vector<Index>*);
 template void compute_fracture_rates<2>(const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&, FluidState<2>&);
 template void compute_fracture_rates<3>(const SolidMesh<3>&, const FluidContext<3>&, const std::vector<Index>&, FluidState<3>&);
 template void finish_fracture_step<2>(const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&, FluidState<2>&);

@@ -75,10 +75,11 @@ void complete_layer_gradients(const FluidContext<Dim>& ctx, const std::vector<Mi
 // dp/dt of (12) at the current pressures without the exchange (the fracture step adds it), the
 // volumetric rate of the solid held over the step; at prescribed points the inflow from the body.
 // `scratch` (kept by the caller between steps, or none) holds each point's record for the lane
-// loop (kernels/point_lanes.hpp), K^p^-T q among them.
+// loop (kernels/point_lanes.hpp), K^p^-T q among them. With `points` (ascending), at those points
+// only; the others' are left as they are.
 template <int Dim>
 void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
-                        FluidState<Dim>& f, std::vector<double>* scratch = nullptr);
+                        FluidState<Dim>& f, std::vector<double>* scratch = nullptr, const std::vector<Index>* points = nullptr);
 
 // dp_f/dt of (13) (without the opening term, see open_fractures) and the exchange Q_s (14) at the
 // listed points with a fracture space, the bulk pressure held.

@@ -123,6 +123,7 @@ void PoreFluid<Dim>::set_up_mirrors(const PointCloud<Dim>& cloud) {
   gradient_points_.clear();
   for (Index i = 0; i < cloud.size(); ++i)
     if (!copied[i] || image[i]) gradient_points_.push_back(i);
+  gradient_here_ = gradient_points_;
 }
 
 template <int Dim>
@@ -486,9 +487,19 @@ void PoreFluid<Dim>::substep(double t, double h, long fracture_steps, const Soli
 // body sees the mirrored flow of symmetry layers (§7).
 template <int Dim>
 void PoreFluid<Dim>::compute_bulk_flow(const SolidMesh<Dim>& mesh, const SolidState<Dim>& solid) {
-  compute_potential_gradient(mesh, ctx_, state_, &solid.neighbour_records, &gradient_points_);  // the lanes' scratch
+  compute_potential_gradient(mesh, ctx_, state_, &solid.neighbour_records, &gradient_here_);  // the lanes' scratch
+  if (exchange_) exchange_->share(state_.gradient), exchange_->share(state_.flux);
   complete_layer_gradients(ctx_, mirrors_, state_);
-  compute_bulk_rates(mesh, stab_, ctx_, state_, &solid.neighbour_records);  // the lanes' scratch
+  compute_bulk_rates(mesh, stab_, ctx_, state_, &solid.neighbour_records, exchange_ ? &exchange_->owned() : nullptr);
+  if (exchange_) exchange_->share(state_.rate), exchange_->share(state_.boundary_inflow);
+}
+
+template <int Dim>
+void PoreFluid<Dim>::distribute(const PointExchange* exchange) {
+  exchange_ = exchange;
+  gradient_here_.clear();
+  for (Index i : gradient_points_)
+    if (!exchange_ || exchange_->owns()[i]) gradient_here_.push_back(i);
 }
 
 template <int Dim>
@@ -501,6 +512,7 @@ void PoreFluid<Dim>::add_boundary_outflow(const SolidMesh<Dim>& mesh, double h) 
 template <int Dim>
 void PoreFluid<Dim>::pore_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid, const std::vector<Index>* points) const {
   compute_pore_forces(mesh, state_, solid, crack_pressure_, solid.pore_force, solid.pore_moment, points);
+  if (exchange_) exchange_->share(solid.pore_force), exchange_->share(solid.pore_moment);
 }
 
 template <int Dim>

@@ -11,6 +11,7 @@
 #include "muppm/fields/solid_state.hpp"
 #include "muppm/kernels/fluid_kernels.hpp"
 #include "muppm/loads/load_spec.hpp"
+#include "muppm/parallel/point_exchange.hpp"
 #include "muppm/physics/material.hpp"
 #include "muppm/solvers/fluid_numerics.hpp"
 #include "muppm/solvers/implicit_bulk.hpp"
@@ -94,7 +95,11 @@ class PoreFluid {
   void crack_excess(std::vector<double>& excess) const;
   // Pore-pressure force and moment on every point (not per volume), into the solid's arrays; with
   // `points`, on those (the others' are zero: the skeleton's mirrors, whose motion is their images').
+  // Distributed: `points` are this process's, the others' forces come from their owners.
   void pore_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid, const std::vector<Index>* points = nullptr) const;
+  // A distributed run (parallel/point_exchange.hpp): the bulk flow's bond passes (gradient,
+  // rates) and the pore forces make this process's points and share them. Null: one process.
+  void distribute(const PointExchange* exchange);
   // Mixture density (1) times volume: ((1 - phi) rho_s + S_r phi rho_w) V, times the quasi-static
   // solid's mass scaling.
   void update_masses(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid, double scale = 1.0) const;
@@ -195,6 +200,8 @@ class PoreFluid {
   std::vector<MirrorPair> mirrors_;             // impermeable faces' layers, then the symmetry layers
   std::vector<Index> fracture_points_;          // the points with a fracture space, ascending
   std::vector<Index> gradient_points_;          // the points the gradient pass makes (not the copied layers)
+  const PointExchange* exchange_ = nullptr;     // several processes: the passes' exchange
+  std::vector<Index> gradient_here_;            // this process's part of gradient_points_ (one process: all)
   FractureSystem system_;                       // the implicit fracture step's sparse system
   mutable std::vector<double> crack_pressure_;  // compute_pore_forces's scratch (the crack pressure each point sees)
   std::vector<double> evaluated_at_;            // update_fluid_constitutive's: the pressure of each point's S_r, C, M (not state)

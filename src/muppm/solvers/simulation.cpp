@@ -243,6 +243,7 @@ void Simulation<Dim>::mirror_velocity(double t) {
 template <int Dim>
 void Simulation<Dim>::set_up_fluid() {
   fluid_ = std::make_unique<PoreFluid<Dim>>(pore_water_setup(case_), mesh());
+  if (exchange_) fluid_->distribute(&*exchange_);
   update_fluid_constitutive(case_.fluid, FluidContext<Dim>{Vec<Dim>::Zero(), cloud_.spacing, case_.material.porosity},
                             state_.crack_width, fluid_->state());
   const auto& f = fluid_->state();
@@ -269,7 +270,7 @@ void Simulation<Dim>::flow() {
   if (failure_.enabled()) update_crack_width();
   fluid_->advance(drifted_ ? time_ - dt_ : time_, dt_, mesh(), state_);
   fluid_->update_masses(mesh(), state_, quasi_static_.mass_scale());
-  fluid_->pore_forces(mesh(), state_, &skeleton_.unmirrored());
+  fluid_->pore_forces(mesh(), state_, &skeleton_.unmirrored_here());
 }
 
 template <int Dim>
@@ -382,7 +383,7 @@ template <int Dim>
 void Simulation<Dim>::refresh(bool with_energy) {
   skeleton_.deform(mesh(), mirrors_, state_);
   skeleton_.add_forces(mesh(), state_, with_energy);
-  if (fluid_) fluid_->pore_forces(mesh(), state_, &skeleton_.unmirrored());
+  if (fluid_) fluid_->pore_forces(mesh(), state_, &skeleton_.unmirrored_here());
   update_accelerations();
 }
 
@@ -471,7 +472,7 @@ template <int Dim>
 void Simulation<Dim>::undrained_response() {
   fluid_->follow_volume_change(time_, dt_, mesh(), state_);
   fluid_->update_masses(mesh(), state_, quasi_static_.mass_scale());
-  fluid_->pore_forces(mesh(), state_, &skeleton_.unmirrored());
+  fluid_->pore_forces(mesh(), state_, &skeleton_.unmirrored_here());
 }
 
 // A relaxation pseudo-step's water: the crack's water over the new openings (no time passes).
@@ -479,7 +480,7 @@ template <int Dim>
 void Simulation<Dim>::follow_openings() {
   update_crack_width();
   fluid_->redistribute(time_, dt_, mesh(), state_);
-  fluid_->pore_forces(mesh(), state_, &skeleton_.unmirrored());
+  fluid_->pore_forces(mesh(), state_, &skeleton_.unmirrored_here());
 }
 
 // The velocities at the step's end (damped implicitly), prescribed and mirrored components set.

@@ -34,7 +34,8 @@ class Skeleton {
   // layer) has no force of its own that anything reads: its motion is its image's, its energy
   // is not the body's. The passes leave them out.
   void set_mirrors(Index points, const std::vector<MirrorPair>& mirrors);
-  const std::vector<Index>& unmirrored() const { return unmirrored_; }  // the points that are no mirror
+  const std::vector<Index>& unmirrored() const { return unmirrored_; }          // the points that are no mirror
+  const std::vector<Index>& unmirrored_here() const { return deformed_here_; }  // this process's part of them
   // A distributed run (parallel/point_exchange.hpp): each pass makes its results for this
   // process's points and shares them, so that every process holds them all. Null: one process.
   void distribute(const PointExchange* exchange);
