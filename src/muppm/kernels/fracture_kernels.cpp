@@ -1,22 +1,23 @@
 #include "muppm/kernels/fracture_kernels.hpp"
 
+#include "muppm/kernels/point_lanes.hpp"
 #include "muppm/physics/crack_contact.hpp"
 #include "muppm/physics/crack_reference.hpp"
 
 namespace muppm {
 
-namespace {
-
 // critical[i] = 1 where a point that may fail has an intact bond whose own W reached W_cr (46);
 // whether any point has.
 template <int Dim>
-bool mark_critical_points(const Family& fam, const BondState& bonds, const SolidState<Dim>& s, double critical_work,
-                          std::vector<unsigned char>& critical) {
-  const Index n = fam.points();
-  critical.assign(n, 0);
+bool find_critical_points(const Family& fam, const BondState& bonds, const SolidState<Dim>& s, double critical_work,
+                          std::vector<unsigned char>& critical, const std::vector<Index>* points) {
+  critical.assign(fam.points(), 0);
+  const lanes::PointList walked{points, fam.points()};
+  const Index count = walked.size();
   bool any = false;
 #pragma omp parallel for schedule(static) reduction(|| : any)
-  for (Index i = 0; i < n; ++i) {
+  for (Index k = 0; k < count; ++k) {
+    const Index i = walked[k];
     if (!s.can_fail[i]) continue;
     unsigned char reached = 0;  // no early exit: the loop runs branch-free over the bonds
     for (Index b = fam.begin(i); b < fam.end(i); ++b)
@@ -27,19 +28,26 @@ bool mark_critical_points(const Family& fam, const BondState& bonds, const Solid
   return any;
 }
 
-}  // namespace
-
+// A pair breaks only where one of its ends' own W reached W_cr: a first pass in bond order finds
+// those points, and the pass over the pairs (which reads the reverse bond's W, far away) looks
+// only at their bonds; most steps it has none to look at.
 template <int Dim>
 void break_bonds(const PointCloud<Dim>& cloud, const Family& fam, BondState& bonds, const SolidState<Dim>& s,
                  const FractureParams& params, Breakage& result) {
+  result.points.clear();
+  result.bonds = 0;
+  result.released = 0.0;
+  if (find_critical_points(fam, bonds, s, params.critical_work, result.at_critical))
+    break_critical_pairs(cloud, fam, bonds, s, params, result);
+}
+
+template <int Dim>
+void break_critical_pairs(const PointCloud<Dim>& cloud, const Family& fam, BondState& bonds, const SolidState<Dim>& s,
+                          const FractureParams& params, Breakage& result) {
   const Index n = fam.points();
   result.points.clear();
   result.bonds = 0;
   result.released = 0.0;
-  // A pair breaks only where one of its ends' own W reached W_cr: a first pass in bond order
-  // finds those points, and the pass over the pairs (which reads the reverse bond's W, far away)
-  // looks only at their bonds; most steps it has none to look at.
-  if (!mark_critical_points(fam, bonds, s, params.critical_work, result.at_critical)) return;
   const auto& critical = result.at_critical;
   auto& lost = result.lost_per_point;
   auto& released = result.released_per_point;
@@ -231,6 +239,14 @@ template void break_bonds<2>(const PointCloud<2>&, const Family&, BondState&, co
                              Breakage&);
 template void break_bonds<3>(const PointCloud<3>&, const Family&, BondState&, const SolidState<3>&, const FractureParams&,
                              Breakage&);
+template bool find_critical_points<2>(const Family&, const BondState&, const SolidState<2>&, double, std::vector<unsigned char>&,
+                                      const std::vector<Index>*);
+template bool find_critical_points<3>(const Family&, const BondState&, const SolidState<3>&, double, std::vector<unsigned char>&,
+                                      const std::vector<Index>*);
+template void break_critical_pairs<2>(const PointCloud<2>&, const Family&, BondState&, const SolidState<2>&,
+                                      const FractureParams&, Breakage&);
+template void break_critical_pairs<3>(const PointCloud<3>&, const Family&, BondState&, const SolidState<3>&,
+                                      const FractureParams&, Breakage&);
 template <int Dim>
 void add_crack_contact(const SolidMesh<Dim>& mesh, double micromodulus, SolidState<Dim>& s, bool with_energy) {
   const Family& fam = mesh.family;

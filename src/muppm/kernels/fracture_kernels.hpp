@@ -30,6 +30,16 @@ struct Breakage {
 template <int Dim>
 void break_bonds(const PointCloud<Dim>& cloud, const Family& family, BondState& bonds, const SolidState<Dim>& s,
                  const FractureParams& params, Breakage& result);
+// break_bonds in its two halves (a distributed run shares what the first found before the second):
+// the points whose own work reached W_cr on an intact bond (`critical`; with `points`, among those
+// only, the others 0), and whether any did; then the pairs with a critical end, from the two ends'
+// work (`result.at_critical` holds the critical points).
+template <int Dim>
+bool find_critical_points(const Family& family, const BondState& bonds, const SolidState<Dim>& s, double critical_work,
+                          std::vector<unsigned char>& critical, const std::vector<Index>* points = nullptr);
+template <int Dim>
+void break_critical_pairs(const PointCloud<Dim>& cloud, const Family& family, BondState& bonds, const SolidState<Dim>& s,
+                          const FractureParams& params, Breakage& result);
 
 // Breaks the bonds whose segment X_i X_j crosses a pre-crack; returns the points that lost bonds.
 // Which of them are fractured follows from their damage (update_damage, D_cr), as anywhere else.

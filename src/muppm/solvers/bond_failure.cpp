@@ -10,8 +10,17 @@ void BondFailure<Dim>::start(const PointCloud<Dim>& cloud, const Family& family,
 
 template <int Dim>
 const std::vector<Index>& BondFailure<Dim>::advance(const PointCloud<Dim>& cloud, const Family& family, BondState& bonds,
-                                                    const SolidState<Dim>& s) {
-  break_bonds(cloud, family, bonds, s, params_, breakage_);
+                                                    const SolidState<Dim>& s, const PointExchange* exchange) {
+  if (!exchange) {
+    break_bonds(cloud, family, bonds, s, params_, breakage_);
+  } else {
+    breakage_.points.clear(), breakage_.bonds = 0, breakage_.released = 0.0;
+    const bool here = find_critical_points(family, bonds, s, params_.critical_work, breakage_.at_critical, &exchange->owned());
+    if (processes::largest(here ? 1 : 0) == 0) return breakage_.points;
+    exchange->share(breakage_.at_critical);
+    exchange->share_bonds(bonds.work);
+    break_critical_pairs(cloud, family, bonds, s, params_, breakage_);
+  }
   broken_bonds_ += breakage_.bonds;
   dissipated_ += breakage_.released;
   return breakage_.points;

@@ -8,6 +8,7 @@
 #include "muppm/discretization/geometry.hpp"
 #include "muppm/kernels/fracture_kernels.hpp"
 #include "muppm/kernels/solid_kernels.hpp"
+#include "muppm/parallel/point_exchange.hpp"
 
 namespace muppm {
 
@@ -24,8 +25,11 @@ class BondFailure {
   // follow, bonds_broken(all) sets the damage.
   void start(const PointCloud<Dim>& cloud, const Family& family, BondState& bonds, SolidState<Dim>& s);
   // Breaks the bonds whose work reached W_cr; the points that lost bonds (empty: none broke).
+  // Distributed (`exchange`): each process holds its own bonds' work only (the force pass's); the
+  // processes look for critical points among their own, and only a step that has one anywhere
+  // shares the work and the flags before the pairs break (on every process alike).
   const std::vector<Index>& advance(const PointCloud<Dim>& cloud, const Family& family, BondState& bonds,
-                                    const SolidState<Dim>& s);
+                                    const SolidState<Dim>& s, const PointExchange* exchange = nullptr);
   // The damage (47) of the listed points (null: every point), after their shape tensors.
   void bonds_broken(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const std::vector<Index>* points) const {
     update_damage(mesh, s, params_, points);

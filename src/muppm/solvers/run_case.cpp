@@ -242,12 +242,15 @@ class Runner {
   }
 
  private:
+  // Every process decides alike (the first's clock decides for the minutes): the checkpoint shares
+  // the bond work.
   bool checkpoint_due(long step) const {
     const CheckpointSpec& every = case_.output.checkpoint;
-    return (every.every > 0 && step % every.every == 0) ||
-           (every.minutes > 0.0 && seconds_since(last_checkpoint_) >= 60.0 * every.minutes);
+    const bool minutes = every.minutes > 0.0 && seconds_since(last_checkpoint_) >= 60.0 * every.minutes;
+    return (every.every > 0 && step % every.every == 0) || processes::largest(minutes && writes_ ? 1 : 0) != 0;
   }
   void write_checkpoint_now() {
+    sim_.share_bond_work();  // the checkpoint holds every bond's
     if (!writes_) return;
     checkpoint_buffer_.clear();
     checkpoint(checkpoint_buffer_);

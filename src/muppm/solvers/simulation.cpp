@@ -343,7 +343,7 @@ void Simulation<Dim>::set_up_fracture() {
 // volume change.
 template <int Dim>
 void Simulation<Dim>::fracture_update() {
-  const std::vector<Index>& broken = failure_.advance(cloud_, family_, bonds_, state_);
+  const std::vector<Index>& broken = failure_.advance(cloud_, family_, bonds_, state_, exchange());
   if (broken.empty()) return;
   compute_shape_tensors(mesh(), state_, &broken);
   failure_.bonds_broken(mesh(), state_, &broken);

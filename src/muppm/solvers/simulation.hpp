@@ -75,6 +75,11 @@ class Simulation {
   const StableStep& stable_step() const { return stable_; }
   // A distributed run's exchange (parallel/point_exchange.hpp); null on one process.
   const PointExchange* exchange() const { return exchange_ ? &*exchange_ : nullptr; }
+  // Distributed: every bond's work on every process (each holds its own bonds' between steps that
+  // break none; the bond-work ratio and the checkpoint read them all). Every process calls it.
+  void share_bond_work() {
+    if (exchange_ && failure_.enabled()) exchange_->share_bonds(bonds_.work);
+  }
   const BondState& bonds() const { return bonds_; }
   bool fracture_enabled() const { return failure_.enabled(); }
   const PoreFluid<Dim>* fluid() const { return fluid_.get(); }
@@ -83,6 +88,7 @@ class Simulation {
   long broken_bonds() const { return failure_.broken_bonds(); }
   // Recomputes the crack width (49) and the bond-work ratio at the current state (for output).
   void update_fracture_output() {
+    share_bond_work();
     update_crack_width();
     muppm::update_work_ratio(mesh(), state_, failure_.params().critical_work);
   }

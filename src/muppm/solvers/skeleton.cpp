@@ -67,8 +67,7 @@ void Skeleton<Dim>::add_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, b
   compute_internal_forces(mesh, stab_, s, with_energy, work_step, sums_, work_step ? all_here_ : &forced_here_);
   if (exchange_) {
     exchange_->share(s.force), exchange_->share(s.moment);
-    if (with_energy) exchange_->share(s.energy_density);
-    if (work_step) exchange_->share_bonds(work_step->work);
+    if (with_energy) exchange_->share(s.energy_density);  // the bond work stays each process's (BondFailure::advance)
   }
   if (contact_) add_crack_contact(mesh, contact_micromodulus_, s, with_energy);  // (50)
   if (with_energy) store_energy_density(s);
