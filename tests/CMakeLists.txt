@@ -131,8 +131,12 @@ if(MUPPM_HAVE_MPI)
   add_test(NAME mpi.restart_at_another_process_count
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/restart_ranks.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE}
                    ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_fluid.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi-restart 100)
+  add_test(NAME mpi.too_many_processes_refused
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/too_many_processes.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/mpi/two_points.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi-too-many)
   set_tests_properties(mpi.rank_identity_dry_fracture_3d mpi.rank_identity_coupled mpi.rank_identity_hydraulic
-                       mpi.restart_at_another_process_count PROPERTIES LABELS mpi PROCESSORS 2 ENVIRONMENT OMP_NUM_THREADS=1)
+                       mpi.restart_at_another_process_count mpi.too_many_processes_refused
+                       PROPERTIES LABELS mpi PROCESSORS 2 ENVIRONMENT OMP_NUM_THREADS=1)
   # V4, V7, V8 and V11 with 2 processes, against their own tolerances (make validate: ctest -L
   # mpi_validate; make test leaves them out, they take 4 minutes). muppm-2-processes is muppm
   # under mpirun -n 2, for the scripts that take a muppm to run.

@@ -34,9 +34,10 @@ struct Processes {
   Processes& operator=(const Processes&) = delete;
 };
 
-// An error that every process meets at the same point (the case, the state: all hold the same) ends
-// each with its status; another (a file only the first process writes) may have met only this
-// one, and the others would wait for it: it ends the whole run.
+// An error of muppm's (muppm::Error) is met by every process at the same point: they all read the
+// same case and hold the same state (the first process's files, which only it writes, end the
+// whole run where they fail: run_case.cpp). Each process ends with its status. Anything else may
+// have met only this one, and the others would wait for it: it ends the whole run.
 int fail(int status, bool met_by_all, const std::string& message) {
   if (muppm::processes::root()) fmt::print(stderr, "{}\n", message);
   if (!met_by_all && muppm::processes::count() > 1) {
@@ -109,10 +110,8 @@ int main(int argc, char** argv) {
     return fail(128 + e.signal(), true, fmt::format("\nmuppm: {}", e.what()));
   } catch (const muppm::InstabilityError& e) {
     return fail(3, true, fmt::format("muppm: {}", e.what()));
-  } catch (const muppm::CaseError& e) {
-    return fail(2, true, fmt::format("muppm: {}", e.what()));
   } catch (const muppm::Error& e) {
-    return fail(2, false, fmt::format("muppm: {}", e.what()));
+    return fail(2, true, fmt::format("muppm: {}", e.what()));
   } catch (const std::exception& e) {
     return fail(4, false, fmt::format("muppm: unexpected error: {}", e.what()));
   }

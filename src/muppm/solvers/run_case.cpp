@@ -162,7 +162,7 @@ class Runner {
   RunSummary run() {
     InterruptHandlers interrupts;     // before run.log exists: a signal after it is always noted
     if (options_.restart) restore();  // before anything is written: a bad checkpoint leaves the directory as it was
-    if (writes_) std::filesystem::create_directories(std::filesystem::path(dir_) / "fields");
+    on_root([&] { std::filesystem::create_directories(std::filesystem::path(dir_) / "fields"); });
     write_resolved_case();
     const long first = sim_.steps_done() + 1, total = sim_.total_steps();
     SnapshotSchedule schedule(case_.output, total, sim_.dt());
@@ -228,7 +228,20 @@ class Runner {
   void write_resolved_case() { put("case.yaml", resolved_case_file_text(case_)); }
   // A file of the run directory, written whole; by the first process only (all hold the same state).
   void put(const std::string& name, std::string_view text) const {
-    if (writes_) write_file_atomic(dir_ + "/" + name, text);
+    on_root([&] { write_file_atomic(dir_ + "/" + name, text); });
+  }
+  // What the first process alone does (the run directory's files). With several processes an error
+  // there ends the run at once: the others would wait for the first at the next exchange.
+  template <class Work>
+  void on_root(Work&& work) const {
+    if (!writes_) return;
+    if (processes::count() == 1) return work();
+    try {
+      work();
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "muppm: {}\n", e.what());
+      processes::abort(2);
+    }
   }
 
   // Checkpoint and restart (docs/restart.md): the solver's state and what the outputs remember
@@ -251,10 +264,11 @@ class Runner {
   }
   void write_checkpoint_now() {
     sim_.share_bond_work();  // the checkpoint holds every bond's
-    if (!writes_) return;
-    checkpoint_buffer_.clear();
-    checkpoint(checkpoint_buffer_);
-    write_checkpoint(checkpoint_path(dir_), resolved_case_text(), checkpoint_buffer_.bytes());
+    on_root([&] {
+      checkpoint_buffer_.clear();
+      checkpoint(checkpoint_buffer_);
+      write_checkpoint(checkpoint_path(dir_), resolved_case_text(), checkpoint_buffer_.bytes());
+    });
     last_checkpoint_ = Clock::now();
   }
   // Reads the checkpoint into the solver and the outputs' memory; throws Error (nothing written
@@ -275,14 +289,15 @@ class Runner {
   // After a restart: the snapshots the interrupted run wrote after its checkpoint (the last
   // state at an interruption) go, and the files that list the outputs are those of the checkpoint.
   void remove_files_after_checkpoint() {
-    if (!writes_) return;
-    std::set<std::string> kept;
-    for (const auto& [t, name] : snapshots_) kept.insert(std::filesystem::path(name).filename().string());
-    for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(dir_) / "fields")) {
-      const std::string name = entry.path().filename().string();
-      if (name.rfind("step_", 0) == 0 && entry.path().extension() == ".vtu" && !kept.count(name))
-        std::filesystem::remove(entry.path());
-    }
+    on_root([&] {
+      std::set<std::string> kept;
+      for (const auto& [t, name] : snapshots_) kept.insert(std::filesystem::path(name).filename().string());
+      for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(dir_) / "fields")) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind("step_", 0) == 0 && entry.path().extension() == ".vtu" && !kept.count(name))
+          std::filesystem::remove(entry.path());
+      }
+    });
     put("fields.pvd", pvd_document(snapshots_));
     if (sim_.fracture_enabled()) write_crack_profile_file();
   }

@@ -224,7 +224,12 @@ void Simulation<Dim>::set_up_mirrors() {
 template <int Dim>
 void Simulation<Dim>::distribute() {
   if (processes::count() == 1) return;
-  exchange_.emplace(decompose(cloud_, family_, processes::count()), family_);
+  try {
+    exchange_.emplace(decompose(cloud_, family_, processes::count()), family_);
+  } catch (const Error& e) {  // its message names muppm check's --ranks; mpirun asked for these processes
+    const std::string why = e.what();
+    throw Error(fmt::format("mpirun -n {}{}", processes::count(), why.substr(why.find(':'))));
+  }
   skeleton_.distribute(&*exchange_);
 }
 
