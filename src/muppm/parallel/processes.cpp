@@ -11,9 +11,11 @@ namespace muppm::processes {
 
 namespace {
 
-bool started = false;
 int this_rank = 0;
 int process_count = 1;
+
+#ifdef MUPPM_HAVE_MPI
+bool started = false;
 
 // mpirun (OpenMPI), or a PMI/PMIx launcher (srun, hydra), sets these in every process it starts.
 bool launched_by_mpirun() {
@@ -21,6 +23,7 @@ bool launched_by_mpirun() {
     if (std::getenv(name) != nullptr) return true;
   return false;
 }
+#endif
 
 }  // namespace
 
