@@ -117,13 +117,16 @@ foreach(width 3 6 12)
   endforeach()
 endforeach()
 
-# Issue 15, distributed runs (where the build has MPI): a dry 3-D crack, a coupled 2-D case with a
-# pre-crack and a fluid-driven crack write the one-process run's files byte for byte with mpirun -n
-# 2 and -n 4; a run interrupted with R processes restarts with R' and writes the whole run's files.
+# Issue 15, distributed runs (where the build has MPI): a dry 3-D crack, dry elastic cases (the
+# split force sums, with and without mirrors), a coupled 2-D case with a pre-crack and a
+# fluid-driven crack write the one-process run's files byte for byte with mpirun -n 2 and -n 4; a run interrupted with R processes restarts with R' and writes the whole run's files.
 if(MUPPM_HAVE_MPI)
   set(muppm_mpi_identity ${CMAKE_CURRENT_SOURCE_DIR}/mpi/rank_identity.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE}
                          ${CMAKE_CURRENT_BINARY_DIR}/mpi-identity)
   add_test(NAME mpi.rank_identity_dry_fracture_3d COMMAND bash ${muppm_mpi_identity} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/fracture_3d.yaml)
+  add_test(NAME mpi.rank_identity_dry_elastic
+           COMMAND bash ${muppm_mpi_identity} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/elastic_symmetric_3d.yaml
+                   ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_2d.yaml ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_3d.yaml)
   add_test(NAME mpi.rank_identity_coupled
            COMMAND bash ${muppm_mpi_identity} ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_fluid.yaml)
   add_test(NAME mpi.rank_identity_hydraulic
@@ -134,7 +137,7 @@ if(MUPPM_HAVE_MPI)
   add_test(NAME mpi.too_many_processes_refused
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/too_many_processes.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE}
                    ${CMAKE_CURRENT_SOURCE_DIR}/mpi/two_points.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi-too-many)
-  set_tests_properties(mpi.rank_identity_dry_fracture_3d mpi.rank_identity_coupled mpi.rank_identity_hydraulic
+  set_tests_properties(mpi.rank_identity_dry_fracture_3d mpi.rank_identity_dry_elastic mpi.rank_identity_coupled mpi.rank_identity_hydraulic
                        mpi.restart_at_another_process_count mpi.too_many_processes_refused
                        PROPERTIES LABELS mpi PROCESSORS 2 ENVIRONMENT OMP_NUM_THREADS=1)
   # V4, V7, V8 and V11 with 2 processes, against their own tolerances (make validate: ctest -L
