@@ -34,9 +34,7 @@ bool find_critical_points(const Family& fam, const BondState& bonds, const Solid
 template <int Dim>
 void break_bonds(const PointCloud<Dim>& cloud, const Family& fam, BondState& bonds, const SolidState<Dim>& s,
                  const FractureParams& params, Breakage& result) {
-  result.points.clear();
-  result.bonds = 0;
-  result.released = 0.0;
+  result.reset();
   if (find_critical_points(fam, bonds, s, params.critical_work, result.at_critical))
     break_critical_pairs(cloud, fam, bonds, s, params, result);
 }
@@ -45,9 +43,7 @@ template <int Dim>
 void break_critical_pairs(const PointCloud<Dim>& cloud, const Family& fam, BondState& bonds, const SolidState<Dim>& s,
                           const FractureParams& params, Breakage& result) {
   const Index n = fam.points();
-  result.points.clear();
-  result.bonds = 0;
-  result.released = 0.0;
+  result.reset();
   const auto& critical = result.at_critical;
   auto& lost = result.lost_per_point;
   auto& released = result.released_per_point;

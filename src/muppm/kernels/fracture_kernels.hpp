@@ -23,6 +23,11 @@ struct Breakage {
   std::vector<int> lost_per_point;
   std::vector<double> released_per_point;
   std::vector<unsigned char> at_critical;  // 1: the point's own work reached W_cr on an intact bond
+  void reset() {                           // nothing broken yet (the scratch stays)
+    points.clear();
+    bonds = 0;
+    released = 0.0;
+  }
 };
 
 // Breaks every intact bond whose work reached W_cr (both ends together: the larger of W_ij and

@@ -28,7 +28,14 @@ PointExchange::PointExchange(const Decomposition& d, const Family& family)
   bond_first_ = block_starts(bond_counts_);
 }
 
-// As share_elements, a point's bonds at a time (its family's range, contiguous in both).
+std::vector<Index> PointExchange::mine(const std::vector<Index>& points) const {
+  std::vector<Index> here;
+  for (Index i : points)
+    if (owns_[i]) here.push_back(i);
+  return here;
+}
+
+// As share, a point's bonds at a time (its family's range, contiguous in both).
 void PointExchange::share_bonds(std::vector<double>& values) const {
   if (owned_.size() == 1) return;
   constexpr std::size_t size = sizeof(double);

@@ -22,27 +22,22 @@ class PointExchange {
   PointExchange(const Decomposition& d, const Family& family);
 
   const std::vector<Index>& owned() const { return owned_[rank_]; }  // this process's points, ascending
-  const std::vector<unsigned char>& owns() const { return owns_; }   // per point: 1 if this process owns it
+  // The points of `points` this process owns, in their order (a pass's list, split).
+  std::vector<Index> mine(const std::vector<Index>& points) const;
   int processes() const { return static_cast<int>(owned_.size()); }
   const std::vector<int>& point_counts() const { return point_counts_; }  // per process
 
   // Per point values (one element a point): every point takes its owner's.
   template <class Values>
-  void share(Values& values) const {
-    share_elements(values, owned_, point_counts_, point_first_);
-  }
+  void share(Values& values) const;
   // Per bond values (one element a bond, in the family's order): every bond of a point's family
   // takes the value the point's owner made.
   void share_bonds(std::vector<double>& values) const;
 
  private:
-  template <class Values, class Elements>
-  void share_elements(Values& values, const Elements& of_rank, const std::vector<int>& counts,
-                      const std::vector<int>& first) const;
-
   int rank_ = 0;
   std::vector<std::vector<Index>> owned_;  // per process
-  std::vector<unsigned char> owns_;
+  std::vector<unsigned char> owns_;        // per point: 1 if this process owns it
   std::vector<int> point_counts_, point_first_;
   const Family* family_;  // a point's bonds are its family's range
   std::vector<int> bond_counts_, bond_first_;
@@ -67,24 +62,24 @@ auto* data_of(T& value) {
 }
 }  // namespace exchange_detail
 
-// Each process's elements `of_rank[r]` of `values` go to its block of the buffer; after the
-// gather every element takes the block value of the process it belongs to.
-template <class Values, class Elements>
-void PointExchange::share_elements(Values& values, const Elements& of_rank, const std::vector<int>& counts,
-                                   const std::vector<int>& first) const {
+// Each process's points' values go to its block of the buffer; after the gather every point
+// takes the value in its owner's block.
+template <class Values>
+void PointExchange::share(Values& values) const {
   using T = typename Values::value_type;
-  if (of_rank.size() == 1) return;
+  if (owned_.size() == 1) return;
   constexpr std::size_t size = exchange_detail::bytes<T>();
-  const std::size_t total = static_cast<std::size_t>(first.back()) + static_cast<std::size_t>(counts.back());
-  buffer_.resize(total * size);
-  const auto block = [&](int r, std::size_t k) { return buffer_.data() + (static_cast<std::size_t>(first[r]) + k) * size; };
-  const std::vector<Index>& mine = of_rank[rank_];
-  for (std::size_t k = 0; k < mine.size(); ++k) std::memcpy(block(rank_, k), exchange_detail::data_of(values[mine[k]]), size);
-  processes::gather_blocks(buffer_.data(), size, counts, first);
-  for (int r = 0; r < static_cast<int>(of_rank.size()); ++r) {
+  buffer_.resize((static_cast<std::size_t>(point_first_.back()) + owned_.back().size()) * size);
+  const auto block = [&](int r, std::size_t k) {
+    return buffer_.data() + (static_cast<std::size_t>(point_first_[r]) + k) * size;
+  };
+  for (std::size_t k = 0; k < owned().size(); ++k)
+    std::memcpy(block(rank_, k), exchange_detail::data_of(values[owned()[k]]), size);
+  processes::gather_blocks(buffer_.data(), size, point_counts_, point_first_);
+  for (int r = 0; r < processes(); ++r) {
     if (r == rank_) continue;
-    for (std::size_t k = 0; k < of_rank[r].size(); ++k)
-      std::memcpy(exchange_detail::data_of(values[of_rank[r][k]]), block(r, k), size);
+    for (std::size_t k = 0; k < owned_[r].size(); ++k)
+      std::memcpy(exchange_detail::data_of(values[owned_[r][k]]), block(r, k), size);
   }
 }
 

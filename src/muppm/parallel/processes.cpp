@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <stdexcept>
+#include <utility>
 
 #ifdef MUPPM_HAVE_MPI
 #include <mpi.h>
@@ -16,6 +17,20 @@ int process_count = 1;
 
 #ifdef MUPPM_HAVE_MPI
 bool started = false;
+
+// One element of `bytes` bytes as one MPI type, so that the counts stay elements (a bond field of
+// 250 M bonds is 2 GB: more bytes than an int counts). Made once per size: the time loop's
+// exchanges reuse them; finish() frees them.
+std::vector<std::pair<std::size_t, MPI_Datatype>> element_types;
+MPI_Datatype element_type(std::size_t bytes) {
+  for (const auto& [size, type] : element_types)
+    if (size == bytes) return type;
+  MPI_Datatype type;
+  MPI_Type_contiguous(static_cast<int>(bytes), MPI_BYTE, &type);
+  MPI_Type_commit(&type);
+  element_types.emplace_back(bytes, type);
+  return type;
+}
 
 // mpirun (OpenMPI), or a PMI/PMIx launcher (srun, hydra), sets these in every process it starts.
 bool launched_by_mpirun() {
@@ -49,7 +64,10 @@ void start([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) {
 
 void finish() {
 #ifdef MUPPM_HAVE_MPI
-  if (started) MPI_Finalize();
+  if (!started) return;
+  for (auto& [size, type] : element_types) MPI_Type_free(&type);
+  element_types.clear();
+  MPI_Finalize();
   started = false;
 #endif
 }
@@ -75,13 +93,8 @@ void gather_blocks([[maybe_unused]] void* buffer, [[maybe_unused]] std::size_t e
                    [[maybe_unused]] const std::vector<int>& counts, [[maybe_unused]] const std::vector<int>& first) {
   if (process_count == 1) return;
 #ifdef MUPPM_HAVE_MPI
-  // One element as one MPI type, so that the counts stay elements (a bond field of 250 M bonds is
-  // 2 GB: more bytes than an int counts).
-  MPI_Datatype element;
-  MPI_Type_contiguous(static_cast<int>(element_bytes), MPI_BYTE, &element);
-  MPI_Type_commit(&element);
-  MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, buffer, counts.data(), first.data(), element, MPI_COMM_WORLD);
-  MPI_Type_free(&element);
+  MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, buffer, counts.data(), first.data(), element_type(element_bytes),
+                 MPI_COMM_WORLD);
 #else
   throw std::logic_error("processes::gather_blocks: several processes without MPI");
 #endif

@@ -14,7 +14,7 @@ const std::vector<Index>& BondFailure<Dim>::advance(const PointCloud<Dim>& cloud
   if (!exchange) {
     break_bonds(cloud, family, bonds, s, params_, breakage_);
   } else {
-    breakage_.points.clear(), breakage_.bonds = 0, breakage_.released = 0.0;
+    breakage_.reset();
     const bool here = find_critical_points(family, bonds, s, params_.critical_work, breakage_.at_critical, &exchange->owned());
     if (processes::largest(here ? 1 : 0) == 0) return breakage_.points;
     exchange->share(breakage_.at_critical);

@@ -497,9 +497,7 @@ void PoreFluid<Dim>::compute_bulk_flow(const SolidMesh<Dim>& mesh, const SolidSt
 template <int Dim>
 void PoreFluid<Dim>::distribute(const PointExchange* exchange) {
   exchange_ = exchange;
-  gradient_here_.clear();
-  for (Index i : gradient_points_)
-    if (!exchange_ || exchange_->owns()[i]) gradient_here_.push_back(i);
+  gradient_here_ = exchange_ ? exchange_->mine(gradient_points_) : gradient_points_;
 }
 
 template <int Dim>

@@ -316,11 +316,11 @@ class Runner {
     if (!sim_.plan().relaxation.stages.empty()) log_.push_back("relaxation pseudo-step: " + stage_order(sim_.plan().relaxation));
   }
 
-  // A distributed run: how the skeleton's passes are split (run.log).
+  // A distributed run: how the bond passes are split (run.log).
   void describe_processes(const PointExchange& exchange) {
     const auto [fewest, most] = std::minmax_element(exchange.point_counts().begin(), exchange.point_counts().end());
     log_.push_back(
-        fmt::format("processes {} (MPI): the skeleton's bond passes split by recursive bisection, {}-{} points "
+        fmt::format("processes {} (MPI): the bond passes split by recursive bisection, {}-{} points "
                     "each; every process holds the whole state, the first writes the files",
                     exchange.processes(), *fewest, *most));
   }

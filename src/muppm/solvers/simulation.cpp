@@ -218,9 +218,10 @@ void Simulation<Dim>::set_up_mirrors() {
   skeleton_.set_mirrors(cloud_.size(), mirrors_);
 }
 
-// Several processes (mpirun): the skeleton's bond passes are split over them by the decomposition
-// (recursive bisection by point count); the rest of the step runs on every process, on the whole
-// state, which the passes' exchange keeps the same everywhere (docs/architecture.md).
+// Several processes (mpirun): the bond passes (the skeleton's and the water's) are split over them
+// by the decomposition (recursive bisection by point count); the rest of the step runs on every
+// process, on the whole state, which the passes' exchange keeps the same everywhere
+// (docs/architecture.md).
 template <int Dim>
 void Simulation<Dim>::distribute() {
   if (processes::count() == 1) return;

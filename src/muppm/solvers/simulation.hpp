@@ -165,7 +165,7 @@ class Simulation {
   BondState bonds_;
   SolidState<Dim> state_;
   Skeleton<Dim> skeleton_;
-  std::optional<PointExchange> exchange_;  // several processes: the skeleton's passes are split over them
+  std::optional<PointExchange> exchange_;  // several processes: the bond passes are split over them
   BoundaryLoads<Dim> loads_;
   StableStep stable_;
   std::unique_ptr<PoreFluid<Dim>> fluid_;  // null: the dry skeleton

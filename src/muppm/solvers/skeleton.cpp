@@ -37,22 +37,15 @@ void Skeleton<Dim>::distribute(const PointExchange* exchange) {
 
 template <int Dim>
 void Skeleton<Dim>::choose_pass_points() {
-  const auto here = [&](const std::vector<Index>& points) {
-    std::vector<Index> mine;
-    for (Index i : points)
-      if (!exchange_ || exchange_->owns()[i]) mine.push_back(i);
-    return mine;
-  };
-  deformed_here_ = here(unmirrored_);
-  forced_here_ = here(forced_);
-  all_here_ = exchange_ ? &exchange_->owned() : nullptr;
+  unmirrored_here_ = exchange_ ? exchange_->mine(unmirrored_) : unmirrored_;
+  forced_here_ = exchange_ ? exchange_->mine(forced_) : forced_;
 }
 
 template <int Dim>
 void Skeleton<Dim>::deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, SolidState<Dim>& s) const {
   // A mirror's deformation is copied from its image after the pass (its own family is cut at the
   // layer's outer rows): the pass leaves its points alone.
-  compute_deformation(mesh, stab_, s, &deformed_here_);
+  compute_deformation(mesh, stab_, s, &unmirrored_here_);
   if (exchange_) {
     exchange_->share(s.strain), exchange_->share(s.wryness);
     exchange_->share(s.stab_stress), exchange_->share(s.stab_couple);
@@ -64,7 +57,9 @@ void Skeleton<Dim>::deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorP
 template <int Dim>
 void Skeleton<Dim>::add_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, bool with_energy,
                                const BondWorkStep<Dim>* work_step) const {
-  compute_internal_forces(mesh, stab_, s, with_energy, work_step, sums_, work_step ? all_here_ : &forced_here_);
+  // With the bond work every point's forces are made (a fixed mirror's bonds have work too).
+  const std::vector<Index>* all_here = exchange_ ? &exchange_->owned() : nullptr;
+  compute_internal_forces(mesh, stab_, s, with_energy, work_step, sums_, work_step ? all_here : &forced_here_);
   if (exchange_) {
     exchange_->share(s.force), exchange_->share(s.moment);
     if (with_energy) exchange_->share(s.energy_density);  // the bond work stays each process's (BondFailure::advance)

@@ -34,8 +34,8 @@ class Skeleton {
   // layer) has no force of its own that anything reads: its motion is its image's, its energy
   // is not the body's. The passes leave them out.
   void set_mirrors(Index points, const std::vector<MirrorPair>& mirrors);
-  const std::vector<Index>& unmirrored() const { return unmirrored_; }          // the points that are no mirror
-  const std::vector<Index>& unmirrored_here() const { return deformed_here_; }  // this process's part of them
+  const std::vector<Index>& unmirrored() const { return unmirrored_; }            // the points that are no mirror
+  const std::vector<Index>& unmirrored_here() const { return unmirrored_here_; }  // this process's part of them
   // A distributed run (parallel/point_exchange.hpp): each pass makes its results for this
   // process's points and shares them, so that every process holds them all. Null: one process.
   void distribute(const PointExchange* exchange);
@@ -59,10 +59,8 @@ class Skeleton {
   std::vector<Index> unmirrored_;  // the points whose deformation the pass makes: all but the mirrors
   std::vector<Index> forced_;      // the points whose forces the pass makes: all but the fixed mirrors
   const PointExchange* exchange_ = nullptr;
-  // This process's part of unmirrored_ and forced_, and of all the points (the force pass with the
-  // bond work makes every point's); one process: unmirrored_, forced_ and null.
-  std::vector<Index> deformed_here_, forced_here_;
-  const std::vector<Index>* all_here_ = nullptr;
+  // This process's part of unmirrored_ and forced_ (one process: the same lists).
+  std::vector<Index> unmirrored_here_, forced_here_;
 };
 
 }  // namespace muppm
