@@ -121,8 +121,11 @@ endforeach()
 # split force sums, with and without mirrors), a coupled 2-D case with a pre-crack and a
 # fluid-driven crack write the one-process run's files byte for byte with mpirun -n 2 and -n 4; a run interrupted with R processes restarts with R' and writes the whole run's files.
 if(MUPPM_HAVE_MPI)
+  # vtu_join: a snapshot (.vtu, or .pvtu and its pieces) as one .vtu in point_id order.
+  add_executable(vtu_join ${CMAKE_CURRENT_SOURCE_DIR}/support/vtu_join.cpp)
+  target_link_libraries(vtu_join PRIVATE muppm_lib)
   set(muppm_mpi_identity ${CMAKE_CURRENT_SOURCE_DIR}/mpi/rank_identity.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE}
-                         ${CMAKE_CURRENT_BINARY_DIR}/mpi-identity)
+                         $<TARGET_FILE:vtu_join> ${PY} ${CMAKE_CURRENT_BINARY_DIR}/mpi-identity)
   add_test(NAME mpi.rank_identity_dry_fracture_3d COMMAND bash ${muppm_mpi_identity} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/fracture_3d.yaml)
   add_test(NAME mpi.rank_identity_dry_elastic
            COMMAND bash ${muppm_mpi_identity} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/elastic_symmetric_3d.yaml
@@ -132,7 +135,7 @@ if(MUPPM_HAVE_MPI)
   add_test(NAME mpi.rank_identity_hydraulic
            COMMAND bash ${muppm_mpi_identity} ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_hydraulic.yaml)
   add_test(NAME mpi.restart_at_another_process_count
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/restart_ranks.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/restart_ranks.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:vtu_join>
                    ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_fluid.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi-restart 100)
   add_test(NAME mpi.too_many_processes_refused
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/too_many_processes.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE}

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Restart at another process count (issue 15): a run interrupted at step N with R processes and
 # restarted from its checkpoint with R' writes every file but run.log byte-identical to the
-# uninterrupted one-process run's (2 -> 4, 4 -> 1 and 1 -> 2 processes).
-# Usage: restart_ranks.sh MUPPM MPIRUN CASE OUT N
+# uninterrupted one-process run's (2 -> 4, 4 -> 1 and 1 -> 2 processes); a snapshot written as a
+# .pvtu with its pieces is compared joined (compare_runs.sh).
+# Usage: restart_ranks.sh MUPPM MPIRUN VTU_JOIN CASE OUT N
 set -u
-muppm=$1; mpirun=$2; case_file=$3; out=$4; at=$5
+muppm=$1; mpirun=$2; join=$3; case_file=$4; out=$5; at=$6
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader OMPI_MCA_rmaps_base_oversubscribe=1
 launch() {  # processes, then the muppm arguments; 1: no mpirun
   local r=$1; shift
@@ -23,7 +24,7 @@ for pair in "2 4" "4 1" "1 2"; do
     echo "FAIL: the restart with $2 process(es)"; cat "$dir.restart"; exit 1
   }
   grep -q "^RESTARTED from .* at step $at " "$dir/run.log" || { echo "FAIL: run.log does not say where it restarted"; exit 1; }
-  if ! diff -r -q -x run.log -x checkpoint.bin "$out/whole" "$dir"; then
+  if ! bash "$(dirname "$0")/compare_runs.sh" "$join" "$out/whole" "$dir" run.log checkpoint.bin; then
     echo "FAIL: interrupted at step $at with $1 process(es) and restarted with $2, the files differ from the whole run's"
     exit 1
   fi

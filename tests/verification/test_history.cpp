@@ -135,7 +135,7 @@ TEST(SolidHistory, IsASnapshotFieldOfALawThatKeepsIt) {
   Simulation<2> sim(read_case_text(asking_for_history("test_remembering"), "remembering.yaml"));
   EXPECT_EQ(sim.spec().output.fields, std::vector<std::string>{"history"});
   for (long k = 0; k < sim.total_steps() / 2; ++k) sim.step(false);
-  const std::string vtu = snapshot_vtu(sim.cloud(), sim.state(), sim.model(), sim.spec().output.fields);
+  const std::string vtu = vtu_document(snapshot_points(sim.cloud(), sim.state(), sim.model(), sim.spec().output.fields));
   EXPECT_NE(vtu.find("Name=\"history\" NumberOfComponents=\"1\""), std::string::npos);
   try {
     read_case_text(asking_for_history("micropolar_elastic"), "elastic.yaml");

@@ -18,11 +18,6 @@ struct SnapshotSource {
   Index size() const { return cloud.size(); }
 };
 
-struct SnapshotArrays {
-  std::vector<PointArray> reals;
-  std::vector<PointIntArray> ints;
-};
-
 // A vector as 3 components (z = 0 in 2-D).
 template <int Dim, class Get>
 PointArray vector3(const std::string& name, Index n, Get&& get) {
@@ -80,7 +75,7 @@ PointArray fracture_pressure(const std::string& name, const FluidState<Dim>& f) 
 }
 
 template <int Dim>
-using FieldWriter = void (*)(const std::string& name, const SnapshotSource<Dim>&, SnapshotArrays&);
+using FieldWriter = void (*)(const std::string& name, const SnapshotSource<Dim>&, PointData&);
 
 template <int Dim>
 struct FieldEntry {
@@ -94,7 +89,7 @@ constexpr int rot2 = DimTraits<2>::rot, rot3 = DimTraits<3>::rot;
 template <int Dim>
 const std::vector<FieldEntry<Dim>>& field_registry() {
   using Src = SnapshotSource<Dim>;
-  using Out = SnapshotArrays;
+  using Out = PointData;
   using O = FieldOwner;
   static const std::vector<FieldEntry<Dim>> registry = {
       {{"displacement", O::skeleton, 3, 3},
@@ -205,14 +200,13 @@ const char* owner_section(FieldOwner owner) {
 }
 
 template <int Dim>
-std::string snapshot_vtu(const PointCloud<Dim>& cloud, const SolidState<Dim>& s, const SolidModel<Dim>& model,
-                         const std::vector<std::string>& fields, const FluidState<Dim>* fluid) {
+PointData snapshot_points(const PointCloud<Dim>& cloud, const SolidState<Dim>& s, const SolidModel<Dim>& model,
+                          const std::vector<std::string>& fields, const FluidState<Dim>* fluid) {
   const Index n = cloud.size();
-  std::vector<double> positions(3 * static_cast<std::size_t>(n), 0.0);
+  PointData out;
+  out.positions.assign(3 * static_cast<std::size_t>(n), 0.0);
   for (Index i = 0; i < n; ++i)
-    for (int c = 0; c < Dim; ++c) positions[3 * i + c] = cloud.position[i][c];
-
-  SnapshotArrays out;
+    for (int c = 0; c < Dim; ++c) out.positions[3 * i + c] = cloud.position[i][c];
   PointIntArray ids{"point_id", std::vector<int>(n)};
   for (Index i = 0; i < n; ++i) ids.values[i] = i;
   out.ints.push_back(std::move(ids));
@@ -224,12 +218,12 @@ std::string snapshot_vtu(const PointCloud<Dim>& cloud, const SolidState<Dim>& s,
           throw Error("the field '" + name + "' needs `fluid` (the case reader refuses it in a dry case)");
         entry.write(name, source, out);
       }
-  return vtu_document(positions, out.reals, out.ints);
+  return out;
 }
 
-template std::string snapshot_vtu<2>(const PointCloud<2>&, const SolidState<2>&, const SolidModel<2>&,
-                                     const std::vector<std::string>&, const FluidState<2>*);
-template std::string snapshot_vtu<3>(const PointCloud<3>&, const SolidState<3>&, const SolidModel<3>&,
-                                     const std::vector<std::string>&, const FluidState<3>*);
+template PointData snapshot_points<2>(const PointCloud<2>&, const SolidState<2>&, const SolidModel<2>&,
+                                      const std::vector<std::string>&, const FluidState<2>*);
+template PointData snapshot_points<3>(const PointCloud<3>&, const SolidState<3>&, const SolidModel<3>&,
+                                      const std::vector<std::string>&, const FluidState<3>*);
 
 }  // namespace muppm

@@ -1,4 +1,5 @@
-// Assembles the point data of one snapshot from the state, by the field names of the case.
+// Assembles the point data of one snapshot from the state, by the field names of the case:
+// point_id first, then the fields in the case's order.
 #pragma once
 
 #include <string>
@@ -12,8 +13,9 @@
 
 namespace muppm {
 
+// The points' positions and the case's fields, in point order (a point's row is its id).
 template <int Dim>
-std::string snapshot_vtu(const PointCloud<Dim>& cloud, const SolidState<Dim>& state, const SolidModel<Dim>& model,
-                         const std::vector<std::string>& fields, const FluidState<Dim>* fluid = nullptr);
+PointData snapshot_points(const PointCloud<Dim>& cloud, const SolidState<Dim>& state, const SolidModel<Dim>& model,
+                          const std::vector<std::string>& fields, const FluidState<Dim>* fluid = nullptr);
 
 }  // namespace muppm

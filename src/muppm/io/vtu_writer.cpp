@@ -2,8 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 namespace muppm {
 
@@ -29,9 +31,25 @@ class AppendedData {
 
 }  // namespace
 
-std::string vtu_document(const std::vector<double>& positions, const std::vector<PointArray>& arrays,
-                         const std::vector<PointIntArray>& int_arrays) {
-  const std::size_t n = positions.size() / 3;
+PointData PointData::rows(const std::vector<Index>& points) const {
+  const auto pick = [&](const auto& values, std::size_t width) {
+    std::remove_cvref_t<decltype(values)> picked(points.size() * width);
+    for (std::size_t k = 0; k < points.size(); ++k)
+      std::copy_n(values.begin() + static_cast<std::ptrdiff_t>(points[k] * width), width,
+                  picked.begin() + static_cast<std::ptrdiff_t>(k * width));
+    return picked;
+  };
+  PointData out{pick(positions, 3), {}, {}};
+  for (const auto& a : reals) out.reals.push_back({a.name, a.components, pick(a.values, static_cast<std::size_t>(a.components))});
+  for (const auto& a : ints) out.ints.push_back({a.name, pick(a.values, 1)});
+  return out;
+}
+
+std::string vtu_document(const PointData& points) {
+  const std::vector<double>& positions = points.positions;
+  const std::vector<PointArray>& arrays = points.reals;
+  const std::vector<PointIntArray>& int_arrays = points.ints;
+  const std::size_t n = points.size();
   AppendedData data;
   std::string xml;
   xml += "<?xml version=\"1.0\"?>\n";
@@ -68,6 +86,22 @@ std::string vtu_document(const std::vector<double>& positions, const std::vector
   xml += "<AppendedData encoding=\"raw\">\n_";
   xml += data.bytes();
   xml += "\n</AppendedData>\n</VTKFile>\n";
+  return xml;
+}
+
+std::string pvtu_document(const PointData& layout, const std::vector<std::string>& pieces) {
+  std::string xml = "<?xml version=\"1.0\"?>\n";
+  xml += "<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n";
+  xml += "<PUnstructuredGrid GhostLevel=\"0\">\n<PPointData>\n";
+  for (const auto& a : layout.reals)
+    xml += fmt::format("<PDataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"{}\"/>\n", a.name, a.components);
+  for (const auto& a : layout.ints)
+    xml += fmt::format("<PDataArray type=\"Int32\" Name=\"{}\" NumberOfComponents=\"1\"/>\n", a.name);
+  xml += "</PPointData>\n<PPoints>\n<PDataArray type=\"Float64\" NumberOfComponents=\"3\"/>\n</PPoints>\n<PCells>\n";
+  xml += "<PDataArray type=\"Int64\" Name=\"connectivity\"/>\n<PDataArray type=\"Int64\" Name=\"offsets\"/>\n";
+  xml += "<PDataArray type=\"UInt8\" Name=\"types\"/>\n</PCells>\n";
+  for (const auto& piece : pieces) xml += fmt::format("<Piece Source=\"{}\"/>\n", piece);
+  xml += "</PUnstructuredGrid>\n</VTKFile>\n";
   return xml;
 }
 

@@ -291,11 +291,12 @@ class Runner {
   void remove_files_after_checkpoint() {
     on_root([&] {
       std::set<std::string> kept;
-      for (const auto& [t, name] : snapshots_) kept.insert(std::filesystem::path(name).filename().string());
+      for (const auto& [t, name] : snapshots_) kept.insert(std::filesystem::path(name).stem().string());
       for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(dir_) / "fields")) {
         const std::string name = entry.path().filename().string();
-        if (name.rfind("step_", 0) == 0 && entry.path().extension() == ".vtu" && !kept.count(name))
-          std::filesystem::remove(entry.path());
+        // A snapshot's files: STEM.vtu, or STEM.pvtu and its pieces STEM.pR.vtu.
+        const std::string stem = name.substr(0, name.find('.'));
+        if (name.rfind("step_", 0) == 0 && !kept.count(stem)) std::filesystem::remove(entry.path());
       }
     });
     put("fields.pvd", pvd_document(snapshots_));
@@ -618,14 +619,34 @@ class Runner {
 
   void snapshot() {
     if (sim_.fracture_enabled()) sim_.update_fracture_output();
-    const std::string name = fmt::format("fields/step_{:08d}.vtu", sim_.steps_done());
-    if (writes_)
-      put(name, snapshot_vtu(sim_.cloud(), sim_.state(), sim_.model(), case_.output.fields,
-                             sim_.fluid() ? &sim_.fluid()->state() : nullptr));
+    const std::string stem = fmt::format("step_{:08d}", sim_.steps_done());
+    const PointData points = snapshot_points(sim_.cloud(), sim_.state(), sim_.model(), case_.output.fields,
+                                             sim_.fluid() ? &sim_.fluid()->state() : nullptr);
+    const std::string name = sim_.exchange() ? write_pieces(stem, points) : "fields/" + stem + ".vtu";
+    if (!sim_.exchange()) put(name, vtu_document(points));
     snapshots_.emplace_back(sim_.time(), name);
     put("fields.pvd", pvd_document(snapshots_));
     if (sim_.fracture_enabled()) write_crack_profile();
     write_series();
+  }
+
+  // A distributed run's snapshot: each process writes its own points (fields/STEM.pR.vtu), the
+  // first the .pvtu that joins them; a failed write anywhere ends every process.
+  std::string write_pieces(const std::string& stem, const PointData& points) {
+    std::string failure;
+    try {
+      write_file_atomic(fmt::format("{}/fields/{}.p{}.vtu", dir_, stem, processes::rank()),
+                        vtu_document(points.rows(sim_.exchange()->owned())));
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    if (processes::largest(failure.empty() ? 0 : 1) != 0)
+      throw Error(failure.empty() ? "another process could not write its piece of the snapshot " + stem : failure);
+    std::vector<std::string> pieces;
+    for (int r = 0; r < processes::count(); ++r) pieces.push_back(fmt::format("{}.p{}.vtu", stem, r));
+    const std::string name = "fields/" + stem + ".pvtu";
+    put(name, pvtu_document(points, pieces));
+    return name;
   }
 
   // Stopped by a signal between two steps: a series row and a snapshot of the state it stopped at,
