@@ -45,6 +45,23 @@ elseif(MUPPM_MPI STREQUAL "AUTO")
   set(MUPPM_HAVE_MPI ${MPI_CXX_FOUND})
 endif()
 message(STATUS "muppm: MPI ${MUPPM_HAVE_MPI}")
+# The implicit bulk step's solve over the processes (fluid.bulk_solver: petsc): PETSc's KSP, from
+# Debian's libpetsc-real-dev (built with OpenMPI; needs the MPI build). AUTO uses it where
+# pkg-config finds it, ON requires it.
+set(MUPPM_PETSC AUTO CACHE STRING "Build with PETSc for the distributed implicit bulk solve (AUTO, ON, OFF)")
+set_property(CACHE MUPPM_PETSC PROPERTY STRINGS AUTO ON OFF)
+set(MUPPM_HAVE_PETSC OFF)
+if(MUPPM_HAVE_MPI AND NOT MUPPM_PETSC STREQUAL "OFF")
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(PETSC QUIET IMPORTED_TARGET PETSc)
+  endif()
+  set(MUPPM_HAVE_PETSC ${PETSC_FOUND})
+endif()
+if(MUPPM_PETSC STREQUAL "ON" AND NOT MUPPM_HAVE_PETSC)
+  message(FATAL_ERROR "MUPPM_PETSC=ON: PETSc not found by pkg-config (libpetsc-real-dev), or the build has no MPI")
+endif()
+message(STATUS "muppm: PETSc ${MUPPM_HAVE_PETSC}")
 
 add_compile_options(-Wall -Wextra)
 # No implicit fused multiply-adds: the bits of a result follow from the source's arithmetic, not

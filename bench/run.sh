@@ -45,9 +45,11 @@ if [ "${WHOLE:-0}" = 1 ]; then
     printf "%-22s %8s %12s %16s\n" "$c" 2 "$wall" "$rate"
   done
   # The implicit bulk step in 3-D: sparse LU against BiCGSTAB with an incomplete LU (the 3-D
-  # default), 6 000 points, 5 steps, 2 threads.
+  # default) and, where the build has it, PETSc's KSP; 6 000 points, 5 steps, 2 threads.
   printf "\n%-22s %10s %8s %12s %14s\n" case solver steps "loop (s)" "s per step"
-  for solver in direct iterative; do
+  solvers="direct iterative"
+  "$muppm" --version | grep -q PETSc && solvers="$solvers petsc"
+  for solver in $solvers; do
     out="$work/implicit-column-3d-$solver"
     mkdir -p "$out"
     sed "s/^  bulk_solver: .*/  bulk_solver: $solver/" "$here/cases/implicit-column-3d.yaml" >"$out.yaml"

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libopenmpi-dev openmpi-bin
+  libopenmpi-dev openmpi-bin libpetsc-real-dev
   clang libclang-rt-14-dev clang-format git
   python3 python3-numpy python3-matplotlib python3-vtk9 python3-yaml
 )

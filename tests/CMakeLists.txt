@@ -117,6 +117,25 @@ foreach(width 3 6 12)
   endforeach()
 endforeach()
 
+# The PETSc bulk solver (where the build has it) on V8's neighbours: every width, and the other
+# order, free sides and double drainage at width 6.
+if(MUPPM_HAVE_PETSC)
+  foreach(variant "3 solid_first symmetry single" "6 solid_first symmetry single" "12 solid_first symmetry single"
+                  "6 fluid_first free double")
+    string(REPLACE " " ";" v "${variant}")
+    list(GET v 0 width)
+    list(GET v 1 order)
+    list(GET v 2 sides)
+    list(GET v 3 drainage)
+    set(name verification.V8_matrix.${width}.${order}.petsc.${sides}.${drainage})
+    add_test(NAME ${name}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/terzaghi_matrix.sh ${MUPPM_BIN} ${PY}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/v8-matrix/${width}-${order}-petsc-${sides}-${drainage}
+                     ${width} 20 ${order} petsc ${sides} ${drainage} 0.2)
+    set_tests_properties(${name} PROPERTIES LABELS v8_matrix ENVIRONMENT OMP_NUM_THREADS=1)
+  endforeach()
+endif()
+
 # Issue 15, distributed runs (where the build has MPI): a dry 3-D crack, dry elastic cases (the
 # split force sums, with and without mirrors), a coupled 2-D case with a pre-crack and a
 # fluid-driven crack write the one-process run's files byte for byte with mpirun -n 2 and -n 4; a run interrupted with R processes restarts with R' and writes the whole run's files.
@@ -137,6 +156,12 @@ if(MUPPM_HAVE_MPI)
   add_test(NAME mpi.restart_at_another_process_count
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/restart_ranks.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:vtu_join>
                    ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_fluid.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi-restart 100)
+  if(MUPPM_HAVE_PETSC)
+    add_test(NAME mpi.petsc_bulk_processes
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/petsc_bulk.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE} ${PY}
+                     ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/mpi-petsc)
+    set_tests_properties(mpi.petsc_bulk_processes PROPERTIES LABELS mpi PROCESSORS 2 ENVIRONMENT OMP_NUM_THREADS=1)
+  endif()
   add_test(NAME mpi.too_many_processes_refused
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/too_many_processes.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE}
                    ${CMAKE_CURRENT_SOURCE_DIR}/mpi/two_points.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi-too-many)

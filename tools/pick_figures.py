@@ -14,7 +14,7 @@ FIELDS = {"damage": "damage", "pore_pressure": "pore-pressure", "micro_rotation"
 def main():
     run, case, times = sys.argv[1], sys.argv[2], [float(t) for t in sys.argv[3:]]
     pvd = open(os.path.join(run, "fields.pvd")).read()
-    snaps = [(float(t) * 1e3, f) for t, f in re.findall(r'timestep="([^"]+)" part="0" file="fields/(step_\d+)\.vtu"', pvd)]
+    snaps = [(float(t) * 1e3, f) for t, f in re.findall(r'timestep="([^"]+)" part="0" file="fields/(step_\d+)\.p?vtu"', pvd)]
     target = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "docs", "figures")
     for t in times:
         shown, step = min(snaps, key=lambda s: abs(s[0] - t))

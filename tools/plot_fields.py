@@ -58,7 +58,7 @@ def read_snapshots(run):
 
 
 def read_vtu(path):
-    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader = vtk.vtkXMLGenericDataObjectReader()  # a .vtu, or a distributed run's .pvtu
     reader.SetFileName(path)
     reader.Update()
     grid = reader.GetOutput()

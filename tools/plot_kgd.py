@@ -41,7 +41,7 @@ def wellbore_widths(run):
     pvd = open(os.path.join(run, "fields.pvd")).read()
     out = []
     for t, f in re.findall(r'timestep="([^"]+)" part="0" file="([^"]+)"', pvd):
-        r = vtk.vtkXMLUnstructuredGridReader()
+        r = vtk.vtkXMLGenericDataObjectReader()  # a .vtu, or a distributed run's .pvtu
         r.SetFileName(os.path.join(run, f))
         r.Update()
         g = r.GetOutput()

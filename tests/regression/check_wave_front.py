@@ -19,7 +19,7 @@ cp = np.sqrt((lam + 2 * mu) / rho)
 
 
 def peak(name):
-    r = vtk.vtkXMLUnstructuredGridReader()
+    r = vtk.vtkXMLGenericDataObjectReader()  # a .vtu, or a distributed run's .pvtu
     r.SetFileName(os.path.join(run, name))
     r.Update()
     g = r.GetOutput()

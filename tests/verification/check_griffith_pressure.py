@@ -14,7 +14,7 @@ from vtk.util.numpy_support import vtk_to_numpy
 run, time, p, a, line, dx, E, nu, tol = sys.argv[1], *map(float, sys.argv[2:])
 snaps = [(float(d.get("timestep")), d.get("file")) for d in ET.parse(os.path.join(run, "fields.pvd")).iter("DataSet")]
 t, name = min(snaps, key=lambda s: abs(s[0] - time))
-reader = vtk.vtkXMLUnstructuredGridReader()
+reader = vtk.vtkXMLGenericDataObjectReader()  # a .vtu, or a distributed run's .pvtu
 reader.SetFileName(os.path.join(run, name))
 reader.Update()
 grid = reader.GetOutput()

@@ -72,7 +72,7 @@ for t, name in snaps:
     if abs(r["time"] - t) > 1e-9 * max(1.0, t) or r not in long:
         continue
     scale = r["kgd_m_pressure"] / shape_pressure(0.0)  # eps E'
-    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader = vtk.vtkXMLGenericDataObjectReader()  # a .vtu, or a distributed run's .pvtu
     reader.SetFileName(os.path.join(run, name))
     reader.Update()
     grid = reader.GetOutput()

@@ -67,7 +67,7 @@ for ds in ET.parse(f"{run}/fields.pvd").getroot().iter("DataSet"):
     t = float(ds.get("timestep"))
     if t == 0:
         continue
-    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader = vtk.vtkXMLGenericDataObjectReader()  # a .vtu, or a distributed run's .pvtu
     reader.SetFileName(f"{run}/{ds.get('file')}")
     reader.Update()
     out = reader.GetOutput()

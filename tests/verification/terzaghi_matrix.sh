@@ -5,6 +5,7 @@
 # bound at every body point, or, where the run stops, stopped by the instability guard (status 3).
 # No variant may exit 0 with fields that are not finite.
 # Usage: terzaghi_matrix.sh MUPPM PY DIR OUT WIDTH ROWS ORDER BULK SIDES DRAINAGE "TV1 TV2 ..." [BOUND]
+#   BULK explicit|implicit|petsc (implicit, solved by PETSc's KSP)
 #   SIDES symmetry|free; DRAINAGE single (drained top, no-flow base) | double (drained top and base) |
 #   base (an impermeable loaded top, a drained base)
 set -u
@@ -19,7 +20,9 @@ width, rows = int(width), int(rows)
 H = float(case["domain"]["box"]["max"][1])
 case["name"] = f"terzaghi-{width}x{rows}-{order}-{bulk}-{sides}-{drainage}"
 case["domain"] = {"box": {"min": [0, 0], "max": [width * H / rows, H]}, "points": [width, rows]}
-case["fluid"]["order"], case["fluid"]["bulk_flow"] = order, bulk
+case["fluid"]["order"], case["fluid"]["bulk_flow"] = order, "implicit" if bulk == "petsc" else bulk
+if bulk == "petsc":  # the implicit step's solve through PETSc's KSP
+    case["fluid"]["bulk_solver"] = "petsc"
 top = [b for b in case["boundaries"] if b["face"] == "top"][0]
 bottom = {"face": "bottom", "displacement": {"y": 0}, "pressure": 0} if drainage != "single" else {"face": "bottom", "symmetry": True}
 if drainage == "base":  # loaded through an impermeable plate, drained through the base

@@ -673,28 +673,49 @@ TEST(ImplicitBulk, BackwardEulerConvergesToTheExplicitSolutionAndStaysBounded) {
   EXPECT_LT(err_fine, 0.05 * drop);
 }
 
-TEST(ImplicitBulk, IterativeSolverGivesTheDirectSolversPressures) {
-  // fluid.bulk_solver: BiCGSTAB with an incomplete LU solves the backward-Euler system that LU
-  // solves exactly: the same pressures to its tolerance (1e-12 of the right-hand side), saturated
-  // (one system) and unsaturated (storage and mobility new at every step), with and without a
-  // symmetry face (its mirrors take their images' pressures: unknowns the system leaves out).
+TEST(ImplicitBulk, IterativeSolversGiveTheDirectSolversPressures) {
+  // fluid.bulk_solver: BiCGSTAB with an incomplete LU, and PETSc's KSP where the build has it,
+  // solve the backward-Euler system that LU solves exactly: the same pressures to their tolerance
+  // (1e-12 of the right-hand side), saturated (one system) and unsaturated (storage and mobility
+  // new at every step), with and without a symmetry face (its mirrors take their images'
+  // pressures: unknowns the system leaves out).
+  std::vector<std::string> solvers{"iterative"};
+  if (DistributedSolve::available()) solvers.push_back("petsc");
   const std::string symmetry = "  - {face: left, symmetry: true}\n";
   for (const auto& [retention, faces] :
        std::vector<std::pair<std::string, std::string>>{{"{model: saturated}", ""},
                                                         {"{air_entry_pressure: 5.0e4, n: 1.8}", ""},
                                                         {"{air_entry_pressure: 5.0e4, n: 1.8}", symmetry}}) {
     const auto [direct, total] = drain_block("implicit\n  bulk_solver: direct", 4, 0.0, retention, faces);
-    const auto iterative = drain_block("implicit\n  bulk_solver: iterative", 4, total, retention, faces).first;
-    ASSERT_EQ(direct.size(), iterative.size());
-    double worst = 0.0, drop = 0.0;
-    for (std::size_t i = 0; i < direct.size(); ++i) {
-      worst = std::max(worst, std::abs(iterative[i] - direct[i]));
-      drop = std::max(drop, 1.0e5 - direct[i]);
+    for (const auto& solver : solvers) {
+      const auto iterative = drain_block("implicit\n  bulk_solver: " + solver, 4, total, retention, faces).first;
+      ASSERT_EQ(direct.size(), iterative.size());
+      double worst = 0.0, drop = 0.0;
+      for (std::size_t i = 0; i < direct.size(); ++i) {
+        worst = std::max(worst, std::abs(iterative[i] - direct[i]));
+        drop = std::max(drop, 1.0e5 - direct[i]);
+      }
+      std::printf("%s%s: %s vs direct, largest difference %.3g Pa of a drop of %.4g Pa\n", retention.c_str(),
+                  faces.empty() ? "" : ", symmetric left face", solver.c_str(), worst, drop);
+      EXPECT_GT(drop, 1.0e3);
+      EXPECT_LT(worst, 1e-6 * drop) << solver;
     }
-    std::printf("%s%s: iterative vs direct, largest difference %.3g Pa of a drop of %.4g Pa\n", retention.c_str(),
-                faces.empty() ? "" : ", symmetric left face", worst, drop);
-    EXPECT_GT(drop, 1.0e3);
-    EXPECT_LT(worst, 1e-6 * drop);
+  }
+}
+
+TEST(ImplicitBulk, PetscSolverIsReadExactlyWhereTheBuildHasIt) {
+  // Without PETSc the case reader refuses bulk_solver: petsc, naming the key; with it, it reads it.
+  const test::Block b = fluid_block(
+      "fluid:\n  water: {density: 1000, viscosity: 1.0e-3, bulk_modulus: 2.2e9}\n  permeability: 1.0e-12\n"
+      "  retention: {model: saturated}\n  bulk_flow: implicit\n  bulk_solver: petsc\n");
+  try {
+    const Case c = test::block_case(b);
+    EXPECT_TRUE(DistributedSolve::available());
+    EXPECT_EQ(c.fluid_numerics.bulk_solver, FluidNumerics::BulkSolver::petsc);
+  } catch (const CaseError& e) {
+    EXPECT_FALSE(DistributedSolve::available());
+    ASSERT_EQ(e.issues().size(), 1u);
+    EXPECT_EQ(e.issues()[0].key, "fluid.bulk_solver");
   }
 }
 

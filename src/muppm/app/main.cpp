@@ -10,6 +10,7 @@
 #include "muppm/core/error.hpp"
 #include "muppm/io/atomic_file.hpp"
 #include "muppm/io/case.hpp"
+#include "muppm/parallel/distributed_solve.hpp"
 #include "muppm/parallel/processes.hpp"
 #include "muppm/solvers/run_case.hpp"
 #include "muppm_git_version.hpp"
@@ -55,7 +56,8 @@ int main(int argc, char** argv) {
   const bool root = muppm::processes::root();
   CLI::App app{"muppm: coupled micro-periporomechanics (dynamic fracture of unsaturated porous media)"};
   app.set_version_flag("--version", std::string("muppm ") + MUPPM_VERSION + " (git " + MUPPM_GIT_COMMIT + ")" +
-                                        (muppm::processes::compiled_with_mpi() ? "; MPI" : ""));
+                                        (muppm::processes::compiled_with_mpi() ? "; MPI" : "") +
+                                        (muppm::DistributedSolve::available() ? "; PETSc" : ""));
   app.require_subcommand(1);
 
   std::string run_file, out_dir, check_file;

@@ -10,6 +10,7 @@
 
 #include "muppm/io/case.hpp"
 #include "muppm/io/output_fields.hpp"
+#include "muppm/parallel/distributed_solve.hpp"
 #include "muppm/physics/solid_model.hpp"
 
 namespace muppm {
@@ -838,14 +839,20 @@ class CaseReader {
     if (bulk_flow != "implicit" && bulk_flow != "explicit")
       r.error("bulk_flow", fmt::format("unknown bulk_flow '{}' (explicit or implicit)", bulk_flow));
     c_.fluid_numerics.bulk_implicit = bulk_flow == "implicit";
-    // auto: LU in 2-D; in 3-D its fill grows too fast (docs/performance.md), BiCGSTAB.
+    // auto: LU in 2-D; in 3-D its fill grows too fast (docs/performance.md), BiCGSTAB. Never PETSc:
+    // over processes its last bits follow the split, the others' do not.
     const bool solver_given = r.has("bulk_solver");  // before r.string writes the default
     const std::string bulk_solver = r.string("bulk_solver", "auto");
-    if (bulk_solver != "auto" && bulk_solver != "direct" && bulk_solver != "iterative")
-      r.error("bulk_solver", fmt::format("unknown bulk_solver '{}' (auto, direct or iterative)", bulk_solver));
+    using Solver = FluidNumerics::BulkSolver;
+    if (bulk_solver != "auto" && bulk_solver != "direct" && bulk_solver != "iterative" && bulk_solver != "petsc")
+      r.error("bulk_solver", fmt::format("unknown bulk_solver '{}' (auto, direct, iterative or petsc)", bulk_solver));
     else if (solver_given && bulk_solver != "auto" && !c_.fluid_numerics.bulk_implicit)
       r.error("bulk_solver", "a solver of the implicit bulk step: needs bulk_flow: implicit");
-    c_.fluid_numerics.bulk_iterative = bulk_solver == "iterative" || (bulk_solver == "auto" && dim() == 3);
+    else if (bulk_solver == "petsc" && !DistributedSolve::available())
+      r.error("bulk_solver", "petsc: this muppm was built without PETSc (CMake MUPPM_PETSC; Debian's libpetsc-real-dev)");
+    c_.fluid_numerics.bulk_solver = bulk_solver == "petsc"                                                ? Solver::petsc
+                                    : bulk_solver == "iterative" || (bulk_solver == "auto" && dim() == 3) ? Solver::iterative
+                                                                                                          : Solver::direct;
     c_.fluid_numerics.safety = r.number("safety", 0.5);
     r.require_range("safety", c_.fluid_numerics.safety, 1e-6, 1.0);
     read_crack_compliance(r, f);

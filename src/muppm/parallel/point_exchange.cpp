@@ -35,6 +35,13 @@ std::vector<Index> PointExchange::mine(const std::vector<Index>& points) const {
   return here;
 }
 
+std::vector<int> PointExchange::owners() const {
+  std::vector<int> owner(owns_.size(), 0);
+  for (int r = 0; r < processes(); ++r)
+    for (Index i : owned_[r]) owner[i] = r;
+  return owner;
+}
+
 // As share, a point's bonds at a time (its family's range, contiguous in both).
 void PointExchange::share_bonds(std::vector<double>& values) const {
   if (owned_.size() == 1) return;

@@ -25,6 +25,7 @@ class PointExchange {
   // The points of `points` this process owns, in their order (a pass's list, split).
   std::vector<Index> mine(const std::vector<Index>& points) const;
   int processes() const { return static_cast<int>(owned_.size()); }
+  std::vector<int> owners() const;                                        // per point: the process that owns it
   const std::vector<int>& point_counts() const { return point_counts_; }  // per process
 
   // Per point values (one element a point): every point takes its owner's.

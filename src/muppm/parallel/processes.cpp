@@ -14,6 +14,7 @@ namespace {
 
 int this_rank = 0;
 int process_count = 1;
+std::vector<void (*)()> finish_first;  // before_finish's work
 
 #ifdef MUPPM_HAVE_MPI
 bool started = false;
@@ -62,7 +63,11 @@ void start([[maybe_unused]] int& argc, [[maybe_unused]] char**& argv) {
 #endif
 }
 
+void before_finish(void (*work)()) { finish_first.push_back(work); }
+
 void finish() {
+  for (auto* work : finish_first) work();
+  finish_first.clear();
 #ifdef MUPPM_HAVE_MPI
   if (!started) return;
   for (auto& [size, type] : element_types) MPI_Type_free(&type);
@@ -87,6 +92,12 @@ int largest(int value) {
   if (process_count > 1) MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
 #endif
   return value;
+}
+
+void wait_for_all() {
+#ifdef MUPPM_HAVE_MPI
+  if (process_count > 1) MPI_Barrier(MPI_COMM_WORLD);
+#endif
 }
 
 void gather_blocks([[maybe_unused]] void* buffer, [[maybe_unused]] std::size_t element_bytes,

@@ -2,7 +2,7 @@
 // build has it (CMake option MUPPM_MPI) and the program was started by mpirun; one process
 // otherwise. Nothing else in muppm names MPI: the passes that are split over the processes share
 // their results through PointExchange (point_exchange.hpp), the driver asks `root()` before it
-// writes a file.
+// writes a file. PETSc's solves (distributed_solve.hpp) run on the same processes.
 #pragma once
 
 #include <cstddef>
@@ -15,6 +15,8 @@ namespace muppm::processes {
 void start(int& argc, char**& argv);
 // Ends MPI (if started): every process must call it once, after its last exchange.
 void finish();
+// What finish() does first, before MPI ends (PETSc's end: parallel/distributed_solve.cpp).
+void before_finish(void (*work)());
 // Ends every process of the run at once (an error only some of them met, e.g. a file rank 0
 // could not write): the others would wait for it forever.
 [[noreturn]] void abort(int status);
@@ -27,6 +29,8 @@ bool compiled_with_mpi();
 
 // The largest of `value` over the processes (every process gets it).
 int largest(int value);
+// Returns when every process has called it.
+void wait_for_all();
 
 // Every process's block of `element_bytes`-sized elements to every process, in place: process r's
 // `counts[r]` elements start at element `first[r]` of `buffer`, which holds them all.

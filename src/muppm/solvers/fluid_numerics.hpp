@@ -11,9 +11,11 @@ struct FluidNumerics {
   bool fluid_first = false;       // order of the fractional step
   bool fracture_implicit = true;  // backward Euler for the fracture spaces (else explicit, sub-cycled)
   bool bulk_implicit = false;     // backward Euler for the bulk pressure (else explicit, sub-cycled)
-  // The implicit bulk step's solver: sparse LU (exact, its fill grows fast in 3-D) or BiCGSTAB
-  // with the incomplete LU of each step's matrix (docs/performance.md).
-  bool bulk_iterative = false;
+  // The implicit bulk step's solver: sparse LU (exact, its fill grows fast in 3-D), BiCGSTAB
+  // with the incomplete LU of each step's matrix (docs/performance.md), or PETSc's KSP over the
+  // processes (parallel/distributed_solve.hpp).
+  enum class BulkSolver { direct, iterative, petsc };
+  BulkSolver bulk_solver = BulkSolver::direct;
   double safety = 0.5;  // factor on the fluid's explicit stable step
 };
 

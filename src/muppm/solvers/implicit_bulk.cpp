@@ -220,7 +220,12 @@ void make_pattern(BulkSystem& sys, const std::vector<unsigned char>& condition, 
     sys.positions[r].clear();
     for (Index col : sys.rows.columns[r]) sys.positions[r].push_back(value_position(sys.matrix, r, col));
   }
-  if (sys.iterative) {
+  if (sys.method == FluidNumerics::BulkSolver::petsc) {
+    std::vector<int> row_process(count, 0);
+    if (!sys.point_process.empty())
+      for (Index r = 0; r < count; ++r) row_process[r] = sys.point_process[sys.points[r]];
+    sys.distributed_solver = std::make_unique<DistributedSolve>(sys.matrix, row_process, BulkSystem::iterative_tolerance);
+  } else if (sys.iterative()) {
     sys.iterative_solver.setTolerance(BulkSystem::iterative_tolerance);
     sys.iterative_solver.preconditioner().setFillfactor(BulkSystem::fill_factor);
     sys.iterative_solver.preconditioner().setDroptol(BulkSystem::drop_tolerance);
@@ -277,7 +282,8 @@ void factorise_bulk_system(const SolidMesh<Dim>& mesh, const FlowStabilization& 
     if (image[r] >= 0) values[sys.image_position[r]] += sys.condition_scale[r];
   }
   sys.factorised_step = h;
-  if (sys.iterative) {
+  if (sys.distributed_solver) return sys.distributed_solver->set_matrix(sys.matrix);
+  if (sys.iterative()) {
     // The incomplete LU of this matrix, its ordering included: Eigen 3.4's analyzePattern alone
     // reads IncompleteLUT's status before anything sets it (UBSan: an invalid ComputationInfo).
     sys.iterative_solver.compute(sys.matrix);
@@ -292,16 +298,23 @@ void factorise_bulk_system(const SolidMesh<Dim>& mesh, const FlowStabilization& 
 // The step's pressures at the unknowns: LU's solve, or BiCGSTAB from the present pressures.
 template <int Dim>
 Eigen::VectorXd solve_bulk_system(BulkSystem& sys, const Eigen::VectorXd& rhs, const FluidState<Dim>& f) {
-  if (!sys.iterative) return sys.solver.solve(rhs);
+  if (!sys.iterative()) return sys.solver.solve(rhs);
   Eigen::VectorXd guess(rhs.size());
   for (std::size_t r = 0; r < sys.points.size(); ++r) guess[r] = f.pressure[sys.points[r]];
-  Eigen::VectorXd p = sys.iterative_solver.solveWithGuess(rhs, guess);
-  const long its = static_cast<long>(sys.iterative_solver.iterations());
-  if (sys.iterative_solver.info() != Eigen::Success)
-    throw InstabilityError(
-        fmt::format("the implicit bulk-flow system did not converge: BiCGSTAB stopped at relative "
-                    "residual {:.3g} after {} iterations (fluid.bulk_solver: direct solves it exactly)",
-                    sys.iterative_solver.error(), its));
+  Eigen::VectorXd p;
+  long its = 0;
+  if (sys.distributed_solver) {
+    p = sys.distributed_solver->solve(rhs, guess);
+    its = sys.distributed_solver->last_iterations();
+  } else {
+    p = sys.iterative_solver.solveWithGuess(rhs, guess);
+    its = static_cast<long>(sys.iterative_solver.iterations());
+    if (sys.iterative_solver.info() != Eigen::Success)
+      throw InstabilityError(
+          fmt::format("the implicit bulk-flow system did not converge: BiCGSTAB stopped at relative "
+                      "residual {:.3g} after {} iterations (fluid.bulk_solver: direct solves it exactly)",
+                      sys.iterative_solver.error(), its));
+  }
   ++sys.solves;
   sys.iterations += its;
   sys.most_iterations = std::max(sys.most_iterations, its);

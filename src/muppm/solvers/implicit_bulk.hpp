@@ -5,11 +5,14 @@
 #pragma once
 
 #include <Eigen/Sparse>
+#include <memory>
 #include <vector>
 
 #include "muppm/discretization/point_cloud.hpp"
 #include "muppm/fields/fluid_state.hpp"
 #include "muppm/kernels/fluid_kernels.hpp"
+#include "muppm/parallel/distributed_solve.hpp"
+#include "muppm/solvers/fluid_numerics.hpp"
 
 namespace muppm {
 
@@ -43,9 +46,11 @@ void assemble_bulk_rows(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
 // place at every step; with saturated water (constant storage and mobility) it is factorised once
 // per step length. Iterative (`iterative`): BiCGSTAB from the present pressures to a relative
 // residual of `iterative_tolerance`, preconditioned by the incomplete LU of the step's matrix:
-// what LU's fill makes too costly in 3-D.
+// what LU's fill makes too costly in 3-D. PETSc (`petsc`): KSP (GMRES with BoomerAMG) to the
+// same tolerance over the processes, each giving its own points' rows.
 struct BulkSystem {
-  bool iterative = false;
+  FluidNumerics::BulkSolver method = FluidNumerics::BulkSolver::direct;
+  bool iterative() const { return method != FluidNumerics::BulkSolver::direct; }
   static constexpr double iterative_tolerance = 1e-12;
   // The incomplete LU keeps at most fill_factor x a row's entries per row, dropping those below
   // drop_tolerance x the row's norm (a row reaches two horizons: ~900 entries in 3-D at delta = 3 dx).
@@ -57,7 +62,9 @@ struct BulkSystem {
   Eigen::VectorXd offset;              // d
   Eigen::SparseLU<Eigen::SparseMatrix<double>> solver;
   Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::IncompleteLUT<double>> iterative_solver;
-  long solves = 0, iterations = 0, most_iterations = 0;  // the iterative solver's, for run.log
+  std::vector<int> point_process;                        // petsc: the process that owns each point (empty: one process)
+  std::unique_ptr<DistributedSolve> distributed_solver;  // petsc: made with the pattern
+  long solves = 0, iterations = 0, most_iterations = 0;  // the iterative solvers', for run.log
   double factorised_step = 0.0;                          // h of the factorisation (0: none)
   std::vector<double> condition_scale;                   // a face's row: its scale (storage / h), else 0
   BulkRows rows;

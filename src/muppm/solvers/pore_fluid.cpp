@@ -18,7 +18,7 @@ PoreFluid<Dim>::PoreFluid(const PoreWaterSetup& c, const SolidMesh<Dim>& mesh)
   const auto& cloud = mesh.cloud;
   const Index n = cloud.size();
   state_.resize(n);
-  bulk_system_.iterative = c.numerics.bulk_iterative;
+  bulk_system_.method = c.numerics.bulk_solver;
   for (int a = 0; a < Dim; ++a) ctx_.water_weight[a] = spec().water.density * c.gravity[a];
   ctx_.spacing = cloud.spacing;
   ctx_.porosity = c.material.porosity;
@@ -498,6 +498,7 @@ template <int Dim>
 void PoreFluid<Dim>::distribute(const PointExchange* exchange) {
   exchange_ = exchange;
   gradient_here_ = exchange_ ? exchange_->mine(gradient_points_) : gradient_points_;
+  bulk_system_.point_process = exchange_ ? exchange_->owners() : std::vector<int>{};  // PETSc's rows
 }
 
 template <int Dim>

@@ -36,6 +36,18 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+const char* bulk_solver_name(FluidNumerics::BulkSolver solver) {
+  switch (solver) {
+    case FluidNumerics::BulkSolver::iterative:
+      return "BiCGSTAB with an incomplete LU";
+    case FluidNumerics::BulkSolver::petsc:
+      return "PETSc's KSP over the processes";
+    case FluidNumerics::BulkSolver::direct:
+      break;
+  }
+  return "sparse LU";
+}
+
 // The case's injection as the monitor takes it (the case must have one): each symmetry face through
 // the injection point halves the fracture the model holds.
 InjectionSite injection_site(const Case& c) {
@@ -163,6 +175,7 @@ class Runner {
     InterruptHandlers interrupts;     // before run.log exists: a signal after it is always noted
     if (options_.restart) restore();  // before anything is written: a bad checkpoint leaves the directory as it was
     on_root([&] { std::filesystem::create_directories(std::filesystem::path(dir_) / "fields"); });
+    processes::wait_for_all();  // the others write snapshot pieces there
     write_resolved_case();
     const long first = sim_.steps_done() + 1, total = sim_.total_steps();
     SnapshotSchedule schedule(case_.output, total, sim_.dt());
@@ -383,7 +396,7 @@ class Runner {
           "bulk pressure: none (bulk_water: false: a dry skeleton, only the fracture spaces carry water, no leak-off)");
     else if (num.bulk_implicit)
       log_.push_back(fmt::format("bulk pressure: implicit (backward Euler, one sparse solve per coupling step, {})",
-                                 num.bulk_iterative ? "BiCGSTAB with an incomplete LU" : "sparse LU"));
+                                 bulk_solver_name(num.bulk_solver)));
     else
       log_.push_back(
           fmt::format("bulk pressure: explicit (forward Euler), stable step at t = 0 {:.6g} s; sub-stepped at {} of "
@@ -457,8 +470,9 @@ class Runner {
                       fluid->max_fracture_iterations()));
     if (const auto* fluid = sim_.fluid(); fluid && fluid->bulk_system().solves > 0) {
       const BulkSystem& bulk = fluid->bulk_system();
-      log_.push_back(fmt::format("implicit bulk flow: BiCGSTAB {} solves, {} iterations in all, at most {} in one solve",
-                                 bulk.solves, bulk.iterations, bulk.most_iterations));
+      log_.push_back(fmt::format("implicit bulk flow: {} {} solves, {} iterations in all, at most {} in one solve",
+                                 bulk.distributed_solver ? "PETSc " + bulk.distributed_solver->method() : "BiCGSTAB", bulk.solves,
+                                 bulk.iterations, bulk.most_iterations));
     }
     if (case_.time.quasi_static && sim_.fracture_enabled())
       log_.push_back(
@@ -639,6 +653,7 @@ class Runner {
                         vtu_document(points.rows(sim_.exchange()->owned())));
     } catch (const std::exception& e) {
       failure = e.what();
+      if (!processes::root()) fmt::print(stderr, "muppm (process {}): {}\n", processes::rank(), failure);
     }
     if (processes::largest(failure.empty() ? 0 : 1) != 0)
       throw Error(failure.empty() ? "another process could not write its piece of the snapshot " + stem : failure);
