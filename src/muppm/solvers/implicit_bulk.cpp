@@ -11,6 +11,7 @@
 
 #include "muppm/core/error.hpp"
 #include "muppm/loads/symmetry.hpp"
+#include "muppm/parallel/processes.hpp"
 
 namespace muppm {
 
@@ -167,6 +168,7 @@ void assemble_bulk_rows(const SolidMesh<Dim>& mesh, const FlowStabilization& sta
       rows.columns[unknown[i]].clear();  // keeps its capacity
       rows.coefficients[unknown[i]].clear();
       if (f.prescribed[i]) continue;  // a prescribed unknown's row is its face's condition
+      if (!rows.elsewhere.empty() && rows.elsewhere[i]) continue;
       assembly.assemble(i, rows, rows.slots[static_cast<std::size_t>(thread_index())]);
     }
   }
@@ -254,6 +256,10 @@ void factorise_bulk_system(const SolidMesh<Dim>& mesh, const FlowStabilization& 
       sys.unknown[i] = static_cast<Index>(sys.points.size());
       sys.points.push_back(i);
     }
+  if (sys.method == FluidNumerics::BulkSolver::petsc && !sys.point_process.empty()) {
+    sys.rows.elsewhere.assign(n, 0);
+    for (Index i = 0; i < n; ++i) sys.rows.elsewhere[i] = sys.point_process[i] != processes::rank();
+  }
   assemble_bulk_rows(mesh, stab, ctx, f, mirrors, sys.unknown, sys.rows);
   const Index count = static_cast<Index>(sys.points.size());
   std::vector<unsigned char> condition(count, 0);

@@ -34,6 +34,8 @@ struct BulkRows {
   std::vector<std::vector<double>> coefficients;
   std::vector<double> constant;
   std::vector<std::vector<Index>> slots;  // per thread: each unknown's place in the row being built (-1: none)
+  // Per point, 1: its row is another process's (PETSc's solve reads only its own rows): left empty.
+  std::vector<unsigned char> elsewhere;
 };
 
 template <int Dim>
