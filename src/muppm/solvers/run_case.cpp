@@ -118,8 +118,10 @@ class Progress {
     last_ = elapsed;
     const double rate = step / std::max(elapsed, 1e-9);
     const double eta = rate > 0 ? (total_ - step) / rate : 0.0;
-    fmt::print(stderr, "{}step {}/{} ({:.0f}%)  t = {:.4e} s  {:.0f} steps/s  ETA {:.1f} s{}", tty_ ? "\r" : "", step, total_,
-               100.0 * step / total_, t, rate, eta, tty_ ? "   " : "\n");
+    // A large case makes less than a step a second: two digits then, not "0 steps/s".
+    const std::string shown = rate >= 10.0 ? fmt::format("{:.0f}", rate) : fmt::format("{:.2g}", rate);
+    fmt::print(stderr, "{}step {}/{} ({:.0f}%)  t = {:.4e} s  {} steps/s  ETA {:.1f} s{}", tty_ ? "\r" : "", step, total_,
+               100.0 * step / total_, t, shown, eta, tty_ ? "   " : "\n");
     std::fflush(stderr);
   }
   void finish() {
