@@ -3,7 +3,7 @@
 # A, byte for byte, but for the files NAME... (e.g. run.log). A snapshot may be one .vtu or a
 # distributed run's .pvtu with its pieces in either: the two are compared joined (vtu_join: every
 # point's position and fields in point_id order), and fields.pvd with each .pvtu named as the
-# .vtu it stands for. Prints each difference and "N files identical" or "D of N files differ";
+# .vtu it stands for; a piece that no .pvtu names is a difference. Prints each difference and "N files identical" or "D of N files differ";
 # exit 1 on a difference.
 set -u
 join=$1; a=$2; b=$3; shift 3
@@ -19,12 +19,22 @@ listed() {  # the run's files, a snapshot as STEM.vtu whatever its form, less th
 snapshot() {  # the file that holds snapshot STEM.vtu in directory $1
   if [ -f "$1/$2" ]; then echo "$1/$2"; else echo "$1/${2%.vtu}.pvtu"; fi
 }
+orphans() {  # the pieces in directory $1 that no .pvtu there names (a snapshot's files left behind)
+  for piece in $(cd "$1" && find fields -name 'step_*.p[0-9]*.vtu' 2>/dev/null | sort); do
+    parallel="${piece%%.*}.pvtu"
+    grep -qF "Source=\"$(basename "$piece")\"" "$1/$parallel" 2>/dev/null || echo "$piece"
+  done
+}
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 fail=0; n=0; differ=0
 files=$(listed "$a")
 if [ "$files" != "$(listed "$b")" ]; then
   echo "FAIL: the file sets differ:"; diff <(echo "$files") <(listed "$b"); fail=1
 fi
+for d in "$a" "$b"; do
+  left=$(orphans "$d")
+  [ -z "$left" ] || { echo "FAIL: pieces no .pvtu names in $d: $left"; fail=1; }
+done
 for f in $files; do
   [ -e "$(snapshot "$b" "$f")" ] || continue
   n=$((n + 1))
@@ -38,5 +48,7 @@ for f in $files; do
       cmp -s "$a/$f" "$b/$f" || { echo "FAIL: $f differs"; differ=$((differ + 1)); } ;;
   esac
 done
-[ $differ = 0 ] && echo "$n files identical" || { echo "$differ of $n files differ"; fail=1; }
+if [ $differ != 0 ]; then echo "$differ of $n files differ"; fail=1
+elif [ $fail != 0 ]; then echo "$n files identical, the file sets not (above)"
+else echo "$n files identical"; fi
 exit $fail
