@@ -314,6 +314,7 @@ class Runner {
         if (name.rfind("step_", 0) == 0 && !kept.count(stem)) std::filesystem::remove(entry.path());
       }
     });
+    processes::wait_for_all();  // before any process writes a piece of the next snapshot
     put("fields.pvd", pvd_document(snapshots_));
     if (sim_.fracture_enabled()) write_crack_profile_file();
   }
