@@ -158,7 +158,7 @@ Eigen::VectorXd DistributedSolve::solve(const Eigen::VectorXd& rhs, const Eigen:
   check(VecRestoreArray(p.b, &b), "VecRestoreArray");
   check(VecRestoreArray(p.x, &x), "VecRestoreArray");
   {
-    const OneThread one;
+    OneThread one;
     check(KSPSolve(p.ksp, p.b, p.x), "KSPSolve");
   }
   KSPConvergedReason reason;

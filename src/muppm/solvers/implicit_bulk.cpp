@@ -11,7 +11,6 @@
 
 #include "muppm/core/error.hpp"
 #include "muppm/loads/symmetry.hpp"
-#include "muppm/parallel/processes.hpp"
 
 namespace muppm {
 
@@ -256,10 +255,6 @@ void factorise_bulk_system(const SolidMesh<Dim>& mesh, const FlowStabilization& 
       sys.unknown[i] = static_cast<Index>(sys.points.size());
       sys.points.push_back(i);
     }
-  if (sys.method == FluidNumerics::BulkSolver::petsc && !sys.point_process.empty()) {
-    sys.rows.elsewhere.assign(n, 0);
-    for (Index i = 0; i < n; ++i) sys.rows.elsewhere[i] = sys.point_process[i] != processes::rank();
-  }
   assemble_bulk_rows(mesh, stab, ctx, f, mirrors, sys.unknown, sys.rows);
   const Index count = static_cast<Index>(sys.points.size());
   std::vector<unsigned char> condition(count, 0);
@@ -328,6 +323,15 @@ Eigen::VectorXd solve_bulk_system(BulkSystem& sys, const Eigen::VectorXd& rhs, c
 }
 
 }  // namespace
+
+void BulkSystem::distribute(std::vector<int> owner, int rank) {
+  point_process.clear();
+  rows.elsewhere.clear();
+  if (method != FluidNumerics::BulkSolver::petsc || owner.empty()) return;
+  point_process = std::move(owner);
+  rows.elsewhere.resize(point_process.size());
+  for (std::size_t i = 0; i < point_process.size(); ++i) rows.elsewhere[i] = point_process[i] != rank;
+}
 
 template <int Dim>
 void implicit_bulk_step(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,

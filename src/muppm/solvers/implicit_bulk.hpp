@@ -73,6 +73,11 @@ struct BulkSystem {
   std::vector<std::vector<Index>> positions;             // per row, per column of `rows`: its index in matrix's values
   std::vector<Index> diagonal_position, image_position;  // per row: (r, r) and a reflected face's (r, image), or -1
   bool pattern_ready = false;
+
+  // A distributed run (`owner`: the process of each point; empty: one process). PETSc's solve
+  // takes the rows of this process's points from this process, so only those are assembled;
+  // the other solvers keep every row on every process.
+  void distribute(std::vector<int> owner, int rank);
 };
 
 // One backward-Euler step of length h of (12): C (p - p^n) / h = -S_r Vdot - div q(p) + source

@@ -498,7 +498,7 @@ template <int Dim>
 void PoreFluid<Dim>::distribute(const PointExchange* exchange) {
   exchange_ = exchange;
   gradient_here_ = exchange_ ? exchange_->mine(gradient_points_) : gradient_points_;
-  bulk_system_.point_process = exchange_ ? exchange_->owners() : std::vector<int>{};  // PETSc's rows
+  bulk_system_.distribute(exchange_ ? exchange_->owners() : std::vector<int>{}, processes::rank());
 }
 
 template <int Dim>
