@@ -3,7 +3,8 @@
 # issue 15): V8's Terzaghi column (6 points wide, 20 rows, T_v = 0.2) by one process and with
 # mpirun -n 2 and -n 4 meets the series solution's bound, and every point's pore pressure is the
 # one-process run's within 1e-9 of the load (KSP's sums, and so the last bits, follow the rows'
-# split over the processes: KSP stops at 1e-12 of the right-hand side).
+# split over the processes: KSP stops at 1e-12 of the right-hand side); on one process, 2 threads
+# write the files of 1.
 # Usage: petsc_bulk.sh MUPPM MPIRUN PY DIR OUT  (DIR: tests/verification)
 set -u
 muppm=$1; mpirun=$2; py=$3; here=$4; out=$5
@@ -22,6 +23,10 @@ for r in 1 2 4; do
   grep -q "PETSc's KSP" "$out/$r/run/run.log" || { echo "FAIL: run.log does not name PETSc ($r processes)"; exit 1; }
   [ $r = 1 ] || grep -q "^processes $r (MPI)" "$out/$r/run/run.log" || { echo "FAIL: run.log does not say $r processes"; exit 1; }
 done
+# KSP runs on one thread: the one-process run on 2 threads writes the same files.
+"$muppm" run "$out/1/case.yaml" --out "$out/1-threads-2" --threads 2 --quiet > /dev/null || { echo "FAIL: 2 threads"; exit 1; }
+diff -r -q -x run.log "$out/1/run" "$out/1-threads-2" || { echo "FAIL: 2 threads wrote other files than 1"; exit 1; }
+echo "1 process: the files of 1 and 2 threads identical"
 "$py" - "$out" <<'PY'
 import glob, sys
 import numpy as np
