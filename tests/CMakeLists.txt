@@ -33,6 +33,10 @@ add_test(NAME packaging.install_and_use
 set_tests_properties(packaging.install_and_use PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 add_test(NAME packaging.citation
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_citation.py ${PROJECT_SOURCE_DIR}/CITATION.cff ${PROJECT_VERSION})
+add_test(NAME cli.petsc_plugin_on_demand
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/petsc_plugin.sh ${MUPPM_BIN} ${PROJECT_BINARY_DIR}/lib/muppm
+                 ${PROJECT_SOURCE_DIR}/bench/cases/implicit-column.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli-petsc-plugin)
+set_tests_properties(cli.petsc_plugin_on_demand PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 add_test(NAME cli.run_log_fluid_steps
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_log_fluid_steps.sh ${MUPPM_BIN} ${CMAKE_CURRENT_SOURCE_DIR}/cli ${CMAKE_CURRENT_BINARY_DIR}/cli-run-log)
 add_test(NAME cli.interrupt_stops

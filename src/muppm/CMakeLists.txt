@@ -26,19 +26,30 @@ function(muppm_usage target scope)
     target_link_libraries(${target} ${scope} MPI::MPI_CXX)
     target_compile_definitions(${target} ${scope} MUPPM_HAVE_MPI)
   endif()
-  if(MUPPM_HAVE_PETSC)  # no PETSc header is in muppm's: a private dependency of the shared library
-    if(target STREQUAL "muppm_shared")
-      target_link_libraries(${target} PRIVATE PkgConfig::PETSC)
-    else()
-      target_link_libraries(${target} ${scope} PkgConfig::PETSC)
-    endif()
+  if(MUPPM_HAVE_PETSC)  # PETSc itself is in the plugin (below), loaded by the run that needs it
     target_compile_definitions(${target} ${scope} MUPPM_HAVE_PETSC)
   endif()
+  target_link_libraries(${target} ${scope} ${CMAKE_DL_LIBS})
 endfunction()
 
 add_library(muppm_objects OBJECT ${MUPPM_LIB_SOURCES})
 set_target_properties(muppm_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 muppm_usage(muppm_objects PUBLIC)
+# Where parallel/distributed_solve.cpp looks for the PETSc plugin in an installed tree, relative
+# to the executable's folder (the build tree has it in lib/muppm, beside bin/, tests/ and bench/).
+include(GNUInstallDirs)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/parallel/distributed_solve.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "MUPPM_INSTALL_LIBDIR=\"${CMAKE_INSTALL_LIBDIR}\"")
+
+# The implicit bulk solve through PETSc (fluid.bulk_solver: petsc) is a module that links PETSc
+# and, through it, about a hundred shared libraries (22 MB resident): only a run that uses it loads it.
+if(MUPPM_HAVE_PETSC)
+  add_library(muppm_petsc MODULE plugins/petsc_solve.cpp)
+  target_include_directories(muppm_petsc PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(muppm_petsc PRIVATE PkgConfig::PETSC MPI::MPI_CXX)
+  set_target_properties(muppm_petsc PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/muppm)
+  add_dependencies(muppm_objects muppm_petsc)  # every program that may solve with it has it built
+endif()
 
 add_library(muppm_lib STATIC $<TARGET_OBJECTS:muppm_objects>)
 muppm_usage(muppm_lib PUBLIC)

@@ -12,6 +12,13 @@ for f in bin/muppm share/muppm/cases/demo-wave-2d.yaml share/muppm/tools/plot_fi
 done
 ls "$prefix"/lib*/libmuppm.so* > /dev/null 2>&1 || ls "$prefix"/lib/*/libmuppm.so* > /dev/null 2>&1 || { echo "FAIL: no libmuppm"; exit 1; }
 "$prefix/bin/muppm" --version | grep -q "^muppm $version (git " || { echo "FAIL: --version: $("$prefix/bin/muppm" --version)"; exit 1; }
+# The PETSc plugin: installed in <libdir>/muppm and found there by the installed muppm (the build
+# tree's is not on its search path).
+if "$build/bin/muppm" --version | grep -q "; PETSc"; then
+  ls "$prefix"/lib*/muppm/muppm_petsc.so > /dev/null 2>&1 || ls "$prefix"/lib/*/muppm/muppm_petsc.so > /dev/null 2>&1 ||
+    { echo "FAIL: no muppm_petsc.so"; exit 1; }
+  "$prefix/bin/muppm" --version | grep -q "; PETSc" || { echo "FAIL: the installed muppm does not load its PETSc plugin"; exit 1; }
+fi
 cmake -S "$src/tests/install" -B "$out/consumer" -G Ninja -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release \
   > "$out/consumer.log" 2>&1 && cmake --build "$out/consumer" >> "$out/consumer.log" 2>&1 ||
   { tail -30 "$out/consumer.log"; echo "FAIL: a program cannot build against the installed package"; exit 1; }

@@ -55,9 +55,11 @@ int main(int argc, char** argv) {
   const Processes processes(argc, argv);
   const bool root = muppm::processes::root();
   CLI::App app{"muppm: coupled micro-periporomechanics (dynamic fracture of unsaturated porous media)"};
-  app.set_version_flag("--version", std::string("muppm ") + MUPPM_VERSION + " (git " + MUPPM_GIT_COMMIT + ")" +
-                                        (muppm::processes::compiled_with_mpi() ? "; MPI" : "") +
-                                        (muppm::DistributedSolve::available() ? "; PETSc" : ""));
+  // Made only when asked for: whether PETSc is there loads its plugin.
+  app.set_version_flag("--version", [] {
+    return std::string("muppm ") + MUPPM_VERSION + " (git " + MUPPM_GIT_COMMIT + ")" +
+           (muppm::processes::compiled_with_mpi() ? "; MPI" : "") + (muppm::DistributedSolve::available() ? "; PETSc" : "");
+  });
   app.require_subcommand(1);
 
   std::string run_file, out_dir, check_file;

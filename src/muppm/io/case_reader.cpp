@@ -849,7 +849,7 @@ class CaseReader {
     else if (solver_given && bulk_solver != "auto" && !c_.fluid_numerics.bulk_implicit)
       r.error("bulk_solver", "a solver of the implicit bulk step: needs bulk_flow: implicit");
     else if (bulk_solver == "petsc" && !DistributedSolve::available())
-      r.error("bulk_solver", "petsc: this muppm was built without PETSc (CMake MUPPM_PETSC; Debian's libpetsc-real-dev)");
+      r.error("bulk_solver", "petsc: " + DistributedSolve::unavailable_reason());
     c_.fluid_numerics.bulk_solver = bulk_solver == "petsc"                                                ? Solver::petsc
                                     : bulk_solver == "iterative" || (bulk_solver == "auto" && dim() == 3) ? Solver::iterative
                                                                                                           : Solver::direct;

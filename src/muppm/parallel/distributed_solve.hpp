@@ -1,8 +1,9 @@
 // A sparse linear system solved over the run's processes by PETSc's KSP (fluid.bulk_solver:
 // petsc, docs/architecture.md "Distributed runs"): each process gives the values of the rows it
 // owns, KSP solves with the rows spread as the processes own them, and every process gets the
-// whole solution. Where the build has no PETSc (CMake MUPPM_PETSC), `available()` is false and
-// the case reader refuses the solver.
+// whole solution. PETSc is in a plugin (muppm_petsc.so, parallel/sparse_plugin.hpp) loaded at the
+// first use. Where the build has no PETSc (CMake MUPPM_PETSC) or the plugin does not load,
+// `available()` is false and the case reader refuses the solver.
 #pragma once
 
 #include <Eigen/Sparse>
@@ -12,9 +13,14 @@
 
 namespace muppm {
 
+namespace plugin {
+class SparseSolver;
+}
+
 class DistributedSolve {
  public:
-  static bool available();
+  static bool available();                  // loads the plugin, the first time
+  static std::string unavailable_reason();  // why not, where not available
 
   // `pattern`: the system's sparsity (every process holds all of it); `row_process`: the
   // process that owns each row. KSP stops at a residual of `tolerance` x the right-hand side's.
@@ -34,8 +40,7 @@ class DistributedSolve {
   std::string method() const;  // KSP's and the preconditioner's types, e.g. "gmres + hypre"
 
  private:
-  struct Petsc;
-  std::unique_ptr<Petsc> petsc_;
+  std::unique_ptr<plugin::SparseSolver> solver_;
   long last_iterations_ = 0;
 };
 
