@@ -149,7 +149,8 @@ if(MUPPM_HAVE_MPI)
   target_link_libraries(vtu_join PRIVATE muppm_lib)
   set(muppm_mpi_identity ${CMAKE_CURRENT_SOURCE_DIR}/mpi/rank_identity.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE}
                          $<TARGET_FILE:vtu_join> ${PY} ${CMAKE_CURRENT_BINARY_DIR}/mpi-identity)
-  add_test(NAME mpi.rank_identity_dry_fracture_3d COMMAND bash ${muppm_mpi_identity} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/fracture_3d.yaml)
+  add_test(NAME mpi.rank_identity_dry_fracture_3d COMMAND bash ${muppm_mpi_identity} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/fracture_3d.yaml
+                                                              ${CMAKE_CURRENT_SOURCE_DIR}/mpi/fracture_3d_free.yaml)
   add_test(NAME mpi.rank_identity_dry_elastic
            COMMAND bash ${muppm_mpi_identity} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/elastic_symmetric_3d.yaml
                    ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_2d.yaml ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_3d.yaml)
@@ -160,6 +161,10 @@ if(MUPPM_HAVE_MPI)
   add_test(NAME mpi.restart_at_another_process_count
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/restart_ranks.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:vtu_join>
                    ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_fluid.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi-restart 100)
+  # A dry run interrupted between series rows: its processes held only their ghosts' deformation.
+  add_test(NAME mpi.restart_dry_at_another_process_count
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/restart_ranks.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:vtu_join>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/mpi/fracture_3d_free.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi-restart-dry 50)
   if(MUPPM_HAVE_PETSC)
     add_test(NAME mpi.petsc_bulk_processes
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/petsc_bulk.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE} ${PY}
@@ -170,7 +175,7 @@ if(MUPPM_HAVE_MPI)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/too_many_processes.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE}
                    ${CMAKE_CURRENT_SOURCE_DIR}/mpi/two_points.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi-too-many)
   set_tests_properties(mpi.rank_identity_dry_fracture_3d mpi.rank_identity_dry_elastic mpi.rank_identity_coupled mpi.rank_identity_hydraulic
-                       mpi.restart_at_another_process_count mpi.too_many_processes_refused
+                       mpi.restart_at_another_process_count mpi.restart_dry_at_another_process_count mpi.too_many_processes_refused
                        PROPERTIES LABELS mpi PROCESSORS 2 ENVIRONMENT OMP_NUM_THREADS=1)
   # V4, V7, V8 and V11 with 2 processes, against their own tolerances (make validate: ctest -L
   # mpi_validate; make test leaves them out, they take 4 minutes). muppm-2-processes is muppm

@@ -152,10 +152,11 @@ void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, 
 }
 
 template <int Dim>
-void compute_stresses(const SolidModel<Dim>& model, SolidState<Dim>& s) {
-  const Index n = static_cast<Index>(s.strain.size());
+void compute_stresses(const SolidModel<Dim>& model, SolidState<Dim>& s, const std::vector<Index>* points) {
+  const Index n = points ? static_cast<Index>(points->size()) : static_cast<Index>(s.strain.size());
 #pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
+  for (Index k = 0; k < n; ++k) {
+    const Index i = points ? (*points)[k] : k;
     if (!s.shape_ok[i]) {
       s.stress[i].setZero();
       s.couple_stress[i].setZero();
@@ -460,8 +461,8 @@ template void compute_shape_tensors<2>(const SolidMesh<2>&, SolidState<2>&, cons
 template void compute_shape_tensors<3>(const SolidMesh<3>&, SolidState<3>&, const std::vector<Index>*);
 template void compute_deformation<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&, const std::vector<Index>*);
 template void compute_deformation<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&, const std::vector<Index>*);
-template void compute_stresses<2>(const SolidModel<2>&, SolidState<2>&);
-template void compute_stresses<3>(const SolidModel<3>&, SolidState<3>&);
+template void compute_stresses<2>(const SolidModel<2>&, SolidState<2>&, const std::vector<Index>*);
+template void compute_stresses<3>(const SolidModel<3>&, SolidState<3>&, const std::vector<Index>*);
 template void compute_internal_forces<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&, bool, const BondWorkStep<2>*,
                                          ForceSums, const std::vector<Index>*);
 template void compute_internal_forces<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&, bool, const BondWorkStep<3>*,

@@ -58,9 +58,9 @@ void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, 
                          const std::vector<Index>* points = nullptr);
 
 // Effective stress, couple stress (22)-(23) and the factors (sigma - Z) K^-1, (m - Z_theta) K^-1
-// of the force and moment states (29)-(30).
+// of the force and moment states (29)-(30); of the listed points only, where `points` is given.
 template <int Dim>
-void compute_stresses(const SolidModel<Dim>& model, SolidState<Dim>& s);
+void compute_stresses(const SolidModel<Dim>& model, SolidState<Dim>& s, const std::vector<Index>* points = nullptr);
 
 // What the force pass needs to accumulate the bond work (44) of the step just taken: the
 // half-step velocities that moved the points (so dU~ = dt (v_j - v_i - mean(omega) x xi)).

@@ -26,6 +26,18 @@ PointExchange::PointExchange(const Decomposition& d, const Family& family)
   }
   point_first_ = block_starts(point_counts_);
   bond_first_ = block_starts(bond_counts_);
+  send_counts_.assign(d.ranks, 0);
+  receive_counts_.assign(d.ranks, 0);
+  for (int r = 0; r < d.ranks; ++r) {
+    if (r == rank_) continue;
+    for (Index g : d.ghosts[r])
+      if (d.owner[g] == rank_) send_points_.push_back(g), ++send_counts_[r];
+  }
+  for (int q = 0; q < d.ranks; ++q)
+    for (Index g : d.ghosts[rank_])
+      if (d.owner[g] == q) receive_points_.push_back(g), ++receive_counts_[q];
+  send_first_ = block_starts(send_counts_);
+  receive_first_ = block_starts(receive_counts_);
 }
 
 std::vector<Index> PointExchange::mine(const std::vector<Index>& points) const {

@@ -31,6 +31,10 @@ class PointExchange {
   // Per point values (one element a point): every point takes its owner's.
   template <class Values>
   void share(Values& values) const;
+  // Per point values: only this process's ghosts (the points its bond passes read and another
+  // process owns, decomposition.hpp) take their owners' values; the others keep theirs.
+  template <class Values>
+  void share_ghosts(Values& values) const;
   // Per bond values (one element a bond, in the family's order): every bond of a point's family
   // takes the value the point's owner made.
   void share_bonds(std::vector<double>& values) const;
@@ -43,6 +47,11 @@ class PointExchange {
   const Family* family_;  // a point's bonds are its family's range
   std::vector<int> bond_counts_, bond_first_;
   mutable std::vector<unsigned char> buffer_;  // every process's values, process by process
+  // The ghost exchange: this process's points that each other process reads (its ghosts, by
+  // process), and this process's ghosts by the process that owns them.
+  std::vector<Index> send_points_, receive_points_;
+  std::vector<int> send_counts_, send_first_, receive_counts_, receive_first_;
+  mutable std::vector<unsigned char> send_buffer_;
 };
 
 namespace exchange_detail {
@@ -82,6 +91,21 @@ void PointExchange::share(Values& values) const {
     for (std::size_t k = 0; k < owned_[r].size(); ++k)
       std::memcpy(exchange_detail::data_of(values[owned_[r][k]]), block(r, k), size);
   }
+}
+
+template <class Values>
+void PointExchange::share_ghosts(Values& values) const {
+  using T = typename Values::value_type;
+  if (owned_.size() == 1) return;
+  constexpr std::size_t size = exchange_detail::bytes<T>();
+  send_buffer_.resize(send_points_.size() * size);
+  buffer_.resize(receive_points_.size() * size);
+  for (std::size_t k = 0; k < send_points_.size(); ++k)
+    std::memcpy(send_buffer_.data() + k * size, exchange_detail::data_of(values[send_points_[k]]), size);
+  processes::exchange_blocks(send_buffer_.data(), send_counts_, send_first_, buffer_.data(), receive_counts_, receive_first_,
+                             size);
+  for (std::size_t k = 0; k < receive_points_.size(); ++k)
+    std::memcpy(exchange_detail::data_of(values[receive_points_[k]]), buffer_.data() + k * size, size);
 }
 
 }  // namespace muppm

@@ -111,4 +111,18 @@ void gather_blocks([[maybe_unused]] void* buffer, [[maybe_unused]] std::size_t e
 #endif
 }
 
+void exchange_blocks([[maybe_unused]] const void* send, [[maybe_unused]] const std::vector<int>& send_counts,
+                     [[maybe_unused]] const std::vector<int>& send_first, [[maybe_unused]] void* receive,
+                     [[maybe_unused]] const std::vector<int>& receive_counts,
+                     [[maybe_unused]] const std::vector<int>& receive_first, [[maybe_unused]] std::size_t element_bytes) {
+  if (process_count == 1) return;
+#ifdef MUPPM_HAVE_MPI
+  const MPI_Datatype type = element_type(element_bytes);
+  MPI_Alltoallv(send, send_counts.data(), send_first.data(), type, receive, receive_counts.data(), receive_first.data(), type,
+                MPI_COMM_WORLD);
+#else
+  throw std::logic_error("processes::exchange_blocks: several processes without MPI");
+#endif
+}
+
 }  // namespace muppm::processes

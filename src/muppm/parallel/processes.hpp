@@ -35,5 +35,10 @@ void wait_for_all();
 // Every process's block of `element_bytes`-sized elements to every process, in place: process r's
 // `counts[r]` elements start at element `first[r]` of `buffer`, which holds them all.
 void gather_blocks(void* buffer, std::size_t element_bytes, const std::vector<int>& counts, const std::vector<int>& first);
+// Each process's blocks to the processes they are for (MPI's all-to-all): `send` holds
+// `send_counts[r]` elements for process r from element `send_first[r]`, and `receive` gets
+// `receive_counts[q]` from process q at `receive_first[q]`.
+void exchange_blocks(const void* send, const std::vector<int>& send_counts, const std::vector<int>& send_first, void* receive,
+                     const std::vector<int>& receive_counts, const std::vector<int>& receive_first, std::size_t element_bytes);
 
 }  // namespace muppm::processes

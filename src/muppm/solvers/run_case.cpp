@@ -278,7 +278,7 @@ class Runner {
     return (every.every > 0 && step % every.every == 0) || processes::largest(minutes && writes_ ? 1 : 0) != 0;
   }
   void write_checkpoint_now() {
-    sim_.share_bond_work();  // the checkpoint holds every bond's
+    sim_.share_whole_state();  // the checkpoint holds every point's and every bond's
     on_root([&] {
       checkpoint_buffer_.clear();
       checkpoint(checkpoint_buffer_);

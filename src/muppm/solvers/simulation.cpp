@@ -231,7 +231,7 @@ void Simulation<Dim>::distribute() {
     const std::string why = e.what();
     throw Error(fmt::format("mpirun -n {}{}", processes::count(), why.substr(why.find(':'))));
   }
-  skeleton_.distribute(&*exchange_);
+  skeleton_.distribute(&*exchange_, case_.fluid.enabled);
 }
 
 template <int Dim>
@@ -460,7 +460,7 @@ void Simulation<Dim>::drift(StageList::Clock clock) {
 template <int Dim>
 void Simulation<Dim>::skeleton_forces(bool with_energy) {
   auto& s = state_;
-  skeleton_.deform(mesh(), mirrors_, s);
+  skeleton_.deform(mesh(), mirrors_, s, with_energy);
   if (!failure_.enabled()) return skeleton_.add_forces(mesh(), s, with_energy);
   const bool from_reference = fluid_ && case_.fracture.crack_pressure_reference;
   if (from_reference) {  // the crack pressure's own state (46a)-(46b), at the pressures the step started with

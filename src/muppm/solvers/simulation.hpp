@@ -80,6 +80,13 @@ class Simulation {
   void share_bond_work() {
     if (exchange_ && failure_.enabled()) exchange_->share_bonds(bonds_.work);
   }
+  // Distributed: the whole state on every process, as the checkpoint holds it (a step without
+  // the energies leaves other processes' points' deformation and stresses behind,
+  // Skeleton::deform; a snapshot piece holds the process's own points). Every process calls it.
+  void share_whole_state() {
+    share_bond_work();
+    skeleton_.complete(state_);
+  }
   const BondState& bonds() const { return bonds_; }
   bool fracture_enabled() const { return failure_.enabled(); }
   const PoreFluid<Dim>* fluid() const { return fluid_.get(); }

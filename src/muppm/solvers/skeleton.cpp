@@ -30,8 +30,9 @@ void Skeleton<Dim>::set_mirrors(Index points, const std::vector<MirrorPair>& mir
 }
 
 template <int Dim>
-void Skeleton<Dim>::distribute(const PointExchange* exchange) {
+void Skeleton<Dim>::distribute(const PointExchange* exchange, bool strain_read_everywhere) {
   exchange_ = exchange;
+  strain_read_everywhere_ = strain_read_everywhere;
   choose_pass_points();
 }
 
@@ -42,16 +43,35 @@ void Skeleton<Dim>::choose_pass_points() {
 }
 
 template <int Dim>
-void Skeleton<Dim>::deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, SolidState<Dim>& s) const {
+void Skeleton<Dim>::deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, SolidState<Dim>& s,
+                           bool whole) const {
   // A mirror's deformation is copied from its image after the pass (its own family is cut at the
   // layer's outer rows): the pass leaves its points alone.
   compute_deformation(mesh, stab_, s, &unmirrored_here_);
+  partial_ = exchange_ && !whole && !strain_read_everywhere_ && mirrors.empty() && history_count() == 0;
+  if (partial_) {  // what the force pass reads of a neighbour (solid_kernels.cpp, ForceRecord)
+    compute_stresses(*model_, s, &unmirrored_here_);
+    exchange_->share_ghosts(s.strain), exchange_->share_ghosts(s.wryness);
+    exchange_->share_ghosts(s.stress_shape), exchange_->share_ghosts(s.couple_shape);
+    return;
+  }
   if (exchange_) {
     exchange_->share(s.strain), exchange_->share(s.wryness);
     exchange_->share(s.stab_stress), exchange_->share(s.stab_couple);
   }
   compute_stresses(*model_, s);
   mirror_solid_state(mirrors, s);
+}
+
+// The owners' values are those a whole deform makes everywhere: the same law on the same strain.
+template <int Dim>
+void Skeleton<Dim>::complete(SolidState<Dim>& s) const {
+  if (!partial_) return;
+  exchange_->share(s.strain), exchange_->share(s.wryness);
+  exchange_->share(s.stab_stress), exchange_->share(s.stab_couple);
+  exchange_->share(s.stress), exchange_->share(s.couple_stress);
+  exchange_->share(s.stress_shape), exchange_->share(s.couple_shape);
+  partial_ = false;
 }
 
 template <int Dim>

@@ -37,10 +37,18 @@ class Skeleton {
   const std::vector<Index>& unmirrored() const { return unmirrored_; }            // the points that are no mirror
   const std::vector<Index>& unmirrored_here() const { return unmirrored_here_; }  // this process's part of them
   // A distributed run (parallel/point_exchange.hpp): each pass makes its results for this
-  // process's points and shares them, so that every process holds them all. Null: one process.
-  void distribute(const PointExchange* exchange);
-  // Deformation (17)-(19), (29), stresses by the law, copied into the mirrored layers.
-  void deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, SolidState<Dim>& s) const;
+  // process's points and shares them. Null: one process. `strain_read_everywhere`: another module
+  // reads every point's strain at every step (the pore water's volume change).
+  void distribute(const PointExchange* exchange, bool strain_read_everywhere);
+  // Deformation (17)-(19), (29), stresses by the law, copied into the mirrored layers. `whole`:
+  // every process gets every point's (the step's energies read them). Else, in a distributed run
+  // without mirrors, history or a reader elsewhere, only what this process's force pass reads:
+  // its points' deformation and stresses and its ghosts' force-pass inputs; the other points' stay
+  // as they were until complete().
+  void deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, SolidState<Dim>& s, bool whole = true) const;
+  // After a deform that was not whole: every point's deformation and stresses on every process,
+  // as a whole one leaves them (the checkpoint holds them). Every process calls it.
+  void complete(SolidState<Dim>& s) const;
   // Internal forces and moments (8), (11), with `work_step` the step's bond work (44); crack
   // contact (50); with `with_energy` the stored energy density of every point. Without the bond
   // work a symmetry layer's force and moment are zero (with it they are made: its bonds' work is).
@@ -59,6 +67,8 @@ class Skeleton {
   std::vector<Index> unmirrored_;  // the points whose deformation the pass makes: all but the mirrors
   std::vector<Index> forced_;      // the points whose forces the pass makes: all but the fixed mirrors
   const PointExchange* exchange_ = nullptr;
+  bool strain_read_everywhere_ = false;
+  mutable bool partial_ = false;  // the last deform left other processes' points out
   // This process's part of unmirrored_ and forced_ (one process: the same lists).
   std::vector<Index> unmirrored_here_, forced_here_;
 };
