@@ -6,7 +6,8 @@
 # (default 3), the configurations taking turns so that the machine's drift falls on all alike; the
 # medians of run.log's time loop are printed, with the files of 2 x 1 checked against 1 x 2's
 # (tests/mpi/compare_runs.sh, its snapshots joined by the build's tests/vtu_join, or VTU_JOIN).
-# Usage: bench/scaling-processes.sh [path/to/muppm]   (an MPI build: muppm --version says "; MPI")
+# Usage: bench/scaling-processes.sh [path/to/muppm]   (an MPI build: muppm --version says "; MPI";
+# KINDS=dry or KINDS=coupled runs one block)
 set -euo pipefail
 muppm=${1:-build/bin/muppm}
 join=${VTU_JOIN:-$(dirname "$muppm")/../tests/vtu_join}
@@ -26,7 +27,7 @@ run() {  # case processes threads out
   fi
 }
 printf "%-8s %-22s %9s   %s\n" block config "loop (s)" "loop times (s)"
-for kind in dry coupled; do
+for kind in ${KINDS:-dry coupled}; do
   block="$here/cases/lammps-block-$kind.yaml"
   double="$work/lammps-block-$kind-double.yaml"
   sed 's/max: \[0.205, 0.205, 0.205\]/max: [0.205, 0.205, 0.41]/' "$block" > "$double"

@@ -88,12 +88,15 @@ template <class Counts>
   return step;
 }
 
-// Each point's record of `size` doubles (a constant), zeros and then what fill(i, record) writes.
+// Each point's record of `size` doubles (a constant), zeros and then what fill(i, record) writes;
+// with `only`, the listed points' records (the others' are not read).
 template <int size, class Fill>
-void fill_records(std::vector<double>& records, Index n, Fill fill) {
+void fill_records(std::vector<double>& records, Index n, Fill fill, const std::vector<Index>* only = nullptr) {
   records.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(size));
+  const Index count = only ? static_cast<Index>(only->size()) : n;
 #pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
+  for (Index k = 0; k < count; ++k) {
+    const Index i = only ? (*only)[k] : k;
     double* r = records.data() + static_cast<std::size_t>(i) * static_cast<std::size_t>(size);
     std::fill(r, r + size, 0.0);
     fill(i, r);

@@ -70,14 +70,17 @@ struct DeformationRecord {
 };
 
 template <int Dim>
-void fill_deformation_records(const SolidMesh<Dim>& mesh, SolidState<Dim>& s) {
+void fill_deformation_records(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const std::vector<Index>* read) {
   using Rec = DeformationRecord<Dim>;
-  lanes::fill_records<Rec::size>(s.neighbour_records, mesh.cloud.size(), [&](Index i, double* r) {
-    std::copy_n(mesh.cloud.position[i].data(), Dim, r + Rec::x);
-    std::copy_n(s.displacement[i].data(), Dim, r + Rec::u);
-    std::copy_n(s.micro_rotation[i].data(), DimTraits<Dim>::rot, r + Rec::theta);
-    r[Rec::volume] = mesh.cloud.volume[i];
-  });
+  lanes::fill_records<Rec::size>(
+      s.neighbour_records, mesh.cloud.size(),
+      [&](Index i, double* r) {
+        std::copy_n(mesh.cloud.position[i].data(), Dim, r + Rec::x);
+        std::copy_n(s.displacement[i].data(), Dim, r + Rec::u);
+        std::copy_n(s.micro_rotation[i].data(), DimTraits<Dim>::rot, r + Rec::theta);
+        r[Rec::volume] = mesh.cloud.volume[i];
+      },
+      read);
 }
 
 }  // namespace
@@ -86,7 +89,7 @@ void fill_deformation_records(const SolidMesh<Dim>& mesh, SolidState<Dim>& s) {
 // point at a time, with a quarter of the arithmetic instructions.
 template <int Dim>
 void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s,
-                         const std::vector<Index>* points) {
+                         const std::vector<Index>* points, const std::vector<Index>* read) {
   using lanes::Pack;
   using Rec = DeformationRecord<Dim>;
   constexpr int R = DimTraits<Dim>::rot;
@@ -95,7 +98,7 @@ void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, 
   const lanes::PointList walked{points, mesh.cloud.size()};
   const Index n = walked.size();
   const Index groups = (n + W - 1) / W;
-  fill_deformation_records(mesh, s);
+  fill_deformation_records(mesh, s, read);
 #pragma omp parallel for schedule(static)
   for (Index g = 0; g < groups; ++g) {
     const lanes::Group lane = lanes::group_of(fam, walked, g * W, [&](Index i) { return s.shape_ok[i] != 0; });
@@ -221,9 +224,9 @@ struct ForceRecord {
 
 template <int Dim, bool with_work>
 void fill_force_records(const SolidMesh<Dim>& mesh, const Stabilization& stab, const BondWorkStep<Dim>* work_step,
-                        SolidState<Dim>& s) {
+                        SolidState<Dim>& s, const std::vector<Index>* read) {
   using Rec = ForceRecord<Dim, with_work>;
-  lanes::fill_records<Rec::size>(s.neighbour_records, mesh.cloud.size(), [&](Index i, double* r) {
+  const auto fill = [&](Index i, double* r) {
     std::copy_n(mesh.cloud.position[i].data(), Dim, r + Rec::x);
     std::copy_n(s.displacement[i].data(), Dim, r + Rec::u);
     std::copy_n(s.micro_rotation[i].data(), Rec::R, r + Rec::theta);
@@ -238,7 +241,8 @@ void fill_force_records(const SolidMesh<Dim>& mesh, const Stabilization& stab, c
       std::copy_n(work_step->half_angular_velocity[i].data(), Rec::R, r + Rec::angular_velocity);
       r[Rec::reference] = work_step->from_crack_reference && has_crack_reference(s, i) ? 1.0 : 0.0;
     }
-  });
+  };
+  lanes::fill_records<Rec::size>(s.neighbour_records, mesh.cloud.size(), fill, read);
 }
 
 // out = M xi, lane by lane, M a rows x Dim column-major block of a record (entry (a, c) at
@@ -326,7 +330,7 @@ void zero_forces(SolidState<Dim>& s) {
 // work) carries none of their code; the energy and the work are made lane by lane.
 template <int Dim, bool with_energy, bool with_work, bool split>
 void internal_forces_loop(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s,
-                          const BondWorkStep<Dim>* work_step, const std::vector<Index>* points) {
+                          const BondWorkStep<Dim>* work_step, const std::vector<Index>* points, const std::vector<Index>* read) {
   static_assert(!(with_work && split), "the bond work needs each bond's whole traction");
   using lanes::Pack;
   using Rec = ForceRecord<Dim, with_work>;
@@ -340,7 +344,7 @@ void internal_forces_loop(const SolidMesh<Dim>& mesh, const Stabilization& stab,
   // G_i = G, or the spring-only factor at points without correspondence stress (§4).
   const double half_cu = 0.5 * stab.c_u;
   const double half_ct = 0.5 * stab.c_theta;
-  fill_force_records<Dim, with_work>(mesh, stab, work_step, s);
+  fill_force_records<Dim, with_work>(mesh, stab, work_step, s, read);
   if (points) zero_forces<Dim, with_energy>(s);
   const bool work_from_reference = with_work && work_step->from_crack_reference;
 #pragma omp parallel for schedule(static)
@@ -443,29 +447,32 @@ void internal_forces_loop(const SolidMesh<Dim>& mesh, const Stabilization& stab,
 
 template <int Dim>
 void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s, bool with_energy,
-                             const BondWorkStep<Dim>* work_step, ForceSums sums, const std::vector<Index>* points) {
+                             const BondWorkStep<Dim>* work_step, ForceSums sums, const std::vector<Index>* points,
+                             const std::vector<Index>* read) {
   if (sums == ForceSums::split) {
     if (work_step) throw std::logic_error("compute_internal_forces: the bond work needs ForceSums::per_bond");
-    return with_energy ? internal_forces_loop<Dim, true, false, true>(mesh, stab, s, work_step, points)
-                       : internal_forces_loop<Dim, false, false, true>(mesh, stab, s, work_step, points);
+    return with_energy ? internal_forces_loop<Dim, true, false, true>(mesh, stab, s, work_step, points, read)
+                       : internal_forces_loop<Dim, false, false, true>(mesh, stab, s, work_step, points, read);
   }
   if (with_energy)
-    work_step ? internal_forces_loop<Dim, true, true, false>(mesh, stab, s, work_step, points)
-              : internal_forces_loop<Dim, true, false, false>(mesh, stab, s, work_step, points);
+    work_step ? internal_forces_loop<Dim, true, true, false>(mesh, stab, s, work_step, points, read)
+              : internal_forces_loop<Dim, true, false, false>(mesh, stab, s, work_step, points, read);
   else
-    work_step ? internal_forces_loop<Dim, false, true, false>(mesh, stab, s, work_step, points)
-              : internal_forces_loop<Dim, false, false, false>(mesh, stab, s, work_step, points);
+    work_step ? internal_forces_loop<Dim, false, true, false>(mesh, stab, s, work_step, points, read)
+              : internal_forces_loop<Dim, false, false, false>(mesh, stab, s, work_step, points, read);
 }
 
 template void compute_shape_tensors<2>(const SolidMesh<2>&, SolidState<2>&, const std::vector<Index>*);
 template void compute_shape_tensors<3>(const SolidMesh<3>&, SolidState<3>&, const std::vector<Index>*);
-template void compute_deformation<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&, const std::vector<Index>*);
-template void compute_deformation<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&, const std::vector<Index>*);
+template void compute_deformation<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&, const std::vector<Index>*,
+                                     const std::vector<Index>*);
+template void compute_deformation<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&, const std::vector<Index>*,
+                                     const std::vector<Index>*);
 template void compute_stresses<2>(const SolidModel<2>&, SolidState<2>&, const std::vector<Index>*);
 template void compute_stresses<3>(const SolidModel<3>&, SolidState<3>&, const std::vector<Index>*);
 template void compute_internal_forces<2>(const SolidMesh<2>&, const Stabilization&, SolidState<2>&, bool, const BondWorkStep<2>*,
-                                         ForceSums, const std::vector<Index>*);
+                                         ForceSums, const std::vector<Index>*, const std::vector<Index>*);
 template void compute_internal_forces<3>(const SolidMesh<3>&, const Stabilization&, SolidState<3>&, bool, const BondWorkStep<3>*,
-                                         ForceSums, const std::vector<Index>*);
+                                         ForceSums, const std::vector<Index>*, const std::vector<Index>*);
 
 }  // namespace muppm

@@ -52,10 +52,11 @@ void compute_shape_tensors(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, const
 // Nonlocal strain (17) and wryness (18) from the current u and theta, and the consistency
 // stresses Z of the stabilization (formulation.md §4). With `points` (ascending), only those
 // points' are made; the others (the mirrors, whose deformation mirror_solid_state copies from
-// their images) are left as they are.
+// their images) are left as they are. With `read` (ascending, a superset of `points` and their
+// partners: a distributed run's points and ghosts), only those points' neighbour records are made.
 template <int Dim>
 void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s,
-                         const std::vector<Index>* points = nullptr);
+                         const std::vector<Index>* points = nullptr, const std::vector<Index>* read = nullptr);
 
 // Effective stress, couple stress (22)-(23) and the factors (sigma - Z) K^-1, (m - Z_theta) K^-1
 // of the force and moment states (29)-(30); of the listed points only, where `points` is given.
@@ -86,10 +87,10 @@ enum class ForceSums { per_bond, split };
 // `work_step` (ForceSums::per_bond only), adds (T_ij - T_ji) . dU~ + (M_ij - M_ji) . dOmega to W_ij
 // of every stretched bond (44), or, from the crack pressure's reference state, (46c). With
 // `points` (ascending), only those points' forces, moments and energies are made; the others'
-// are zero.
+// are zero; `read` as for compute_deformation.
 template <int Dim>
 void compute_internal_forces(const SolidMesh<Dim>& mesh, const Stabilization& stab, SolidState<Dim>& s, bool with_energy,
                              const BondWorkStep<Dim>* work_step = nullptr, ForceSums sums = ForceSums::per_bond,
-                             const std::vector<Index>* points = nullptr);
+                             const std::vector<Index>* points = nullptr, const std::vector<Index>* read = nullptr);
 
 }  // namespace muppm

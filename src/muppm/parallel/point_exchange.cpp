@@ -1,5 +1,7 @@
 #include "muppm/parallel/point_exchange.hpp"
 
+#include <algorithm>
+#include <iterator>
 #include <stdexcept>
 
 namespace muppm {
@@ -38,6 +40,7 @@ PointExchange::PointExchange(const Decomposition& d, const Family& family)
       if (d.owner[g] == q) receive_points_.push_back(g), ++receive_counts_[q];
   send_first_ = block_starts(send_counts_);
   receive_first_ = block_starts(receive_counts_);
+  std::merge(owned().begin(), owned().end(), d.ghosts[rank_].begin(), d.ghosts[rank_].end(), std::back_inserter(local_));
 }
 
 std::vector<Index> PointExchange::mine(const std::vector<Index>& points) const {

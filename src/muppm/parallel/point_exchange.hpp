@@ -22,6 +22,8 @@ class PointExchange {
   PointExchange(const Decomposition& d, const Family& family);
 
   const std::vector<Index>& owned() const { return owned_[rank_]; }  // this process's points, ascending
+  // This process's points and ghosts, ascending: all that its bond passes read.
+  const std::vector<Index>& local() const { return local_; }
   // The points of `points` this process owns, in their order (a pass's list, split).
   std::vector<Index> mine(const std::vector<Index>& points) const;
   int processes() const { return static_cast<int>(owned_.size()); }
@@ -49,7 +51,7 @@ class PointExchange {
   mutable std::vector<unsigned char> buffer_;  // every process's values, process by process
   // The ghost exchange: this process's points that each other process reads (its ghosts, by
   // process), and this process's ghosts by the process that owns them.
-  std::vector<Index> send_points_, receive_points_;
+  std::vector<Index> send_points_, receive_points_, local_;
   std::vector<int> send_counts_, send_first_, receive_counts_, receive_first_;
   mutable std::vector<unsigned char> send_buffer_;
 };

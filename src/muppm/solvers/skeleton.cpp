@@ -47,7 +47,8 @@ void Skeleton<Dim>::deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorP
                            bool whole) const {
   // A mirror's deformation is copied from its image after the pass (its own family is cut at the
   // layer's outer rows): the pass leaves its points alone.
-  compute_deformation(mesh, stab_, s, &unmirrored_here_);
+  const std::vector<Index>* read = exchange_ ? &exchange_->local() : nullptr;
+  compute_deformation(mesh, stab_, s, &unmirrored_here_, read);
   partial_ = exchange_ && !whole && !strain_read_everywhere_ && mirrors.empty() && history_count() == 0;
   if (partial_) {  // what the force pass reads of a neighbour (solid_kernels.cpp, ForceRecord)
     compute_stresses(*model_, s, &unmirrored_here_);
@@ -79,7 +80,8 @@ void Skeleton<Dim>::add_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, b
                                const BondWorkStep<Dim>* work_step) const {
   // With the bond work every point's forces are made (a fixed mirror's bonds have work too).
   const std::vector<Index>* all_here = exchange_ ? &exchange_->owned() : nullptr;
-  compute_internal_forces(mesh, stab_, s, with_energy, work_step, sums_, work_step ? all_here : &forced_here_);
+  compute_internal_forces(mesh, stab_, s, with_energy, work_step, sums_, work_step ? all_here : &forced_here_,
+                          exchange_ ? &exchange_->local() : nullptr);
   if (exchange_) {
     exchange_->share(s.force), exchange_->share(s.moment);
     if (with_energy) exchange_->share(s.energy_density);  // the bond work stays each process's (BondFailure::advance)
