@@ -137,6 +137,12 @@ TEST(SolidHistory, IsASnapshotFieldOfALawThatKeepsIt) {
   for (long k = 0; k < sim.total_steps() / 2; ++k) sim.step(false);
   const std::string vtu = vtu_document(snapshot_points(sim.cloud(), sim.state(), sim.model(), sim.spec().output.fields));
   EXPECT_NE(vtu.find("Name=\"history\" NumberOfComponents=\"1\""), std::string::npos);
+  // A distributed run's piece: the listed points' rows of the whole snapshot.
+  std::vector<Index> some;
+  for (Index i = 1; i < sim.cloud().size(); i += 3) some.push_back(i);
+  const PointData whole = snapshot_points(sim.cloud(), sim.state(), sim.model(), sim.spec().output.fields);
+  EXPECT_EQ(vtu_document(snapshot_points<2>(sim.cloud(), sim.state(), sim.model(), sim.spec().output.fields, nullptr, &some)),
+            vtu_document(whole.rows(some)));
   try {
     read_case_text(asking_for_history("micropolar_elastic"), "elastic.yaml");
     FAIL() << "an elastic case asking for history was accepted";

@@ -13,9 +13,11 @@
 
 namespace muppm {
 
-// The points' positions and the case's fields, in point order (a point's row is its id).
+// The points' positions and the case's fields, in point order (a point's row is its id); with
+// `points` (ascending), of those points only, in their order (a distributed run's piece).
 template <int Dim>
 PointData snapshot_points(const PointCloud<Dim>& cloud, const SolidState<Dim>& state, const SolidModel<Dim>& model,
-                          const std::vector<std::string>& fields, const FluidState<Dim>* fluid = nullptr);
+                          const std::vector<std::string>& fields, const FluidState<Dim>* fluid = nullptr,
+                          const std::vector<Index>* points = nullptr);
 
 }  // namespace muppm

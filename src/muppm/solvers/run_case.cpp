@@ -637,8 +637,9 @@ class Runner {
   void snapshot() {
     if (sim_.fracture_enabled()) sim_.update_fracture_output();
     const std::string stem = fmt::format("step_{:08d}", sim_.steps_done());
-    const PointData points = snapshot_points(sim_.cloud(), sim_.state(), sim_.model(), case_.output.fields,
-                                             sim_.fluid() ? &sim_.fluid()->state() : nullptr);
+    const PointData points =
+        snapshot_points(sim_.cloud(), sim_.state(), sim_.model(), case_.output.fields,
+                        sim_.fluid() ? &sim_.fluid()->state() : nullptr, sim_.exchange() ? &sim_.exchange()->owned() : nullptr);
     const std::string name = sim_.exchange() ? write_pieces(stem, points) : "fields/" + stem + ".vtu";
     if (!sim_.exchange()) put(name, vtu_document(points));
     snapshots_.emplace_back(sim_.time(), name);
@@ -652,8 +653,7 @@ class Runner {
   std::string write_pieces(const std::string& stem, const PointData& points) {
     std::string failure;
     try {
-      write_file_atomic(fmt::format("{}/fields/{}.p{}.vtu", dir_, stem, processes::rank()),
-                        vtu_document(points.rows(sim_.exchange()->owned())));
+      write_file_atomic(fmt::format("{}/fields/{}.p{}.vtu", dir_, stem, processes::rank()), vtu_document(points));
     } catch (const std::exception& e) {
       failure = e.what();
       if (!processes::root()) fmt::print(stderr, "muppm (process {}): {}\n", processes::rank(), failure);
