@@ -1,7 +1,7 @@
 # Issue 15: a dry 3-D crack without mirrors, whose files must not depend on the process count. The
-# pre-cracked block of fracture_3d.yaml pulled apart with no symmetry face, so that the steps
-# between series rows share only the ghosts' deformation (Skeleton::deform) and every snapshot,
-# series row and checkpoint gathers the rest.
+# pre-cracked block of fracture_3d.yaml pulled apart with no symmetry face: the steps between
+# series rows share only the ghosts' deformation (Skeleton::deform), with no mirror copy after
+# it, and every series row, snapshot and checkpoint gathers the rest.
 dimension: 3
 domain:
   box: {min: [0, 0, 0], max: [0.06, 0.04, 0.016]}

@@ -28,19 +28,36 @@ PointExchange::PointExchange(const Decomposition& d, const Family& family)
   }
   point_first_ = block_starts(point_counts_);
   bond_first_ = block_starts(bond_counts_);
-  send_counts_.assign(d.ranks, 0);
-  receive_counts_.assign(d.ranks, 0);
+  GhostLists& g = ghosts_;
+  g.send_counts.assign(d.ranks, 0);
+  g.receive_counts.assign(d.ranks, 0);
   for (int r = 0; r < d.ranks; ++r) {
     if (r == rank_) continue;
-    for (Index g : d.ghosts[r])
-      if (d.owner[g] == rank_) send_points_.push_back(g), ++send_counts_[r];
+    for (Index i : d.ghosts[r])
+      if (d.owner[i] == rank_) g.send.push_back(i), ++g.send_counts[r];
   }
   for (int q = 0; q < d.ranks; ++q)
-    for (Index g : d.ghosts[rank_])
-      if (d.owner[g] == q) receive_points_.push_back(g), ++receive_counts_[q];
-  send_first_ = block_starts(send_counts_);
-  receive_first_ = block_starts(receive_counts_);
+    for (Index i : d.ghosts[rank_])
+      if (d.owner[i] == q) g.receive.push_back(i), ++g.receive_counts[q];
+  g.send_first = block_starts(g.send_counts);
+  g.receive_first = block_starts(g.receive_counts);
   std::merge(owned().begin(), owned().end(), d.ghosts[rank_].begin(), d.ghosts[rank_].end(), std::back_inserter(local_));
+}
+
+GhostLists PointExchange::ghosts_among(const std::vector<unsigned char>& chosen) const {
+  GhostLists among;
+  const auto keep = [&](const std::vector<Index>& points, const std::vector<int>& counts, const std::vector<int>& first,
+                        std::vector<Index>& kept, std::vector<int>& kept_counts) {
+    kept_counts.assign(counts.size(), 0);
+    for (std::size_t r = 0; r < counts.size(); ++r)
+      for (int k = first[r]; k < first[r] + counts[r]; ++k)
+        if (chosen[points[k]]) kept.push_back(points[k]), ++kept_counts[r];
+  };
+  keep(ghosts_.send, ghosts_.send_counts, ghosts_.send_first, among.send, among.send_counts);
+  keep(ghosts_.receive, ghosts_.receive_counts, ghosts_.receive_first, among.receive, among.receive_counts);
+  among.send_first = block_starts(among.send_counts);
+  among.receive_first = block_starts(among.receive_counts);
+  return among;
 }
 
 std::vector<Index> PointExchange::mine(const std::vector<Index>& points) const {

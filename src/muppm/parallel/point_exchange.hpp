@@ -16,6 +16,13 @@
 
 namespace muppm {
 
+// Which points a ghost exchange moves: this process's points that each other process reads
+// (process by process), and this process's ghosts by the process that owns them.
+struct GhostLists {
+  std::vector<Index> send, receive;
+  std::vector<int> send_counts, send_first, receive_counts, receive_first;  // per process
+};
+
 class PointExchange {
  public:
   // The decomposition's owners, seen from this process (processes::rank()).
@@ -34,9 +41,12 @@ class PointExchange {
   template <class Values>
   void share(Values& values) const;
   // Per point values: only this process's ghosts (the points its bond passes read and another
-  // process owns, decomposition.hpp) take their owners' values; the others keep theirs.
+  // process owns, decomposition.hpp) take their owners' values; the others keep theirs. With
+  // `lists`, the ghosts of ghosts_among() only.
   template <class Values>
-  void share_ghosts(Values& values) const;
+  void share_ghosts(Values& values, const GhostLists* lists = nullptr) const;
+  // The ghost lists of the points with chosen[point] != 0 (the same choice on every process).
+  GhostLists ghosts_among(const std::vector<unsigned char>& chosen) const;
   // Per bond values (one element a bond, in the family's order): every bond of a point's family
   // takes the value the point's owner made.
   void share_bonds(std::vector<double>& values) const;
@@ -49,10 +59,8 @@ class PointExchange {
   const Family* family_;  // a point's bonds are its family's range
   std::vector<int> bond_counts_, bond_first_;
   mutable std::vector<unsigned char> buffer_;  // every process's values, process by process
-  // The ghost exchange: this process's points that each other process reads (its ghosts, by
-  // process), and this process's ghosts by the process that owns them.
-  std::vector<Index> send_points_, receive_points_, local_;
-  std::vector<int> send_counts_, send_first_, receive_counts_, receive_first_;
+  GhostLists ghosts_;
+  std::vector<Index> local_;
   mutable std::vector<unsigned char> send_buffer_;
 };
 
@@ -96,18 +104,19 @@ void PointExchange::share(Values& values) const {
 }
 
 template <class Values>
-void PointExchange::share_ghosts(Values& values) const {
+void PointExchange::share_ghosts(Values& values, const GhostLists* lists) const {
   using T = typename Values::value_type;
   if (owned_.size() == 1) return;
+  const GhostLists& g = lists ? *lists : ghosts_;
   constexpr std::size_t size = exchange_detail::bytes<T>();
-  send_buffer_.resize(send_points_.size() * size);
-  buffer_.resize(receive_points_.size() * size);
-  for (std::size_t k = 0; k < send_points_.size(); ++k)
-    std::memcpy(send_buffer_.data() + k * size, exchange_detail::data_of(values[send_points_[k]]), size);
-  processes::exchange_blocks(send_buffer_.data(), send_counts_, send_first_, buffer_.data(), receive_counts_, receive_first_,
+  send_buffer_.resize(g.send.size() * size);
+  buffer_.resize(g.receive.size() * size);
+  for (std::size_t k = 0; k < g.send.size(); ++k)
+    std::memcpy(send_buffer_.data() + k * size, exchange_detail::data_of(values[g.send[k]]), size);
+  processes::exchange_blocks(send_buffer_.data(), g.send_counts, g.send_first, buffer_.data(), g.receive_counts, g.receive_first,
                              size);
-  for (std::size_t k = 0; k < receive_points_.size(); ++k)
-    std::memcpy(exchange_detail::data_of(values[receive_points_[k]]), buffer_.data() + k * size, size);
+  for (std::size_t k = 0; k < g.receive.size(); ++k)
+    std::memcpy(exchange_detail::data_of(values[g.receive[k]]), buffer_.data() + k * size, size);
 }
 
 }  // namespace muppm

@@ -85,7 +85,7 @@ class Simulation {
   // Skeleton::deform; a snapshot piece holds the process's own points). Every process calls it.
   void share_whole_state() {
     share_bond_work();
-    skeleton_.complete(state_);
+    skeleton_.complete(state_, mirrors_);
   }
   const BondState& bonds() const { return bonds_; }
   bool fracture_enabled() const { return failure_.enabled(); }

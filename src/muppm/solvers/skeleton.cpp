@@ -20,6 +20,9 @@ void Skeleton<Dim>::set_mirrors(Index points, const std::vector<MirrorPair>& mir
   std::vector<unsigned char> kind(points, 0);  // 1 a mirror, 2 a fixed one
   for (const auto& m : mirrors)
     kind[m.point] = std::none_of(m.plane.begin(), m.plane.end(), [](const TimeFunction* f) { return f != nullptr; }) ? 2 : 1;
+  is_mirror_.assign(points, 0);
+  for (const auto& m : mirrors) is_mirror_[m.point] = 1;
+  mirror_of_mirror_ = std::any_of(mirrors.begin(), mirrors.end(), [&](const MirrorPair& m) { return is_mirror_[m.image] != 0; });
   unmirrored_.clear();
   forced_.clear();
   for (Index i = 0; i < points; ++i) {
@@ -40,6 +43,7 @@ template <int Dim>
 void Skeleton<Dim>::choose_pass_points() {
   unmirrored_here_ = exchange_ ? exchange_->mine(unmirrored_) : unmirrored_;
   forced_here_ = exchange_ ? exchange_->mine(forced_) : forced_;
+  if (exchange_ && !is_mirror_.empty()) mirror_ghosts_ = exchange_->ghosts_among(is_mirror_);
 }
 
 template <int Dim>
@@ -49,11 +53,15 @@ void Skeleton<Dim>::deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorP
   // layer's outer rows): the pass leaves its points alone.
   const std::vector<Index>* read = exchange_ ? &exchange_->local() : nullptr;
   compute_deformation(mesh, stab_, s, &unmirrored_here_, read);
-  partial_ = exchange_ && !whole && !strain_read_everywhere_ && mirrors.empty() && history_count() == 0;
-  if (partial_) {  // what the force pass reads of a neighbour (solid_kernels.cpp, ForceRecord)
+  partial_ = exchange_ && !whole && !strain_read_everywhere_ && !mirror_of_mirror_ && history_count() == 0;
+  if (partial_) {
     compute_stresses(*model_, s, &unmirrored_here_);
-    exchange_->share_ghosts(s.strain), exchange_->share_ghosts(s.wryness);
-    exchange_->share_ghosts(s.stress_shape), exchange_->share_ghosts(s.couple_shape);
+    share_force_inputs(s, nullptr);
+    if (mirrors.empty()) return;
+    // This process's mirrors copy their images (its points or ghosts; the others' copies are
+    // stale and not read), then the ghost mirrors take their owners' copies.
+    mirror_solid_state(mirrors, s);
+    share_force_inputs(s, &mirror_ghosts_);
     return;
   }
   if (exchange_) {
@@ -64,14 +72,23 @@ void Skeleton<Dim>::deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorP
   mirror_solid_state(mirrors, s);
 }
 
-// The owners' values are those a whole deform makes everywhere: the same law on the same strain.
+// What the force pass reads of a neighbour (solid_kernels.cpp, ForceRecord), at the ghosts.
 template <int Dim>
-void Skeleton<Dim>::complete(SolidState<Dim>& s) const {
+void Skeleton<Dim>::share_force_inputs(SolidState<Dim>& s, const GhostLists* lists) const {
+  exchange_->share_ghosts(s.strain, lists), exchange_->share_ghosts(s.wryness, lists);
+  exchange_->share_ghosts(s.stress_shape, lists), exchange_->share_ghosts(s.couple_shape, lists);
+}
+
+// The owners' values are those a whole deform makes everywhere: the same law on the same strain;
+// the mirrors then copy their images' as a whole deform does.
+template <int Dim>
+void Skeleton<Dim>::complete(SolidState<Dim>& s, const std::vector<MirrorPair>& mirrors) const {
   if (!partial_) return;
   exchange_->share(s.strain), exchange_->share(s.wryness);
   exchange_->share(s.stab_stress), exchange_->share(s.stab_couple);
   exchange_->share(s.stress), exchange_->share(s.couple_stress);
   exchange_->share(s.stress_shape), exchange_->share(s.couple_shape);
+  mirror_solid_state(mirrors, s);
   partial_ = false;
 }
 

@@ -42,13 +42,13 @@ class Skeleton {
   void distribute(const PointExchange* exchange, bool strain_read_everywhere);
   // Deformation (17)-(19), (29), stresses by the law, copied into the mirrored layers. `whole`:
   // every process gets every point's (the step's energies read them). Else, in a distributed run
-  // without mirrors, history or a reader elsewhere, only what this process's force pass reads:
-  // its points' deformation and stresses and its ghosts' force-pass inputs; the other points' stay
-  // as they were until complete().
+  // without history or a reader elsewhere (and no mirror whose image is a mirror), only what
+  // this process's force pass reads: its points' deformation and stresses and its ghosts'
+  // force-pass inputs; the other points' stay as they were until complete().
   void deform(const SolidMesh<Dim>& mesh, const std::vector<MirrorPair>& mirrors, SolidState<Dim>& s, bool whole = true) const;
   // After a deform that was not whole: every point's deformation and stresses on every process,
   // as a whole one leaves them (the checkpoint holds them). Every process calls it.
-  void complete(SolidState<Dim>& s) const;
+  void complete(SolidState<Dim>& s, const std::vector<MirrorPair>& mirrors) const;
   // Internal forces and moments (8), (11), with `work_step` the step's bond work (44); crack
   // contact (50); with `with_energy` the stored energy density of every point. Without the bond
   // work a symmetry layer's force and moment are zero (with it they are made: its bonds' work is).
@@ -57,6 +57,7 @@ class Skeleton {
 
  private:
   void store_energy_density(SolidState<Dim>& s) const;
+  void share_force_inputs(SolidState<Dim>& s, const GhostLists* lists) const;
   void choose_pass_points();  // the passes' point lists, from the mirrors and the exchange's owned points
 
   std::unique_ptr<SolidModel<Dim>> model_;
@@ -68,7 +69,10 @@ class Skeleton {
   std::vector<Index> forced_;      // the points whose forces the pass makes: all but the fixed mirrors
   const PointExchange* exchange_ = nullptr;
   bool strain_read_everywhere_ = false;
-  mutable bool partial_ = false;  // the last deform left other processes' points out
+  mutable bool partial_ = false;          // the last deform left other processes' points out
+  std::vector<unsigned char> is_mirror_;  // per point (empty: no mirrors set)
+  bool mirror_of_mirror_ = false;         // a mirror's image is a mirror: deform is always whole
+  GhostLists mirror_ghosts_;              // the ghosts that are mirrors
   // This process's part of unmirrored_ and forced_ (one process: the same lists).
   std::vector<Index> unmirrored_here_, forced_here_;
 };
