@@ -19,6 +19,7 @@ namespace muppm {
 
 namespace {
 
+#ifdef MUPPM_HAVE_PETSC
 namespace fs = std::filesystem;
 
 // Where the plugin may be: MUPPM_PLUGIN_DIR, else beside the code that holds this function:
@@ -37,6 +38,7 @@ std::vector<fs::path> plugin_folders() {
   }
   return folders;
 }
+#endif
 
 // The PETSc plugin, loaded once (and never unloaded: PETSc and MPI keep state to the end).
 struct Plugin {
