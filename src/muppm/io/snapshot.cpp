@@ -19,10 +19,10 @@ struct SnapshotSource {
   const std::vector<Index>* rows;  // the points written, ascending; null: all
   Index size() const { return rows ? static_cast<Index>(rows->size()) : cloud.size(); }
   Index point(Index k) const { return rows ? (*rows)[k] : k; }  // the point of row k
-  // The rows' values of a per-point array of `width` values a point.
-  template <class T>
-  std::vector<T> pick(const std::vector<T>& values, std::size_t width = 1) const {
-    std::vector<T> picked(static_cast<std::size_t>(size()) * width);
+  // The rows' values of a per-point array of `width` values a point (as Out's).
+  template <class T, class Out = T>
+  std::vector<Out> pick(const std::vector<T>& values, std::size_t width = 1) const {
+    std::vector<Out> picked(static_cast<std::size_t>(size()) * width);
     for (Index k = 0; k < size(); ++k)
       std::copy_n(values.begin() + static_cast<std::ptrdiff_t>(point(k) * width), width,
                   picked.begin() + static_cast<std::ptrdiff_t>(k * width));
@@ -156,7 +156,7 @@ const std::vector<FieldEntry<Dim>>& field_registry() {
        }},
       {{"fractured", O::fracture, 1, 1},
        [](const std::string& f, const Src& x, Out& o) {
-         o.ints.push_back({f, x.pick(std::vector<int>(x.s.fractured.begin(), x.s.fractured.end()))});
+         o.ints.push_back({f, x.template pick<unsigned char, int>(x.s.fractured)});
        }},
       {{"crack_width", O::fracture, 1, 1},
        [](const std::string& f, const Src& x, Out& o) {

@@ -93,10 +93,11 @@ template <class Counts>
 template <int size, class Fill>
 void fill_records(std::vector<double>& records, Index n, Fill fill, const std::vector<Index>* only = nullptr) {
   records.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(size));
-  const Index count = only ? static_cast<Index>(only->size()) : n;
+  const PointList filled{only, n};
+  const Index count = filled.size();
 #pragma omp parallel for schedule(static)
   for (Index k = 0; k < count; ++k) {
-    const Index i = only ? (*only)[k] : k;
+    const Index i = filled[k];
     double* r = records.data() + static_cast<std::size_t>(i) * static_cast<std::size_t>(size);
     std::fill(r, r + size, 0.0);
     fill(i, r);

@@ -156,10 +156,11 @@ void compute_deformation(const SolidMesh<Dim>& mesh, const Stabilization& stab, 
 
 template <int Dim>
 void compute_stresses(const SolidModel<Dim>& model, SolidState<Dim>& s, const std::vector<Index>* points) {
-  const Index n = points ? static_cast<Index>(points->size()) : static_cast<Index>(s.strain.size());
+  const lanes::PointList made{points, static_cast<Index>(s.strain.size())};
+  const Index n = made.size();
 #pragma omp parallel for schedule(static)
   for (Index k = 0; k < n; ++k) {
-    const Index i = points ? (*points)[k] : k;
+    const Index i = made[k];
     if (!s.shape_ok[i]) {
       s.stress[i].setZero();
       s.couple_stress[i].setZero();
