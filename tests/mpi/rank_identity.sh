@@ -21,6 +21,13 @@ for case_file in "$@"; do
       echo "FAIL: $c with $r processes:"; echo "$log"; fail=1; continue
     fi
     grep -q "^processes $r (MPI)" "$out/$c-$r/run.log" || { echo "FAIL: $c: run.log does not say $r processes ran"; fail=1; }
+    # A dry run's processes hold their own points' and ghosts' bonds only: the first, fewer than the body's.
+    if ! grep -q "^fluid:" "$case_file"; then
+      held=$(sed -n 's/^bonds held by the first process: \([0-9]*\) of the body.s \([0-9]*\)$/\1 \2/p' "$out/$c-$r/run.log")
+      read -r mine body <<<"$held"
+      if [ -z "$held" ] || [ "$mine" -ge "$body" ]; then echo "FAIL: $c: the first of $r processes holds ${mine:-?} of ${body:-?} bonds"; fail=1; fi
+      echo "$c, $r processes: the first holds $mine of $body bonds"
+    fi
     pieces=$(find "$out/$c-$r/fields" -name "step_*.p$((r - 1)).vtu" | wc -l)
     [ "$pieces" -gt 0 ] || { echo "FAIL: $c: no snapshot has a piece of process $((r - 1))"; fail=1; }
     result=$(bash "$(dirname "$0")/compare_runs.sh" "$join" "$out/$c-1" "$out/$c-$r" run.log) || fail=1

@@ -81,15 +81,55 @@ void expect_ghosts_are_what_it_reads(const Discretised<Dim>& m, const Decomposit
   }
 }
 
+// The families kept for one rank's points and ghosts are the whole families' there, the others
+// empty, and a bond's reverse is the whole family's where both ends are kept, none (-1) elsewhere.
+template <int Dim>
+void expect_kept_families_are_the_whole_ones(const Discretised<Dim>& m, double horizon, const Decomposition& d, int r) {
+  std::vector<unsigned char> kept(m.cloud.size(), 0);
+  for (Index i : d.owned[r]) kept[i] = 1;
+  for (Index i : d.ghosts[r]) kept[i] = 1;
+  const Family part = build_family<Dim>(m.cloud, horizon, &kept);
+  ASSERT_EQ(part.points(), m.family.points());
+  std::size_t bonds = 0;
+  for (Index i = 0; i < m.cloud.size(); ++i) {
+    if (!kept[i]) {
+      ASSERT_EQ(part.end(i), part.begin(i)) << "point " << i;
+      continue;
+    }
+    ASSERT_EQ(part.end(i) - part.begin(i), m.family.end(i) - m.family.begin(i)) << "point " << i;
+    for (Index k = 0; k < part.end(i) - part.begin(i); ++k) {
+      const Index b = part.begin(i) + k, whole = m.family.begin(i) + k;
+      const Index j = part.neighbor[b];
+      ASSERT_EQ(j, m.family.neighbor[whole]);
+      ASSERT_EQ(part.inverse_length[b], m.family.inverse_length[whole]);
+      if (kept[j])
+        ASSERT_EQ(part.reverse[b] - part.begin(j), m.family.reverse[whole] - m.family.begin(j));
+      else
+        ASSERT_EQ(part.reverse[b], -1);
+    }
+    bonds += static_cast<std::size_t>(part.end(i) - part.begin(i));
+  }
+  EXPECT_EQ(part.bonds(), bonds);
+}
+
 template <int Dim>
 void check_rank_counts(const test::Block& b) {
   const auto m = discretise<Dim>(b);
+  const double horizon = test::block_case(b).horizon;
   ASSERT_FALSE(m.cloud.mirrors.empty());
   for (int ranks : {1, 2, 3, 4, 5, 7, 8, 13}) {
     SCOPED_TRACE(ranks);
     const Decomposition d = decompose(m.cloud, m.family, ranks);
     expect_a_partition(d, m.cloud.size());
     expect_ghosts_are_what_it_reads(m, d);
+    // Without the families (a distributed run decomposes before it builds its own): the same.
+    const Decomposition outlined = decompose(m.cloud, horizon, ranks);
+    EXPECT_EQ(outlined.owner, d.owner);
+    EXPECT_EQ(outlined.ghosts, d.ghosts);
+    EXPECT_EQ(outlined.sources, d.sources);
+    EXPECT_EQ(outlined.bonds, d.bonds);
+    EXPECT_EQ(outlined.family_sizes, d.family_sizes);
+    for (int r = 0; r < ranks; r += 3) expect_kept_families_are_the_whole_ones(m, horizon, d, r);
   }
 }
 

@@ -45,28 +45,25 @@ void bisect(const PointCloud<Dim>& cloud, std::vector<Index>& ids, std::size_t b
   bisect(cloud, ids, cut, end, first + lower, ranks - lower, owner);
 }
 
-// What rank r reads of other ranks' points: the partners of its points' bonds, the images its
-// symmetry-layer points mirror and those its reflected face layers copy (formulation.md §7).
+// What rank r reads of other ranks' points: the partners of its points' bonds (`partners`, not
+// necessarily unique), the images its symmetry-layer points mirror and those its reflected face
+// layers copy (formulation.md §7).
 template <int Dim>
-std::vector<Index> ghosts_of(const PointCloud<Dim>& cloud, const Family& family, const Decomposition& d, int r) {
-  std::vector<Index> ghosts;
+std::vector<Index> ghosts_of(const PointCloud<Dim>& cloud, std::vector<Index> partners, const Decomposition& d, int r) {
+  std::vector<Index> ghosts = std::move(partners);
   const auto add = [&](Index j) {
     if (j >= 0 && d.owner[j] != r) ghosts.push_back(j);
   };
-  for (Index i : d.owned[r]) {
-    for (Index b = family.begin(i); b < family.end(i); ++b) add(family.neighbor[b]);
-    add(cloud.face_image[i]);
-  }
+  for (Index i : d.owned[r]) add(cloud.face_image[i]);
   for (const MirrorPair& m : cloud.mirrors)
     if (d.owner[m.point] == r) add(m.image);
   sort_unique(ghosts);
   return ghosts;
 }
 
-}  // namespace
-
+// The owners by bisection, each rank's points; ghosts, sources and bonds follow.
 template <int Dim>
-Decomposition decompose(const PointCloud<Dim>& cloud, const Family& family, int ranks) {
+Decomposition split_points(const PointCloud<Dim>& cloud, int ranks) {
   const Index n = cloud.size();
   if (ranks < 1) throw Error(fmt::format("--ranks {}: a decomposition needs at least one rank", ranks));
   if (ranks > n)
@@ -85,12 +82,43 @@ Decomposition decompose(const PointCloud<Dim>& cloud, const Family& family, int 
   d.ghosts.resize(ranks);
   d.sources.resize(ranks);
   d.bonds.assign(ranks, 0);
+  return d;
+}
+
+// Rank r's ghosts from its points' partners, the ranks they come from and its bonds.
+template <int Dim>
+void add_ghosts(const PointCloud<Dim>& cloud, Decomposition& d, int r, std::vector<Index> partners,
+                const std::vector<Index>& family_sizes) {
+  d.ghosts[r] = ghosts_of(cloud, std::move(partners), d, r);
+  for (Index j : d.ghosts[r]) d.sources[r].push_back(d.owner[j]);
+  sort_unique(d.sources[r]);
+  for (Index i : d.owned[r]) d.bonds[r] += static_cast<std::size_t>(family_sizes[i]);
+}
+
+}  // namespace
+
+template <int Dim>
+Decomposition decompose(const PointCloud<Dim>& cloud, const Family& family, int ranks) {
+  Decomposition d = split_points(cloud, ranks);
+  std::vector<Index> sizes(cloud.size());
+  for (Index i = 0; i < cloud.size(); ++i) sizes[i] = family.end(i) - family.begin(i);
   for (int r = 0; r < ranks; ++r) {
-    d.ghosts[r] = ghosts_of(cloud, family, d, r);
-    for (Index j : d.ghosts[r]) d.sources[r].push_back(d.owner[j]);
-    sort_unique(d.sources[r]);
-    for (Index i : d.owned[r]) d.bonds[r] += static_cast<std::size_t>(family.end(i) - family.begin(i));
+    std::vector<Index> partners;
+    for (Index i : d.owned[r])
+      for (Index b = family.begin(i); b < family.end(i); ++b)
+        if (d.owner[family.neighbor[b]] != r) partners.push_back(family.neighbor[b]);
+    add_ghosts(cloud, d, r, std::move(partners), sizes);
   }
+  d.family_sizes = std::move(sizes);
+  return d;
+}
+
+template <int Dim>
+Decomposition decompose(const PointCloud<Dim>& cloud, double horizon, int ranks) {
+  Decomposition d = split_points(cloud, ranks);
+  FamilyOutline outline = outline_families(cloud, horizon, d.owner, ranks);
+  for (int r = 0; r < ranks; ++r) add_ghosts(cloud, d, r, std::move(outline.read_by[r]), outline.sizes);
+  d.family_sizes = std::move(outline.sizes);
   return d;
 }
 
@@ -121,5 +149,7 @@ std::string describe_decomposition(const Decomposition& d) {
 
 template Decomposition decompose<2>(const PointCloud<2>&, const Family&, int);
 template Decomposition decompose<3>(const PointCloud<3>&, const Family&, int);
+template Decomposition decompose<2>(const PointCloud<2>&, double, int);
+template Decomposition decompose<3>(const PointCloud<3>&, double, int);
 
 }  // namespace muppm

@@ -22,6 +22,7 @@ struct Decomposition {
 
   // Directed bonds of the rank's owned points: the work of its bond passes.
   std::vector<std::size_t> bonds;
+  std::vector<Index> family_sizes;  // per point: its family's bonds (a run's whole bond order)
 };
 
 // Splits the points into `ranks` parts of equal count (within one point) by recursive coordinate
@@ -30,6 +31,10 @@ struct Decomposition {
 // cloud's mirror and face images. Errors: ranks < 1, more ranks than points.
 template <int Dim>
 Decomposition decompose(const PointCloud<Dim>& cloud, const Family& family, int ranks);
+// The same decomposition from the cloud and the horizon, without storing the families (a
+// distributed run decomposes before it builds only its own points' families).
+template <int Dim>
+Decomposition decompose(const PointCloud<Dim>& cloud, double horizon, int ranks);
 
 // The decomposition's figures for `muppm check --ranks`: per rank owned points, bonds, ghosts and
 // the ranks it receives from, with the totals (imbalance, ghosts per owned point, messages per

@@ -1,5 +1,7 @@
 #include "muppm/discretization/family.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -70,21 +72,33 @@ struct CellList {
   }
 };
 
-}  // namespace
-
+// Calls visit(j) for every member j of point i's family (ascending within each cell).
 template <int Dim>
-Family build_family(const PointCloud<Dim>& cloud, double horizon) {
-  const Index n = cloud.size();
-  const double reach2 = horizon * horizon * (1.0 + 1e-10);  // grid points exactly at the horizon belong
-  CellList<Dim> cells(cloud, horizon);
-  Family family;
-  family.offset.assign(n + 1, 0);
-
-  auto for_each_neighbor = [&](Index i, auto&& visit) {
+struct Neighbours {
+  const PointCloud<Dim>& cloud;
+  double reach2;  // grid points exactly at the horizon belong
+  CellList<Dim> cells;
+  Neighbours(const PointCloud<Dim>& c, double horizon) : cloud(c), reach2(horizon * horizon * (1.0 + 1e-10)), cells(c, horizon) {}
+  template <class Visit>
+  void of(Index i, Visit&& visit) const {
     const Vec<Dim>& xi = cloud.position[i];
     cells.around(xi, [&](Index j) {
       if (j != i && (cloud.position[j] - xi).squaredNorm() <= reach2) visit(j);
     });
+  }
+};
+
+}  // namespace
+
+template <int Dim>
+Family build_family(const PointCloud<Dim>& cloud, double horizon, const std::vector<unsigned char>* kept) {
+  const Index n = cloud.size();
+  const Neighbours<Dim> neighbours(cloud, horizon);
+  Family family;
+  family.offset.assign(n + 1, 0);
+  const auto keeps = [&](Index i) { return !kept || (*kept)[i] != 0; };
+  auto for_each_neighbor = [&](Index i, auto&& visit) {
+    if (keeps(i)) neighbours.of(i, visit);
   };
 
 #pragma omp parallel for schedule(static)
@@ -114,12 +128,17 @@ Family build_family(const PointCloud<Dim>& cloud, double horizon) {
       family.inverse_length[b] = 1.0 / xi.norm();
     }
 
-  // Reverse bonds: (j, i) is found by binary search in j's sorted family.
+  // Reverse bonds: (j, i) is found by binary search in j's sorted family (none where j's family
+  // is not kept).
   family.reverse.resize(family.neighbor.size());
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i)
     for (Index b = family.offset[i]; b < family.offset[i + 1]; ++b) {
       Index j = family.neighbor[b];
+      if (!keeps(j)) {
+        family.reverse[b] = -1;
+        continue;
+      }
       auto first = family.neighbor.begin() + family.offset[j];
       auto last = family.neighbor.begin() + family.offset[j + 1];
       family.reverse[b] = static_cast<Index>(std::lower_bound(first, last, i) - family.neighbor.begin());
@@ -127,7 +146,40 @@ Family build_family(const PointCloud<Dim>& cloud, double horizon) {
   return family;
 }
 
-template Family build_family<2>(const PointCloud<2>&, double);
-template Family build_family<3>(const PointCloud<3>&, double);
+template <int Dim>
+FamilyOutline outline_families(const PointCloud<Dim>& cloud, double horizon, const std::vector<int>& owner, int parts) {
+  const Index n = cloud.size();
+  const Neighbours<Dim> neighbours(cloud, horizon);
+  FamilyOutline outline;
+  outline.sizes.assign(n, 0);
+  outline.read_by.assign(parts, {});
+  std::vector<std::vector<std::vector<Index>>> found;  // per thread, per part
+#pragma omp parallel
+  {
+#pragma omp single
+    found.assign(omp_get_num_threads(), std::vector<std::vector<Index>>(parts));
+    auto& mine = found[omp_get_thread_num()];
+#pragma omp for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+      Index count = 0;
+      neighbours.of(i, [&](Index j) {
+        ++count;
+        if (owner[j] != owner[i]) mine[owner[i]].push_back(j);
+      });
+      outline.sizes[i] = count;
+    }
+  }
+  for (int r = 0; r < parts; ++r) {
+    for (auto& thread : found) outline.read_by[r].insert(outline.read_by[r].end(), thread[r].begin(), thread[r].end());
+    std::sort(outline.read_by[r].begin(), outline.read_by[r].end());
+    outline.read_by[r].erase(std::unique(outline.read_by[r].begin(), outline.read_by[r].end()), outline.read_by[r].end());
+  }
+  return outline;
+}
+
+template Family build_family<2>(const PointCloud<2>&, double, const std::vector<unsigned char>*);
+template Family build_family<3>(const PointCloud<3>&, double, const std::vector<unsigned char>*);
+template FamilyOutline outline_families<2>(const PointCloud<2>&, double, const std::vector<int>&, int);
+template FamilyOutline outline_families<3>(const PointCloud<3>&, double, const std::vector<int>&, int);
 
 }  // namespace muppm

@@ -24,7 +24,19 @@ struct Family {
   Index end(Index i) const { return offset[i + 1]; }
 };
 
+// With `kept`, only the points with kept[i] != 0 get their family (the others an empty range), and
+// a bond to a point without one has no reverse (-1): a distributed run's process keeps the bonds
+// of its points and ghosts only (docs/architecture.md, "Distributed runs").
 template <int Dim>
-Family build_family(const PointCloud<Dim>& cloud, double horizon);
+Family build_family(const PointCloud<Dim>& cloud, double horizon, const std::vector<unsigned char>* kept = nullptr);
+
+// What a decomposition needs of the families without storing them: each point's family size, and
+// per part the points outside it that its points' families reach (ascending).
+struct FamilyOutline {
+  std::vector<Index> sizes;
+  std::vector<std::vector<Index>> read_by;
+};
+template <int Dim>
+FamilyOutline outline_families(const PointCloud<Dim>& cloud, double horizon, const std::vector<int>& owner, int parts);
 
 }  // namespace muppm

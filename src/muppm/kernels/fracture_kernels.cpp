@@ -41,7 +41,7 @@ void break_bonds(const PointCloud<Dim>& cloud, const Family& fam, BondState& bon
 
 template <int Dim>
 void break_critical_pairs(const PointCloud<Dim>& cloud, const Family& fam, BondState& bonds, const SolidState<Dim>& s,
-                          const FractureParams& params, Breakage& result) {
+                          const FractureParams& params, Breakage& result, const std::vector<Index>* points) {
   const Index n = fam.points();
   result.reset();
   const auto& critical = result.at_critical;
@@ -49,8 +49,11 @@ void break_critical_pairs(const PointCloud<Dim>& cloud, const Family& fam, BondS
   auto& released = result.released_per_point;
   lost.assign(n, 0);
   released.assign(n, 0.0);
+  const lanes::PointList walked{points, n};
+  const Index count = walked.size();
 #pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
+  for (Index k = 0; k < count; ++k) {
+    const Index i = walked[k];
     if (!s.can_fail[i]) continue;
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
       const Index j = fam.neighbor[b];
@@ -240,17 +243,20 @@ template bool find_critical_points<2>(const Family&, const BondState&, const Sol
 template bool find_critical_points<3>(const Family&, const BondState&, const SolidState<3>&, double, std::vector<unsigned char>&,
                                       const std::vector<Index>*);
 template void break_critical_pairs<2>(const PointCloud<2>&, const Family&, BondState&, const SolidState<2>&,
-                                      const FractureParams&, Breakage&);
+                                      const FractureParams&, Breakage&, const std::vector<Index>*);
 template void break_critical_pairs<3>(const PointCloud<3>&, const Family&, BondState&, const SolidState<3>&,
-                                      const FractureParams&, Breakage&);
+                                      const FractureParams&, Breakage&, const std::vector<Index>*);
 template <int Dim>
-void add_crack_contact(const SolidMesh<Dim>& mesh, double micromodulus, SolidState<Dim>& s, bool with_energy) {
+void add_crack_contact(const SolidMesh<Dim>& mesh, double micromodulus, SolidState<Dim>& s, bool with_energy,
+                       const std::vector<Index>* points) {
   const Family& fam = mesh.family;
   const auto& X = mesh.cloud.position;
   const auto& V = mesh.cloud.volume;
-  const Index n = mesh.cloud.size();
+  const lanes::PointList walked{points, mesh.cloud.size()};
+  const Index count = walked.size();
 #pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
+  for (Index k = 0; k < count; ++k) {
+    const Index i = walked[k];
     Vec<Dim> push = Vec<Dim>::Zero();
     double energy = 0.0;
     for (Index b = fam.begin(i); b < fam.end(i); ++b) {
@@ -267,8 +273,8 @@ void add_crack_contact(const SolidMesh<Dim>& mesh, double micromodulus, SolidSta
   }
 }
 
-template void add_crack_contact<2>(const SolidMesh<2>&, double, SolidState<2>&, bool);
-template void add_crack_contact<3>(const SolidMesh<3>&, double, SolidState<3>&, bool);
+template void add_crack_contact<2>(const SolidMesh<2>&, double, SolidState<2>&, bool, const std::vector<Index>*);
+template void add_crack_contact<3>(const SolidMesh<3>&, double, SolidState<3>&, bool, const std::vector<Index>*);
 
 template <int Dim>
 void update_work_ratio(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, double critical_work) {

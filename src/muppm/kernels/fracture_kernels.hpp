@@ -44,7 +44,7 @@ bool find_critical_points(const Family& family, const BondState& bonds, const So
                           std::vector<unsigned char>& critical, const std::vector<Index>* points = nullptr);
 template <int Dim>
 void break_critical_pairs(const PointCloud<Dim>& cloud, const Family& family, BondState& bonds, const SolidState<Dim>& s,
-                          const FractureParams& params, Breakage& result);
+                          const FractureParams& params, Breakage& result, const std::vector<Index>* points = nullptr);
 
 // Breaks the bonds whose segment X_i X_j crosses a pre-crack; returns the points that lost bonds.
 // Which of them are fractured follows from their damage (update_damage, D_cr), as anywhere else.
@@ -79,7 +79,8 @@ Vec<Dim> broken_bond_direction(const SolidMesh<Dim>& mesh, Index i);
 // both ends (each point sums its own bonds: no races, the same sums at any thread count) and, with
 // `with_energy`, its stored energy to their energy densities.
 template <int Dim>
-void add_crack_contact(const SolidMesh<Dim>& mesh, double micromodulus, SolidState<Dim>& s, bool with_energy);
+void add_crack_contact(const SolidMesh<Dim>& mesh, double micromodulus, SolidState<Dim>& s, bool with_energy,
+                       const std::vector<Index>* points = nullptr);
 
 // The largest W_ij / W_cr over each point's intact bonds: how close the point is to breaking.
 template <int Dim>

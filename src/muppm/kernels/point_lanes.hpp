@@ -92,7 +92,13 @@ template <class Counts>
 // with `only`, the listed points' records (the others' are not read).
 template <int size, class Fill>
 void fill_records(std::vector<double>& records, Index n, Fill fill, const std::vector<Index>* only = nullptr) {
-  records.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(size));
+  // A pass reads only the rows it filled: the records only grow (the passes' rows differ in size),
+  // and the old ones go before the larger are made, so that the two never coexist.
+  const std::size_t needed = static_cast<std::size_t>(n) * static_cast<std::size_t>(size);
+  if (records.size() < needed) {
+    std::vector<double>().swap(records);
+    records.resize(needed);
+  }
   const PointList filled{only, n};
   const Index count = filled.size();
 #pragma omp parallel for schedule(static)

@@ -17,11 +17,12 @@ std::vector<int> block_starts(const std::vector<int>& counts) {
 
 }  // namespace
 
-PointExchange::PointExchange(const Decomposition& d, const Family& family)
-    : rank_(processes::rank()), owned_(d.owned), family_(&family) {
+PointExchange::PointExchange(const Decomposition& d, const Family& family, bool own_families_only)
+    : rank_(processes::rank()), own_families_only_(own_families_only), owned_(d.owned), family_(&family) {
   if (d.ranks != processes::count()) throw std::logic_error("PointExchange: the decomposition is not over this run's processes");
   owns_.assign(d.owner.size(), 0);
   for (Index i : owned()) owns_[i] = 1;
+  owner_ = d.owner;
   for (int r = 0; r < d.ranks; ++r) {
     point_counts_.push_back(static_cast<int>(owned_[r].size()));
     bond_counts_.push_back(static_cast<int>(d.bonds[r]));
@@ -41,6 +42,18 @@ PointExchange::PointExchange(const Decomposition& d, const Family& family)
       if (d.owner[i] == q) g.receive.push_back(i), ++g.receive_counts[q];
   g.send_first = block_starts(g.send_counts);
   g.receive_first = block_starts(g.receive_counts);
+  ghost_bonds_ = g;  // the same points, their bonds' counts
+  const auto bonds_of = [&](const std::vector<Index>& points, const std::vector<int>& first, const std::vector<int>& counts,
+                            std::vector<int>& bond_counts) {
+    for (int r = 0; r < d.ranks; ++r) {
+      bond_counts[r] = 0;
+      for (int k = first[r]; k < first[r] + counts[r]; ++k) bond_counts[r] += d.family_sizes[points[k]];
+    }
+  };
+  bonds_of(g.send, g.send_first, g.send_counts, ghost_bonds_.send_counts);
+  bonds_of(g.receive, g.receive_first, g.receive_counts, ghost_bonds_.receive_counts);
+  ghost_bonds_.send_first = block_starts(ghost_bonds_.send_counts);
+  ghost_bonds_.receive_first = block_starts(ghost_bonds_.receive_counts);
   std::merge(owned().begin(), owned().end(), d.ghosts[rank_].begin(), d.ghosts[rank_].end(), std::back_inserter(local_));
 }
 
@@ -67,16 +80,12 @@ std::vector<Index> PointExchange::mine(const std::vector<Index>& points) const {
   return here;
 }
 
-std::vector<int> PointExchange::owners() const {
-  std::vector<int> owner(owns_.size(), 0);
-  for (int r = 0; r < processes(); ++r)
-    for (Index i : owned_[r]) owner[i] = r;
-  return owner;
-}
+std::vector<int> PointExchange::owners() const { return owner_; }
 
 // As share, a point's bonds at a time (its family's range, contiguous in both).
 void PointExchange::share_bonds(std::vector<double>& values) const {
   if (owned_.size() == 1) return;
+  if (own_families_only_) throw std::logic_error("PointExchange::share_bonds: this process holds its own families only");
   constexpr std::size_t size = sizeof(double);
   buffer_.resize((static_cast<std::size_t>(bond_first_.back()) + static_cast<std::size_t>(bond_counts_.back())) * size);
   const auto copy_blocks = [&](int r, bool pack) {
@@ -92,6 +101,33 @@ void PointExchange::share_bonds(std::vector<double>& values) const {
   processes::gather_blocks(buffer_.data(), size, bond_counts_, bond_first_);
   for (int r = 0; r < static_cast<int>(owned_.size()); ++r)
     if (r != rank_) copy_blocks(r, false);
+}
+
+}  // namespace muppm
+
+namespace muppm {
+
+// The ghosts' bonds (their families' ranges, contiguous in the family) by the ghost lists.
+void PointExchange::share_ghost_bonds(std::vector<double>& values) const {
+  if (owned_.size() == 1) return;
+  const GhostLists& g = ghost_bonds_;
+  const auto bonds_in = [&](const std::vector<int>& counts, const std::vector<int>& first) {
+    return static_cast<std::size_t>(first.back() + counts.back());
+  };
+  std::vector<double> send(bonds_in(g.send_counts, g.send_first)), receive(bonds_in(g.receive_counts, g.receive_first));
+  std::size_t k = 0;
+  for (Index i : g.send)
+    k = static_cast<std::size_t>(std::copy(values.begin() + family_->begin(i), values.begin() + family_->end(i),
+                                           send.begin() + static_cast<std::ptrdiff_t>(k)) -
+                                 send.begin());
+  processes::exchange_blocks(send.data(), g.send_counts, g.send_first, receive.data(), g.receive_counts, g.receive_first,
+                             sizeof(double));
+  k = 0;
+  for (Index i : g.receive) {
+    std::copy_n(receive.begin() + static_cast<std::ptrdiff_t>(k), family_->end(i) - family_->begin(i),
+                values.begin() + family_->begin(i));
+    k += static_cast<std::size_t>(family_->end(i) - family_->begin(i));
+  }
 }
 
 }  // namespace muppm

@@ -5,6 +5,7 @@
 // are those of one process, bit for bit.
 #pragma once
 
+#include <algorithm>
 #include <cstring>
 #include <type_traits>
 #include <vector>
@@ -25,8 +26,10 @@ struct GhostLists {
 
 class PointExchange {
  public:
-  // The decomposition's owners, seen from this process (processes::rank()).
-  PointExchange(const Decomposition& d, const Family& family);
+  // The decomposition's owners, seen from this process (processes::rank()). `own_families_only`:
+  // `family` holds the families of this process's points and ghosts only.
+  PointExchange(const Decomposition& d, const Family& family, bool own_families_only = false);
+  bool own_families_only() const { return own_families_only_; }
 
   const std::vector<Index>& owned() const { return owned_[rank_]; }  // this process's points, ascending
   // This process's points and ghosts, ascending: all that its bond passes read.
@@ -47,19 +50,33 @@ class PointExchange {
   void share_ghosts(Values& values, const GhostLists* lists = nullptr) const;
   // The ghost lists of the points with chosen[point] != 0 (the same choice on every process).
   GhostLists ghosts_among(const std::vector<unsigned char>& chosen) const;
+  // Per point values of the points of `points` (the same ascending list on every process): each
+  // takes its owner's value (a few points' values, e.g. those whose bonds broke in a step).
+  template <class Values>
+  void share_listed(Values& values, const std::vector<Index>& points) const;
   // Per bond values (one element a bond, in the family's order): every bond of a point's family
-  // takes the value the point's owner made.
+  // takes the value the point's owner made. Only where every process holds every family.
   void share_bonds(std::vector<double>& values) const;
+  // Per bond values: the bonds of this process's ghosts take their owners' values (a run whose
+  // processes hold their own points' and their ghosts' families only).
+  void share_ghost_bonds(std::vector<double>& values) const;
+  // Per bond values of the owned points, on process 0 in the order of the whole family (the points
+  // ascending, `family_sizes` bonds each); empty on the others.
+  template <class T>
+  std::vector<T> gather_bonds(const std::vector<T>& values, const std::vector<Index>& family_sizes) const;
 
  private:
   int rank_ = 0;
+  bool own_families_only_ = false;
   std::vector<std::vector<Index>> owned_;  // per process
   std::vector<unsigned char> owns_;        // per point: 1 if this process owns it
+  std::vector<int> owner_;                 // per point: the process that owns it
   std::vector<int> point_counts_, point_first_;
   const Family* family_;  // a point's bonds are its family's range
   std::vector<int> bond_counts_, bond_first_;
   mutable std::vector<unsigned char> buffer_;  // every process's values, process by process
   GhostLists ghosts_;
+  GhostLists ghost_bonds_;  // the ghosts' bonds: counts and starts in bonds, the points' as ghosts_
   std::vector<Index> local_;
   mutable std::vector<unsigned char> send_buffer_;
 };
@@ -101,6 +118,55 @@ void PointExchange::share(Values& values) const {
     for (std::size_t k = 0; k < owned_[r].size(); ++k)
       std::memcpy(exchange_detail::data_of(values[owned_[r][k]]), block(r, k), size);
   }
+}
+
+template <class Values>
+void PointExchange::share_listed(Values& values, const std::vector<Index>& points) const {
+  using T = typename Values::value_type;
+  if (owned_.size() == 1) return;
+  constexpr std::size_t size = exchange_detail::bytes<T>();
+  std::vector<int> counts(owned_.size(), 0);
+  for (Index i : points) ++counts[owner_[i]];
+  std::vector<int> first(counts.size(), 0);
+  for (std::size_t r = 1; r < counts.size(); ++r) first[r] = first[r - 1] + counts[r - 1];
+  buffer_.resize(points.size() * size);
+  std::vector<int> at = first;
+  for (Index i : points)
+    if (owner_[i] == rank_)
+      std::memcpy(buffer_.data() + static_cast<std::size_t>(at[rank_]++) * size, exchange_detail::data_of(values[i]), size);
+  processes::gather_blocks(buffer_.data(), size, counts, first);
+  at = first;
+  for (Index i : points) {
+    const int r = owner_[i];
+    const std::size_t k = static_cast<std::size_t>(at[r]++);
+    if (r != rank_) std::memcpy(exchange_detail::data_of(values[i]), buffer_.data() + k * size, size);
+  }
+}
+
+template <class T>
+std::vector<T> PointExchange::gather_bonds(const std::vector<T>& values, const std::vector<Index>& family_sizes) const {
+  std::vector<int> counts(owned_.size(), 0), first(owned_.size(), 0);
+  for (std::size_t r = 0; r < owned_.size(); ++r)
+    for (Index i : owned_[r]) counts[r] += family_sizes[i];
+  for (std::size_t r = 1; r < counts.size(); ++r) first[r] = first[r - 1] + counts[r - 1];
+  std::vector<T> own;
+  own.reserve(static_cast<std::size_t>(counts[rank_]));
+  for (Index i : owned()) own.insert(own.end(), values.begin() + family_->begin(i), values.begin() + family_->end(i));
+  std::vector<T> by_process(processes::root() ? static_cast<std::size_t>(first.back() + counts.back()) : 0);
+  processes::gather_blocks_to_root(own.data(), counts[rank_], by_process.data(), sizeof(T), counts, first);
+  if (!processes::root()) return {};
+  std::vector<std::size_t> start(family_sizes.size() + 1, 0);  // the whole family's order
+  for (std::size_t i = 0; i < family_sizes.size(); ++i) start[i + 1] = start[i] + static_cast<std::size_t>(family_sizes[i]);
+  std::vector<T> whole(start.back());
+  for (std::size_t r = 0; r < owned_.size(); ++r) {
+    std::size_t k = static_cast<std::size_t>(first[r]);
+    for (Index i : owned_[r]) {
+      std::copy_n(by_process.begin() + static_cast<std::ptrdiff_t>(k), family_sizes[i],
+                  whole.begin() + static_cast<std::ptrdiff_t>(start[i]));
+      k += static_cast<std::size_t>(family_sizes[i]);
+    }
+  }
+  return whole;
 }
 
 template <class Values>

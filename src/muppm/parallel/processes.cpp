@@ -1,6 +1,7 @@
 #include "muppm/parallel/processes.hpp"
 
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <utility>
 
@@ -109,6 +110,28 @@ void gather_blocks([[maybe_unused]] void* buffer, [[maybe_unused]] std::size_t e
 #else
   throw std::logic_error("processes::gather_blocks: several processes without MPI");
 #endif
+}
+
+void gather_blocks_to_root([[maybe_unused]] const void* send, [[maybe_unused]] int count, [[maybe_unused]] void* receive,
+                           [[maybe_unused]] std::size_t element_bytes, [[maybe_unused]] const std::vector<int>& counts,
+                           [[maybe_unused]] const std::vector<int>& first) {
+  if (process_count == 1) {
+    std::memcpy(receive, send, static_cast<std::size_t>(count) * element_bytes);
+    return;
+  }
+#ifdef MUPPM_HAVE_MPI
+  const MPI_Datatype type = element_type(element_bytes);
+  MPI_Gatherv(send, count, type, receive, counts.data(), first.data(), type, 0, MPI_COMM_WORLD);
+#else
+  throw std::logic_error("processes::gather_blocks_to_root: several processes without MPI");
+#endif
+}
+
+long total(long value) {
+#ifdef MUPPM_HAVE_MPI
+  if (process_count > 1) MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+#endif
+  return value;
 }
 
 void exchange_blocks([[maybe_unused]] const void* send, [[maybe_unused]] const std::vector<int>& send_counts,

@@ -5,6 +5,7 @@
 // writes a file. PETSc's solves (distributed_solve.hpp) run on the same processes.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -35,10 +36,32 @@ void wait_for_all();
 // Every process's block of `element_bytes`-sized elements to every process, in place: process r's
 // `counts[r]` elements start at element `first[r]` of `buffer`, which holds them all.
 void gather_blocks(void* buffer, std::size_t element_bytes, const std::vector<int>& counts, const std::vector<int>& first);
+// Each process's `count` elements to process 0, which gets process r's `counts[r]` at element
+// `first[r]` of `receive` (MPI's gather; `receive` is not read on the others).
+void gather_blocks_to_root(const void* send, int count, void* receive, std::size_t element_bytes, const std::vector<int>& counts,
+                           const std::vector<int>& first);
+// The sum of `value` over the processes (every process gets it).
+long total(long value);
 // Each process's blocks to the processes they are for (MPI's all-to-all): `send` holds
 // `send_counts[r]` elements for process r from element `send_first[r]`, and `receive` gets
 // `receive_counts[q]` from process q at `receive_first[q]`.
 void exchange_blocks(const void* send, const std::vector<int>& send_counts, const std::vector<int>& send_first, void* receive,
                      const std::vector<int>& receive_counts, const std::vector<int>& receive_first, std::size_t element_bytes);
 
+// Every process's `values`, one block a process in process order, on every process.
+template <class T>
+std::vector<T> gather_all(const std::vector<T>& values) {
+  std::vector<int> counts(static_cast<std::size_t>(count()), 0), first(counts.size(), 0);
+  counts[static_cast<std::size_t>(rank())] = static_cast<int>(values.size());
+  gather_blocks(counts.data(), sizeof(int), std::vector<int>(counts.size(), 1), [&] {
+    std::vector<int> one(counts.size());
+    for (std::size_t r = 0; r < one.size(); ++r) one[r] = static_cast<int>(r);
+    return one;
+  }());
+  for (std::size_t r = 1; r < counts.size(); ++r) first[r] = first[r - 1] + counts[r - 1];
+  std::vector<T> all(static_cast<std::size_t>(first.back() + counts.back()));
+  std::copy(values.begin(), values.end(), all.begin() + first[static_cast<std::size_t>(rank())]);
+  gather_blocks(all.data(), sizeof(T), counts, first);
+  return all;
+}
 }  // namespace muppm::processes

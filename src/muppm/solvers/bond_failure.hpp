@@ -23,11 +23,14 @@ class BondFailure {
   const FractureParams& params() const { return params_; }
   // Cuts the pre-cracks and counts the bonds they broke; then, once the skeleton's shape tensors
   // follow, bonds_broken(all) sets the damage.
-  void start(const PointCloud<Dim>& cloud, const Family& family, BondState& bonds, SolidState<Dim>& s);
+  void start(const PointCloud<Dim>& cloud, const Family& family, BondState& bonds, SolidState<Dim>& s,
+             const PointExchange* exchange = nullptr);
   // Breaks the bonds whose work reached W_cr; the points that lost bonds (empty: none broke).
   // Distributed (`exchange`): each process holds its own bonds' work only (the force pass's); the
   // processes look for critical points among their own, and only a step that has one anywhere
-  // shares the work and the flags before the pairs break (on every process alike).
+  // shares the work and the flags before the pairs break (on every process alike). With its own
+  // families only, a process breaks its own points' bonds after the ghosts' work and flags came,
+  // and the processes' broken points are gathered: the list is the whole body's.
   const std::vector<Index>& advance(const PointCloud<Dim>& cloud, const Family& family, BondState& bonds,
                                     const SolidState<Dim>& s, const PointExchange* exchange = nullptr);
   // The damage (47) of the listed points (null: every point), after their shape tensors.

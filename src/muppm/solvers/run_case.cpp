@@ -338,8 +338,11 @@ class Runner {
     const auto [fewest, most] = std::minmax_element(exchange.point_counts().begin(), exchange.point_counts().end());
     log_.push_back(
         fmt::format("processes {} (MPI): the bond passes split by recursive bisection, {}-{} points "
-                    "each; every process holds the whole state, the first writes the files",
-                    exchange.processes(), *fewest, *most));
+                    "each; every process holds every point's state and {}, the first writes the files",
+                    exchange.processes(), *fewest, *most,
+                    exchange.own_families_only() ? "the bonds of its own points and ghosts only" : "every bond"));
+    log_.push_back(
+        fmt::format("bonds held by the first process: {} of the body's {}", sim_.family().bonds(), sim_.total_bonds()));
   }
 
   void describe_skeleton() {
@@ -356,8 +359,8 @@ class Runner {
     log_.push_back(fmt::format("spacing {:.6g} m; horizon {:.6g} m ({:.4g} spacings){}", case_.spacing, case_.horizon,
                                case_.horizon / case_.spacing,
                                Dim == 2 ? fmt::format("; thickness {:.6g} m", case_.thickness) : ""));
-    log_.push_back(fmt::format("bonds: {} directed ({:.1f} per point)", sim_.family().bonds(),
-                               double(sim_.family().bonds()) / sim_.cloud().size()));
+    log_.push_back(fmt::format("bonds: {} directed ({:.1f} per point)", sim_.total_bonds(),
+                               double(sim_.total_bonds()) / sim_.cloud().size()));
     log_.push_back(
         fmt::format("material {}: lambda {:.6g} Pa, mu {:.6g} Pa (E {:.6g} Pa, nu {:.4g}), mu_c {:.6g} Pa, l {:.6g} m, G {:.4g}",
                     m.model, m.lambda, m.shear, m.youngs(), m.poisson(), m.cosserat_shear, m.cosserat_length, m.stabilization));
@@ -451,16 +454,22 @@ class Runner {
     summary.steps = steps;
     summary.loop_seconds = loop_seconds;
     summary.points = static_cast<std::size_t>(sim_.cloud().size());
-    summary.bonds = sim_.family().bonds();
+    summary.bonds = sim_.total_bonds();
     summary.bond_steps_per_second = summary.bonds * static_cast<double>(summary.steps) / std::max(summary.loop_seconds, 1e-12);
     log_.push_back(fmt::format("time loop: {} steps in {:.3f} s ({:.1f} steps/s)", summary.steps, summary.loop_seconds,
                                summary.steps / std::max(summary.loop_seconds, 1e-12)));
     log_.push_back(
         fmt::format("bond-steps per second: {:.4e} ({} directed bonds)", summary.bond_steps_per_second, summary.bonds));
     summary.peak_memory_bytes = peak_resident_bytes();
-    log_.push_back(fmt::format("peak memory: {:.1f} MiB ({:.1f} B per directed bond, points and output included)",
-                               summary.peak_memory_bytes / 1048576.0,
-                               summary.peak_memory_bytes / std::max<double>(1.0, static_cast<double>(summary.bonds))));
+    if (processes::count() > 1) {  // the largest process's, in MiB
+      const double most = 1048576.0 * processes::largest(static_cast<int>(std::ceil(summary.peak_memory_bytes / 1048576.0)));
+      log_.push_back(
+          fmt::format("peak memory of the largest of the {} processes: {:.0f} MiB ({:.1f} B per directed bond of the body)",
+                      processes::count(), most / 1048576.0, most / std::max<double>(1.0, static_cast<double>(summary.bonds))));
+    } else
+      log_.push_back(fmt::format("peak memory: {:.1f} MiB ({:.1f} B per directed bond, points and output included)",
+                                 summary.peak_memory_bytes / 1048576.0,
+                                 summary.peak_memory_bytes / std::max<double>(1.0, static_cast<double>(summary.bonds))));
     if (const auto* fluid = sim_.fluid(); fluid && explicit_fluid_steps())
       log_.push_back(
           fmt::format("fluid: at most {} explicit sub-steps per coupling step (last step {}; stable fluid step then {:.6g} s)",

@@ -29,11 +29,41 @@ PoreWaterSetup pore_water_setup(const Case& c) {
   return s;
 }
 
+namespace {
+
+// Several processes (mpirun): the decomposition of the points over them.
+template <int Dim>
+Decomposition decompose_over_processes(const PointCloud<Dim>& cloud, double horizon) {
+  if (processes::count() == 1) return {};
+  try {
+    return decompose(cloud, horizon, processes::count());
+  } catch (const Error& e) {  // its message names muppm check's --ranks; mpirun asked for these processes
+    const std::string why = e.what();
+    throw Error(fmt::format("mpirun -n {}{}", processes::count(), why.substr(why.find(':'))));
+  }
+}
+
+// The families a process builds: every point's, or (own families only) its points' and ghosts'.
+template <int Dim>
+Family families_of(const PointCloud<Dim>& cloud, double horizon, const Decomposition& d, bool own_only) {
+  if (!own_only) return build_family<Dim>(cloud, horizon);
+  std::vector<unsigned char> kept(cloud.size(), 0);
+  for (Index i : d.owned[processes::rank()]) kept[i] = 1;
+  for (Index i : d.ghosts[processes::rank()]) kept[i] = 1;
+  return build_family<Dim>(cloud, horizon, &kept);
+}
+
+}  // namespace
+
 template <int Dim>
 Simulation<Dim>::Simulation(const Case& c)
     : case_(c),
       cloud_(generate_points<Dim>(c.grid())),
-      family_(build_family<Dim>(cloud_, c.horizon)),
+      decomposition_(decompose_over_processes(cloud_, c.horizon)),
+      // The water's passes (the fracture flow, the bulk's system, the crack widths it reads)
+      // still read every family.
+      own_families_only_(processes::count() > 1 && !c.fluid.enabled),
+      family_(families_of(cloud_, c.horizon, decomposition_, own_families_only_)),
       bonds_(family_, c.fracture.enabled),
       // Where bonds can break every step's force pass counts the bond work, which takes each
       // bond's whole traction; the split sums would change the results' last bits at the steps
@@ -61,6 +91,7 @@ Simulation<Dim>::Simulation(const Case& c)
   compute_shape_tensors(mesh(), state_);  // intact families: sets the reference lambda_min
   set_up_fracture();
   compute_shape_tensors(mesh(), state_);
+  share_shape_tensors(nullptr);
   if (c.fluid.enabled) set_up_fluid();
   refresh(true);
   choose_time_step();
@@ -225,13 +256,58 @@ void Simulation<Dim>::set_up_mirrors() {
 template <int Dim>
 void Simulation<Dim>::distribute() {
   if (processes::count() == 1) return;
-  try {
-    exchange_.emplace(decompose(cloud_, family_, processes::count()), family_);
-  } catch (const Error& e) {  // its message names muppm check's --ranks; mpirun asked for these processes
-    const std::string why = e.what();
-    throw Error(fmt::format("mpirun -n {}{}", processes::count(), why.substr(why.find(':'))));
-  }
+  exchange_.emplace(decomposition_, family_, own_families_only_);
   skeleton_.distribute(&*exchange_, case_.fluid.enabled);
+}
+
+template <int Dim>
+void Simulation<Dim>::share_shape_tensors(const std::vector<Index>* listed) {
+  if (!own_families_only_) return;
+  const auto share = [&](auto& values) { listed ? exchange_->share_listed(values, *listed) : exchange_->share(values); };
+  share(state_.shape), share(state_.shape_inv), share(state_.shape_weighted), share(state_.shape_ok);
+  share(state_.first_moment), share(state_.first_moment_weighted), share(state_.shape_min_initial);
+}
+
+template <int Dim>
+void Simulation<Dim>::share_fracture_state(const std::vector<Index>* listed) {
+  if (!own_families_only_) return;
+  const auto share = [&](auto& values) { listed ? exchange_->share_listed(values, *listed) : exchange_->share(values); };
+  share(state_.damage), share(state_.fractured);
+}
+
+template <int Dim>
+void Simulation<Dim>::share_whole_state() {
+  share_bond_work();
+  skeleton_.complete(state_, mirrors_);
+  if (!own_families_only_) return;
+  const std::vector<Index>& sizes = decomposition_.family_sizes;
+  whole_bonds_.intact = exchange_->gather_bonds(bonds_.intact, sizes);
+  whole_bonds_.solid = exchange_->gather_bonds(bonds_.solid, sizes);
+  whole_bonds_.work = exchange_->gather_bonds(bonds_.work, sizes);
+}
+
+template <int Dim>
+void Simulation<Dim>::keep_own_bonds() {
+  const std::vector<Index>& sizes = decomposition_.family_sizes;
+  std::size_t start = 0;
+  for (Index i = 0; i < cloud_.size(); ++i) {
+    const Index own = family_.begin(i), count = family_.end(i) - own;
+    if (count == sizes[i]) {  // a point this process keeps the family of
+      std::copy_n(whole_bonds_.intact.begin() + start, count, bonds_.intact.begin() + own);
+      std::copy_n(whole_bonds_.solid.begin() + start, count, bonds_.solid.begin() + own);
+      if (!bonds_.work.empty()) std::copy_n(whole_bonds_.work.begin() + start, count, bonds_.work.begin() + own);
+    }
+    start += static_cast<std::size_t>(sizes[i]);
+  }
+  whole_bonds_ = BondState{};
+}
+
+template <int Dim>
+std::size_t Simulation<Dim>::total_bonds() const {
+  if (!own_families_only_) return family_.bonds();
+  std::size_t total = 0;
+  for (Index size : decomposition_.family_sizes) total += static_cast<std::size_t>(size);
+  return total;
 }
 
 template <int Dim>
@@ -339,8 +415,9 @@ void Simulation<Dim>::set_up_fracture() {
     state_.can_fail[i] = fails ? 1 : 0;
   }
   for (const MirrorPair& m : cloud_.mirrors) state_.can_fail[m.point] = state_.can_fail[m.image];  // as its image
-  failure_.start(cloud_, family_, bonds_, state_);
+  failure_.start(cloud_, family_, bonds_, state_, exchange());
   failure_.bonds_broken(mesh(), state_, nullptr);
+  share_fracture_state(nullptr);
   mirror_fracture_into_layers();
 }
 
@@ -351,8 +428,16 @@ template <int Dim>
 void Simulation<Dim>::fracture_update() {
   const std::vector<Index>& broken = failure_.advance(cloud_, family_, bonds_, state_, exchange());
   if (broken.empty()) return;
-  compute_shape_tensors(mesh(), state_, &broken);
-  failure_.bonds_broken(mesh(), state_, &broken);
+  if (own_families_only_) {  // the owners make their points' shape tensors and damage
+    const std::vector<Index> mine = exchange_->mine(broken);
+    compute_shape_tensors(mesh(), state_, &mine);
+    failure_.bonds_broken(mesh(), state_, &mine);
+    share_shape_tensors(&broken);
+    share_fracture_state(&broken);
+  } else {
+    compute_shape_tensors(mesh(), state_, &broken);
+    failure_.bonds_broken(mesh(), state_, &broken);
+  }
   mirror_fracture_into_layers();
   if (fluid_) fluid_->bonds_broken(broken);
 }
@@ -361,6 +446,7 @@ template <int Dim>
 void Simulation<Dim>::choose_time_step() {
   stable_ = stable_time_step(mesh(), case_.material, skeleton_.stabilization(), case_.horizon,
                              fluid_ ? fluid_->undrained_modulus() : 0.0);
+  if (own_families_only_) stable_ = smallest_over_processes(stable_);  // each has its points' limits
   double limit = stable_.value();
   if (case_.time.quasi_static) {
     limit = quasi_static_.scale_masses(*case_.time.step, limit, case_.time.safety, case_.time.mass_scaling, case_.time.damping,

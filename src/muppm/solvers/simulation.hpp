@@ -10,7 +10,10 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <type_traits>
 
+#include "muppm/core/archive.hpp"
+#include "muppm/discretization/decomposition.hpp"
 #include "muppm/discretization/family.hpp"
 #include "muppm/discretization/point_cloud.hpp"
 #include "muppm/fields/bond_state.hpp"
@@ -77,16 +80,17 @@ class Simulation {
   const PointExchange* exchange() const { return exchange_ ? &*exchange_ : nullptr; }
   // Distributed: every bond's work on every process (each holds its own bonds' between steps that
   // break none; the bond-work ratio and the checkpoint read them all). Every process calls it.
+  // With its own families only a process's bonds are current where it reads them.
   void share_bond_work() {
-    if (exchange_ && failure_.enabled()) exchange_->share_bonds(bonds_.work);
+    if (exchange_ && failure_.enabled() && !own_families_only_) exchange_->share_bonds(bonds_.work);
   }
   // Distributed: the whole state on every process, as the checkpoint holds it (a step without
   // the energies leaves other processes' points' deformation and stresses behind,
-  // Skeleton::deform; a snapshot piece holds the process's own points). Every process calls it.
-  void share_whole_state() {
-    share_bond_work();
-    skeleton_.complete(state_, mirrors_);
-  }
+  // Skeleton::deform; a snapshot piece holds the process's own points); with own families only,
+  // the whole bond state on process 0. Every process calls it.
+  void share_whole_state();
+  // Directed bonds of the whole body (a process with its own families only holds fewer).
+  std::size_t total_bonds() const;
   const BondState& bonds() const { return bonds_; }
   bool fracture_enabled() const { return failure_.enabled(); }
   const PoreFluid<Dim>* fluid() const { return fluid_.get(); }
@@ -98,11 +102,13 @@ class Simulation {
     share_bond_work();
     update_crack_width();
     muppm::update_work_ratio(mesh(), state_, failure_.params().critical_work);
+    if (own_families_only_) exchange_->share(state_.work_ratio);
   }
   SolidMesh<Dim> mesh() const { return {cloud_, family_, bonds_}; }
   // The crack width (49) or (49') at the current state, by the case's rule.
   void update_crack_width() {
     muppm::update_crack_width(mesh(), state_, failure_.params().normal_opening);
+    if (own_families_only_) exchange_->share(state_.crack_width);
     mirror_fracture_into_layers();
   }
   double dt() const { return dt_; }
@@ -126,7 +132,15 @@ class Simulation {
   // constructor rebuilds from the case (points, families, loads, mirrors) is not in it.
   template <class Archive>
   void checkpoint(Archive& ar) {
-    ar("state", state_), ar("bonds", bonds_), ar("dt", dt_), ar("time", time_), ar("steps_done", steps_done_);
+    ar("state", state_);
+    if (!own_families_only_)
+      ar("bonds", bonds_);
+    else if constexpr (std::is_same_v<Archive, ArchiveReader>) {
+      ar("bonds", whole_bonds_);  // the whole family's order
+      keep_own_bonds();
+    } else
+      ar("bonds", whole_bonds_);  // process 0's, after share_whole_state
+    ar("dt", dt_), ar("time", time_), ar("steps_done", steps_done_);
     ar("work", work_), ar("failure", failure_), ar("reference_started", reference_started_);
     ar("quasi_static", quasi_static_);
     if (fluid_) ar("fluid", *fluid_);
@@ -138,6 +152,11 @@ class Simulation {
 
  private:
   void check_regions() const;
+  // Own families only: the owners' shape tensors (17) and fracture state (47) of the listed points
+  // (null: every point) on every process.
+  void share_shape_tensors(const std::vector<Index>* listed);
+  void share_fracture_state(const std::vector<Index>* listed);
+  void keep_own_bonds();  // whole_bonds_ (the checkpoint's) into this process's families
   void detach_traction_free_layers();
   // A traction-free layer (no skeleton, §7) takes its image's fracture state and crack width, so
   // that a crack which reaches a drained face drains into its layer; a symmetry layer its image's
@@ -168,8 +187,13 @@ class Simulation {
 
   Case case_;
   PointCloud<Dim> cloud_;
+  Decomposition decomposition_;  // several processes: the points' owners and ghosts
+  // Several processes in a dry run: each holds the families (and bond state) of its own points
+  // and its ghosts only; every per-point value made from bonds is its owner's (share_* below).
+  bool own_families_only_ = false;
   Family family_;
   BondState bonds_;
+  BondState whole_bonds_;  // own families only: the checkpoint's whole bond state (process 0; a restart's)
   SolidState<Dim> state_;
   Skeleton<Dim> skeleton_;
   std::optional<PointExchange> exchange_;  // several processes: the bond passes are split over them

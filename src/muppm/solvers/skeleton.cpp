@@ -99,11 +99,13 @@ void Skeleton<Dim>::add_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& s, b
   const std::vector<Index>* all_here = exchange_ ? &exchange_->owned() : nullptr;
   compute_internal_forces(mesh, stab_, s, with_energy, work_step, sums_, work_step ? all_here : &forced_here_,
                           exchange_ ? &exchange_->local() : nullptr);
+  // (50) at the points whose forces the process makes, from their own bonds (a process may hold
+  // its own points' families only).
+  if (contact_) add_crack_contact(mesh, contact_micromodulus_, s, with_energy, all_here);
   if (exchange_) {
     exchange_->share(s.force), exchange_->share(s.moment);
     if (with_energy) exchange_->share(s.energy_density);  // the bond work stays each process's (BondFailure::advance)
   }
-  if (contact_) add_crack_contact(mesh, contact_micromodulus_, s, with_energy);  // (50)
   if (with_energy) store_energy_density(s);
 }
 

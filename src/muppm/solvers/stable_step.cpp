@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
+
+#include "muppm/parallel/processes.hpp"
 
 namespace muppm {
 
@@ -40,6 +43,20 @@ StableStep stable_time_step(const SolidMesh<Dim>& mesh, const MaterialSpec& m, c
     }
   }
   return result;
+}
+
+StableStep smallest_over_processes(const StableStep& mine) {
+  StableStep least = mine;
+  const auto better = [](double value, Index point, double best, Index best_point) {
+    return value < best || (value == best && point >= 0 && (best_point < 0 || point < best_point));
+  };
+  for (const StableStep& other : processes::gather_all(std::vector<StableStep>{mine})) {
+    if (better(other.translation, other.translation_point, least.translation, least.translation_point))
+      least.translation = other.translation, least.translation_point = other.translation_point;
+    if (better(other.rotation, other.rotation_point, least.rotation, least.rotation_point))
+      least.rotation = other.rotation, least.rotation_point = other.rotation_point;
+  }
+  return least;
 }
 
 template StableStep stable_time_step<2>(const SolidMesh<2>&, const MaterialSpec&, const Stabilization&, double, double);

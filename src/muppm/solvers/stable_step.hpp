@@ -20,4 +20,8 @@ template <int Dim>
 StableStep stable_time_step(const SolidMesh<Dim>& mesh, const MaterialSpec& material, const Stabilization& stab, double horizon,
                             double undrained_modulus = 0.0);
 
+// The smallest limits over the processes of a distributed run, each of which made them for its
+// own points (the lowest point id among equal limits, as one process finds them).
+StableStep smallest_over_processes(const StableStep& mine);
+
 }  // namespace muppm
