@@ -14,6 +14,12 @@ rank_lines() { awk '$1 ~ /^[0-9]+$/ && NF >= 5'; }
 points=$("$muppm" check "$dir/base.yaml" --ranks 1 | rank_lines | awk '{print $2}')
 sum=$(echo "$text" | rank_lines | awk '{s += $2} END {print s}')
 [ -n "$points" ] && [ "$sum" -eq "$points" ] || { echo "FAIL: the ranks own $sum points, the case has $points"; exit 1; }
+# A rank holds its own bonds and its ghosts' families: more than its own where it has ghosts, all
+# of them alone.
+echo "$text" | rank_lines | awk '$4 > 0 && $6 <= $3 { bad = 1 } END { exit bad }' ||
+  { echo "FAIL: a rank with ghosts holds no more bonds than its own"; exit 1; }
+"$muppm" check "$dir/base.yaml" --ranks 1 | rank_lines | awk '$3 != $6 { bad = 1 } END { exit bad }' ||
+  { echo "FAIL: one rank does not hold exactly the body's bonds"; exit 1; }
 err=$(mktemp); coarse=$(mktemp --suffix=.yaml)
 trap 'rm -f "$err" "$coarse"' EXIT
 for bad in 0 $((points + 1)); do

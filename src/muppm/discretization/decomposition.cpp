@@ -125,25 +125,29 @@ Decomposition decompose(const PointCloud<Dim>& cloud, double horizon, int ranks)
 std::string describe_decomposition(const Decomposition& d) {
   const int shown = std::min(d.ranks, 16);  // the first ranks in full, then the totals
   std::string text = fmt::format("decomposition: {} rank(s), recursive coordinate bisection by point count\n", d.ranks);
-  text += "  rank   points      bonds   ghosts  ghosts/point  receives from\n";
+  text += "  rank   points      bonds   ghosts  ghosts/point  bonds held  receives from\n";
   std::size_t points = 0, bonds = 0, ghosts = 0, messages = 0;
-  std::size_t min_points = d.owned[0].size(), max_points = 0, max_bonds = 0;
+  std::size_t min_points = d.owned[0].size(), max_points = 0, max_bonds = 0, max_held = 0;
   for (int r = 0; r < d.ranks; ++r) {
     const std::size_t own = d.owned[r].size(), ghost = d.ghosts[r].size();
     points += own, bonds += d.bonds[r], ghosts += ghost, messages += d.sources[r].size();
     min_points = std::min(min_points, own), max_points = std::max(max_points, own);
     max_bonds = std::max(max_bonds, d.bonds[r]);
+    std::size_t held = d.bonds[r];  // a dry run's process holds its ghosts' families too
+    for (Index j : d.ghosts[r]) held += static_cast<std::size_t>(d.family_sizes[j]);
+    max_held = std::max(max_held, held);
     if (r < shown)
-      text += fmt::format("  {:4d} {:8d} {:10d} {:8d} {:13.3f}  {} rank(s)\n", r, own, d.bonds[r], ghost,
-                          double(ghost) / double(own), d.sources[r].size());
+      text += fmt::format("  {:4d} {:8d} {:10d} {:8d} {:13.3f} {:11d}  {} rank(s)\n", r, own, d.bonds[r], ghost,
+                          double(ghost) / double(own), held, d.sources[r].size());
   }
   if (shown < d.ranks) text += fmt::format("  ... {} more\n", d.ranks - shown);
   const double mean_points = double(points) / d.ranks, mean_bonds = double(bonds) / d.ranks;
   text += fmt::format(
       "points per rank {} .. {} (max / mean {:.4f}), bonds per rank max / mean {:.4f}; ghosts {} ({:.3f} per owned point); "
-      "{} message(s) per exchange",
+      "{} message(s) per exchange; a dry run's process holds at most {} bonds ({:.3f} of the body's: its own points' "
+      "and its ghosts' families)",
       min_points, max_points, double(max_points) / mean_points, double(max_bonds) / mean_bonds, ghosts,
-      double(ghosts) / double(points), messages);
+      double(ghosts) / double(points), messages, max_held, double(max_held) / double(bonds));
   return text;
 }
 

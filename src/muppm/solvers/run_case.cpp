@@ -799,7 +799,7 @@ namespace {
 template <int Dim>
 std::string check_in(const Case& c, std::optional<int> ranks) {
   const Simulation<Dim> sim(c);
-  return ranks ? describe_decomposition(decompose(sim.cloud(), sim.family(), *ranks)) : std::string();
+  return ranks ? describe_decomposition(decompose(sim.cloud(), c.horizon, *ranks)) : std::string();
 }
 
 }  // namespace
