@@ -165,6 +165,11 @@ if(MUPPM_HAVE_MPI)
   add_test(NAME mpi.restart_dry_at_another_process_count
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/restart_ranks.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:vtu_join>
                    ${CMAKE_CURRENT_SOURCE_DIR}/mpi/fracture_3d_free.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi-restart-dry 50)
+  # Without fracture (no bond work kept) and with a symmetry face's mirrors: the checkpoint's
+  # bonds are gathered from processes that hold their own points' and ghosts' families only.
+  add_test(NAME mpi.restart_dry_elastic_at_another_process_count
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/restart_ranks.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:vtu_join>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/mpi/elastic_symmetric_3d.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi-restart-elastic 57)
   if(MUPPM_HAVE_PETSC)
     add_test(NAME mpi.petsc_bulk_processes
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/petsc_bulk.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE} ${PY}
@@ -175,7 +180,8 @@ if(MUPPM_HAVE_MPI)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/too_many_processes.sh ${MUPPM_BIN} ${MPIEXEC_EXECUTABLE}
                    ${CMAKE_CURRENT_SOURCE_DIR}/mpi/two_points.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi-too-many)
   set_tests_properties(mpi.rank_identity_dry_fracture_3d mpi.rank_identity_dry_elastic mpi.rank_identity_coupled mpi.rank_identity_hydraulic
-                       mpi.restart_at_another_process_count mpi.restart_dry_at_another_process_count mpi.too_many_processes_refused
+                       mpi.restart_at_another_process_count mpi.restart_dry_at_another_process_count
+                       mpi.restart_dry_elastic_at_another_process_count mpi.too_many_processes_refused
                        PROPERTIES LABELS mpi PROCESSORS 2 ENVIRONMENT OMP_NUM_THREADS=1)
   # V4, V7, V8 and V11 with 2 processes, against their own tolerances (make validate: ctest -L
   # mpi_validate; make test leaves them out, they take 4 minutes). muppm-2-processes is muppm

@@ -145,6 +145,7 @@ void PointExchange::share_listed(Values& values, const std::vector<Index>& point
 
 template <class T>
 std::vector<T> PointExchange::gather_bonds(const std::vector<T>& values, const std::vector<Index>& family_sizes) const {
+  if (values.empty()) return {};  // a state the run does not keep (the bond work without fracture), on every process
   std::vector<int> counts(owned_.size(), 0), first(owned_.size(), 0);
   for (std::size_t r = 0; r < owned_.size(); ++r)
     for (Index i : owned_[r]) counts[r] += family_sizes[i];

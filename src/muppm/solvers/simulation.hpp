@@ -138,8 +138,10 @@ class Simulation {
     else if constexpr (std::is_same_v<Archive, ArchiveReader>) {
       ar("bonds", whole_bonds_);  // the whole family's order
       keep_own_bonds();
-    } else
-      ar("bonds", whole_bonds_);  // process 0's, after share_whole_state
+    } else {
+      ar("bonds", whole_bonds_);   // process 0's, after share_whole_state
+      whole_bonds_ = BondState{};  // the archive holds them now
+    }
     ar("dt", dt_), ar("time", time_), ar("steps_done", steps_done_);
     ar("work", work_), ar("failure", failure_), ar("reference_started", reference_started_);
     ar("quasi_static", quasi_static_);
