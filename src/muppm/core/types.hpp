@@ -3,6 +3,9 @@
 
 #include <Eigen/Dense>
 #include <cstdint>
+#include <memory>
+#include <new>
+#include <utility>
 #include <vector>
 
 namespace muppm {
@@ -28,6 +31,27 @@ using RotMat = Eigen::Matrix<double, DimTraits<Dim>::rot, Dim>;
 
 template <class T>
 using Array = std::vector<T, Eigen::aligned_allocator<T>>;
+
+// An allocator whose new elements are left uninitialised: for a buffer each of whose rows is
+// written before it is read, so that the rows a process never fills are never touched and the
+// system never maps their pages (a distributed run fills its points' and ghosts' rows only).
+template <class T>
+struct UninitialisedAllocator : std::allocator<T> {
+  using value_type = T;
+  UninitialisedAllocator() = default;
+  template <class U>
+  UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+// The passes' neighbour records (kernels/point_lanes.hpp).
+using RecordBuffer = std::vector<double, UninitialisedAllocator<double>>;
 
 // theta x xi. 2-D: theta is the out-of-plane component, theta x xi = theta (-xi_y, xi_x)
 // (formulation.md §1).

@@ -64,7 +64,7 @@ struct SolidState {
   // Scratch of the lane loops (kernels/point_lanes.hpp), the skeleton's and the water's: each
   // point's neighbour record, rebuilt by every pass that reads it; not state, not checkpointed
   // (mutable: a pass that reads the skeleton only still needs it).
-  mutable std::vector<double> neighbour_records;
+  mutable RecordBuffer neighbour_records;
 
   // Every array, for checkpoint and restart (core/archive.hpp).
   template <class Archive>

@@ -145,13 +145,13 @@ struct GradientRecord {
 // family's order with the scalar loop's operations.
 template <int Dim>
 void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, FluidState<Dim>& f,
-                                std::vector<double>* scratch, const std::vector<Index>* points) {
+                                RecordBuffer* scratch, const std::vector<Index>* points) {
   using lanes::Pack;
   using Rec = GradientRecord<Dim>;
   constexpr int W = lanes::width;
   const auto [X, V, fam, n] = point_loop(mesh);
-  std::vector<double> local;
-  std::vector<double>& records = scratch ? *scratch : local;
+  RecordBuffer local;
+  RecordBuffer& records = scratch ? *scratch : local;
   lanes::fill_records<Rec::size>(records, n, [&](Index i, double* r) {
     std::copy_n(X[i].data(), Dim, r + Rec::x);
     r[Rec::volume] = V[i];
@@ -216,14 +216,14 @@ struct FlowRecord {
 // Four points at a time, one per lane (kernels/point_lanes.hpp).
 template <int Dim>
 void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
-                        FluidState<Dim>& f, std::vector<double>* scratch, const std::vector<Index>* points) {
+                        FluidState<Dim>& f, RecordBuffer* scratch, const std::vector<Index>* points) {
   using lanes::Pack;
   using Rec = FlowRecord<Dim>;
   constexpr int W = lanes::width;
   const auto [X, V, fam, n] = point_loop(mesh);
   const double half_g = 0.5 * stab.G;
-  std::vector<double> local;
-  std::vector<double>& records = scratch ? *scratch : local;
+  RecordBuffer local;
+  RecordBuffer& records = scratch ? *scratch : local;
   lanes::fill_records<Rec::size>(records, n, [&](Index i, double* r) {
     // q_i . K_i^-1 xi = (K_i^-T q_i) . xi: the matrix product once per point, not twice per bond.
     const Vec<Dim> flux_shape = f.shape_inv[i].transpose() * f.flux[i];
@@ -493,7 +493,7 @@ void compute_pore_forces(const SolidMesh<Dim>& mesh, const FluidState<Dim>& f, c
   // so no bulk term). Broken bonds carry the crack's pressure (9) with K^p, so a pressurised
   // crack pushes its faces apart.
   crack_pressure_seen(mesh, f, crack);
-  std::vector<double>& records = solid.neighbour_records;                    // the lane loops' scratch
+  RecordBuffer& records = solid.neighbour_records;                           // the lane loops' scratch
   auto bulk_load = [&](Index i) { return solid.shape_ok[i] && !f.dry[i]; };  // a point without one has none
   bool bulk_loaded = false;                                                  // does any point carry a bulk load?
 #pragma omp parallel for schedule(static) reduction(|| : bulk_loaded)
@@ -609,16 +609,16 @@ template void update_fluid_constitutive<3>(const FluidSpec&, const FluidContext<
                                            std::vector<double>*);
 template void compute_fracture_norm<2>(const SolidMesh<2>&, FluidState<2>&);
 template void compute_fracture_norm<3>(const SolidMesh<3>&, FluidState<3>&);
-template void compute_potential_gradient<2>(const SolidMesh<2>&, const FluidContext<2>&, FluidState<2>&, std::vector<double>*,
+template void compute_potential_gradient<2>(const SolidMesh<2>&, const FluidContext<2>&, FluidState<2>&, RecordBuffer*,
                                             const std::vector<Index>*);
-template void compute_potential_gradient<3>(const SolidMesh<3>&, const FluidContext<3>&, FluidState<3>&, std::vector<double>*,
+template void compute_potential_gradient<3>(const SolidMesh<3>&, const FluidContext<3>&, FluidState<3>&, RecordBuffer*,
                                             const std::vector<Index>*);
 template void complete_layer_gradients<2>(const FluidContext<2>&, const std::vector<MirrorPair>&, FluidState<2>&);
 template void complete_layer_gradients<3>(const FluidContext<3>&, const std::vector<MirrorPair>&, FluidState<3>&);
 template void compute_bulk_rates<2>(const SolidMesh<2>&, const FlowStabilization&, const FluidContext<2>&, FluidState<2>&,
-                                    std::vector<double>*, const std::vector<Index>*);
+                                    RecordBuffer*, const std::vector<Index>*);
 template void compute_bulk_rates<3>(const SolidMesh<3>&, const FlowStabilization&, const FluidContext<3>&, FluidState<3>&,
-                                    std::vector<double>*, const std::vector<Index>*);
+                                    RecordBuffer*, const std::vector<Index>*);
 template void compute_fracture_rates<2>(const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&, FluidState<2>&);
 template void compute_fracture_rates<3>(const SolidMesh<3>&, const FluidContext<3>&, const std::vector<Index>&, FluidState<3>&);
 template void finish_fracture_step<2>(const SolidMesh<2>&, const FluidContext<2>&, const std::vector<Index>&, FluidState<2>&);

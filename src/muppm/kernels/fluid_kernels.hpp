@@ -62,7 +62,7 @@ void compute_fracture_norm(const SolidMesh<Dim>& mesh, FluidState<Dim>& f);
 // others' are left as they are.
 template <int Dim>
 void compute_potential_gradient(const SolidMesh<Dim>& mesh, const FluidContext<Dim>& ctx, FluidState<Dim>& f,
-                                std::vector<double>* scratch = nullptr, const std::vector<Index>* points = nullptr);
+                                RecordBuffer* scratch = nullptr, const std::vector<Index>* points = nullptr);
 
 // The layers' potential gradient and flux from the body's (§7), after compute_potential_gradient:
 // a reflected pressure face's point carries the odd reflection of its image's pressure, so its
@@ -79,7 +79,7 @@ void complete_layer_gradients(const FluidContext<Dim>& ctx, const std::vector<Mi
 // only; the others' are left as they are.
 template <int Dim>
 void compute_bulk_rates(const SolidMesh<Dim>& mesh, const FlowStabilization& stab, const FluidContext<Dim>& ctx,
-                        FluidState<Dim>& f, std::vector<double>* scratch = nullptr, const std::vector<Index>* points = nullptr);
+                        FluidState<Dim>& f, RecordBuffer* scratch = nullptr, const std::vector<Index>* points = nullptr);
 
 // dp_f/dt of (13) (without the opening term, see open_fractures) and the exchange Q_s (14) at the
 // listed points with a fracture space, the bulk pressure held.

@@ -91,12 +91,12 @@ template <class Counts>
 // Each point's record of `size` doubles (a constant), zeros and then what fill(i, record) writes;
 // with `only`, the listed points' records (the others' are not read).
 template <int size, class Fill>
-void fill_records(std::vector<double>& records, Index n, Fill fill, const std::vector<Index>* only = nullptr) {
+void fill_records(RecordBuffer& records, Index n, Fill fill, const std::vector<Index>* only = nullptr) {
   // A pass reads only the rows it filled: the records only grow (the passes' rows differ in size),
   // and the old ones go before the larger are made, so that the two never coexist.
   const std::size_t needed = static_cast<std::size_t>(n) * static_cast<std::size_t>(size);
   if (records.size() < needed) {
-    std::vector<double>().swap(records);
+    RecordBuffer().swap(records);
     records.resize(needed);
   }
   const PointList filled{only, n};
@@ -129,7 +129,7 @@ void fill_records(std::vector<double>& records, Index n, Fill fill, const std::v
 // doubles at record[at[k] * size], lane by lane: out[c] holds entry first_block * width + c of
 // every lane's record.
 template <int blocks>
-[[gnu::always_inline]] inline void gather_blocks(const std::vector<double>& record, int size, const Index (&at)[width], Pack* out,
+[[gnu::always_inline]] inline void gather_blocks(const RecordBuffer& record, int size, const Index (&at)[width], Pack* out,
                                                  int first_block = 0) {
   for (int block = first_block; block < first_block + blocks; ++block) {
     const double* rows[width];
@@ -143,8 +143,7 @@ template <int blocks>
 
 // The whole records of `size` doubles (a multiple of width), lane by lane.
 template <int size>
-[[gnu::always_inline]] inline void gather_records(const std::vector<double>& record, const Index (&at)[width],
-                                                  Pack (&out)[size]) {
+[[gnu::always_inline]] inline void gather_records(const RecordBuffer& record, const Index (&at)[width], Pack (&out)[size]) {
   static_assert(size % width == 0);
   gather_blocks<size / width>(record, size, at, out);
 }
