@@ -6,6 +6,7 @@
 // kinetic and stored energy) is compared with G_cr times the ligament area.
 #include <gtest/gtest.h>
 
+#include "muppm/parallel/processes.hpp"
 #include "support/fields.hpp"
 #include "support/test_cases.hpp"
 
@@ -13,15 +14,25 @@ using namespace muppm;
 
 namespace {
 
+// Each process looks at its own points' bonds (a dry distributed run's process holds no others),
+// and the bar is separated when no process has an intact bond across the plane.
 template <int Dim>
 bool separated(const Simulation<Dim>& sim, double x_mid) {
   const auto& fam = sim.family();
   const auto& X = sim.cloud().position;
-  for (Index i = 0; i < sim.cloud().size(); ++i)
+  const auto crosses = [&](Index i) {
     if (X[i][0] < x_mid)
       for (Index b = fam.begin(i); b < fam.end(i); ++b)
-        if (sim.bonds().intact[b] && X[fam.neighbor[b]][0] > x_mid) return false;
-  return true;
+        if (sim.bonds().intact[b] && X[fam.neighbor[b]][0] > x_mid) return true;
+    return false;
+  };
+  int crossing = 0;
+  if (const PointExchange* exchange = sim.exchange()) {
+    for (Index i : exchange->owned()) crossing = crossing || crosses(i);
+  } else {
+    for (Index i = 0; i < sim.cloud().size(); ++i) crossing = crossing || crosses(i);
+  }
+  return processes::largest(crossing) == 0;
 }
 
 template <int Dim>

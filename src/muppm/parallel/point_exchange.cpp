@@ -103,10 +103,6 @@ void PointExchange::share_bonds(std::vector<double>& values) const {
     if (r != rank_) copy_blocks(r, false);
 }
 
-}  // namespace muppm
-
-namespace muppm {
-
 // The ghosts' bonds (their families' ranges, contiguous in the family) by the ghost lists.
 void PointExchange::share_ghost_bonds(std::vector<double>& values) const {
   if (owned_.size() == 1) return;
@@ -115,18 +111,14 @@ void PointExchange::share_ghost_bonds(std::vector<double>& values) const {
     return static_cast<std::size_t>(first.back() + counts.back());
   };
   std::vector<double> send(bonds_in(g.send_counts, g.send_first)), receive(bonds_in(g.receive_counts, g.receive_first));
-  std::size_t k = 0;
-  for (Index i : g.send)
-    k = static_cast<std::size_t>(std::copy(values.begin() + family_->begin(i), values.begin() + family_->end(i),
-                                           send.begin() + static_cast<std::ptrdiff_t>(k)) -
-                                 send.begin());
+  auto at = send.begin();
+  for (Index i : g.send) at = std::copy(values.begin() + family_->begin(i), values.begin() + family_->end(i), at);
   processes::exchange_blocks(send.data(), g.send_counts, g.send_first, receive.data(), g.receive_counts, g.receive_first,
                              sizeof(double));
-  k = 0;
+  auto from = receive.begin();
   for (Index i : g.receive) {
-    std::copy_n(receive.begin() + static_cast<std::ptrdiff_t>(k), family_->end(i) - family_->begin(i),
-                values.begin() + family_->begin(i));
-    k += static_cast<std::size_t>(family_->end(i) - family_->begin(i));
+    std::copy_n(from, family_->end(i) - family_->begin(i), values.begin() + family_->begin(i));
+    from += family_->end(i) - family_->begin(i);
   }
 }
 
