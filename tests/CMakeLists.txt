@@ -76,6 +76,8 @@ add_test(NAME verification.kgd_toughness
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/kgd_toughness.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/kgd-toughness kgd_toughness.yaml 0.20 0.25 0.50)
 add_test(NAME verification.penny_symmetry
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/penny_symmetry.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/penny-symmetry)
+add_test(NAME verification.confined_crack_stays_on_its_line
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/confined_crack.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/confined-crack)
 add_test(NAME verification.griffith_breakdown
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/verification/griffith_breakdown.sh ${MUPPM_BIN} ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/verification ${CMAKE_CURRENT_BINARY_DIR}/griffith-breakdown 0.45 1.0e+6 17.0)
 add_test(NAME verification.griffith_sneddon
@@ -213,7 +215,7 @@ endif()
 # `ctest -j N` never puts more threads on the cores than there are.
 set(muppm_single_thread_tests
     io.vtk_reader_reads_output regression.demo_wave_2d regression.ex2a_smoke regression.ex2b_smoke verification.V8_terzaghi
-    verification.kgd_toughness verification.penny_symmetry verification.griffith_breakdown verification.griffith_sneddon verification.injection_budget
+    verification.kgd_toughness verification.penny_symmetry verification.confined_crack_stays_on_its_line verification.griffith_breakdown verification.griffith_sneddon verification.injection_budget
     verification.quasi_static regression.ex3_smoke regression.ex4_smoke regression.ex1_low_smoke regression.ex1_high_smoke)
 set_tests_properties(${muppm_single_thread_tests} PROPERTIES ENVIRONMENT OMP_NUM_THREADS=1)
 set(muppm_threaded_tests
@@ -224,7 +226,8 @@ set_tests_properties(${muppm_threaded_tests} PROPERTIES PROCESSORS 2 ENVIRONMENT
 # Start the long tests first (seconds on this machine, one thread): without ctest's cost data (a
 # fresh clone) tests start in the order above, and a minute-long test started last holds one core
 # alone at the end of `ctest -j 2`.
-foreach(entry verification.griffith_breakdown:60 verification.kgd_toughness:60 regression.ex1_low_smoke:47
+foreach(entry verification.confined_crack_stays_on_its_line:70 verification.griffith_breakdown:60 verification.kgd_toughness:60
+              regression.ex1_low_smoke:47
               regression.ex1_high_smoke:39 verification.V8_terzaghi:34 verification.V8_impermeable_load:34
               regression.ex4_smoke:21 verification.griffith_sneddon:10 regression.ex3_smoke:10
               verification.penny_symmetry:10)

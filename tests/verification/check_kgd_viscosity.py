@@ -3,7 +3,9 @@ Over the rows with the crack longer than 5 horizons: length and wellbore width w
 tolerances of the M vertex (means over the rows: the crack advances a spacing at a time); at each
 snapshot in that range the net pressure along the crack over 0.2 l - 0.8 l (l the vertex's length)
 within its tolerance of the vertex's first-order profile (Adachi & Detournay 2002, docs/kgd.md).
-Usage: check_kgd_viscosity.py RUN SPACING HORIZON LEN_TOL WIDTH_TOL P_TOL"""
+Usage: check_kgd_viscosity.py RUN SPACING HORIZON LEN_TOL WIDTH_TOL P_TOL [CONFINEMENT]
+(CONFINEMENT, Pa: the compression across the crack line; the net pressure is the fracture
+pressure less it)"""
 import csv
 import math
 import os
@@ -14,7 +16,8 @@ import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
-run, dx, horizon, len_tol, width_tol, p_tol = sys.argv[1], *map(float, sys.argv[2:])
+run, dx, horizon, len_tol, width_tol, p_tol = sys.argv[1], *map(float, sys.argv[2:7])
+confinement = float(sys.argv[7]) if len(sys.argv) > 7 else 0.0
 rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(os.path.join(run, "series.csv")))]
 ok = True
 
@@ -85,12 +88,13 @@ for t, name in snaps:
     for x in np.unique(np.round(X[near, 0], 9)):
         if not 0.2 * l_m <= x <= 0.8 * l_m:
             continue
-        model = float(np.mean(pf[near & (np.abs(X[:, 0] - x) < 1e-9)]))
+        model = float(np.mean(pf[near & (np.abs(X[:, 0] - x) < 1e-9)])) - confinement
         vertex = scale * shape_pressure(x / l_m)
         errors.append(model / vertex - 1)
         text.append(f"x/l = {x / l_m:.2f}: {1e-6 * model:.3f} MPa, M vertex {1e-6 * vertex:.3f} ({100 * errors[-1]:+.1f} %)")
     # Where the crack's water turns to suction, against the vertex's own turn (reported, not held).
-    columns = sorted((x, float(np.mean(pf[near & (np.abs(X[:, 0] - x) < 1e-9)]))) for x in np.unique(np.round(X[near, 0], 9)))
+    columns = sorted((x, float(np.mean(pf[near & (np.abs(X[:, 0] - x) < 1e-9)])) - confinement)
+                     for x in np.unique(np.round(X[near, 0], 9)))
     wet = next((x for x, p in columns if p < 0.0), float("nan"))
     turn = next(xi for xi in np.arange(0.5, 1.0, 1e-4) if shape_pressure(xi) < 0.0)
     text.append(f"suction from x = {wet:.3f} m on (M vertex: {turn * l_m:.3f} m, xi = {turn:.3f}); "

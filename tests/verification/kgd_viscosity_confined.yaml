@@ -1,9 +1,12 @@
 # V14 under a confining stress (docs/hydraulic-fracture.md, "V14"): kgd_viscosity.yaml with
 # sigma_yy = -10 MPa on the top face, sigma_xx = -15 MPa on the right one (so that the least
 # compression stays normal to the pre-crack), the pre-crack's water at 10 MPa from t = 0 and the
-# closed faces held by contact (50). A study case, not a test: the fracture meets the M vertex at
-# 6.4 s and then grows too slowly (length -16 %, width +52 % at 64 s; the net pressure is
-# pf_wellbore - 10 MPa).
+# closed faces held by contact (50). The breakdown correction's reference state counts the crack
+# pressure over the 10 MPa the faces carried before (fracture.confining_stress, (46a)). A study
+# case, not a test (its net pressure is pf_wellbore - 10 MPa): over the rows with the M vertex
+# longer than 5 horizons, length -1.4 %, wellbore width +20.4 %, the net pressure over
+# 0.2-0.8 l within 11.4 / 13.2 % of the vertex's profile at 48 / 64 s (42.5 % at 32 s);
+# check_kgd_viscosity.py RUN 0.05 0.15 0.15 0.15 0.20 1.0e7.
 name: kgd-viscosity-confined
 dimension: 2
 domain:
@@ -27,6 +30,7 @@ fluid:
 fracture:
   energy_release_rate: 10.0
   contact: true
+  confining_stress: 1.0e7
   crack_width: normal  # (49'): the fracture spaces hold the whole opening, so the cubic law sees it
   precracks:
     - {from: [-0.45, 2.0], to: [0.45, 2.0]}  # mirrored across the symmetry face

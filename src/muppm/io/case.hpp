@@ -27,6 +27,9 @@ struct FractureSpec {
   // With pore water: the bond work counted from the crack pressure's own state (46c), else from zero
   // (44). Default: on with the quasi-static solid, off in dynamic runs.
   bool crack_pressure_reference = false;
+  // The compression normal to the crack plane that the body carries before a crack pressure acts
+  // (Pa, >= 0): the reference state (46a) is the crack pressure's in excess of it.
+  double confining_stress = 0.0;
   bool contact = false;  // closed crack faces push each other apart (50), else pass through (the paper)
   std::vector<Precrack> precracks;
 };

@@ -614,6 +614,8 @@ class CaseReader {
     const YAML::Node time = raw["time"];
     const bool quasi_static = time && time.IsMap() && time["quasi_static"];
     f.crack_pressure_reference = r.boolean("crack_pressure_reference", quasi_static);
+    f.confining_stress = r.number("confining_stress", 0.0);
+    r.require_non_negative("confining_stress", f.confining_stress);
     f.contact = r.boolean("contact", false);
     for (NodeReader& p : r.sequence("precracks")) {
       Precrack crack;

@@ -551,6 +551,9 @@ void Simulation<Dim>::skeleton_forces(bool with_energy) {
   const bool from_reference = fluid_ && case_.fracture.crack_pressure_reference;
   if (from_reference) {  // the crack pressure's own state (46a)-(46b), at the pressures the step started with
     fluid_->crack_excess(crack_excess_);
+    // (46a) under a confining stress: the faces carried it before the pressure rose.
+    if (const double confining = case_.fracture.confining_stress; confining > 0.0)
+      for (double& excess : crack_excess_) excess = std::max(0.0, excess - confining);
     update_crack_reference(mesh(), crack_excess_, case_.material.lambda, case_.material.shear, s, !reference_started_);
     reference_started_ = true;
   }
