@@ -1,0 +1,8 @@
+# A confining stress is a compression's magnitude: a negative one is named with its line.
+# expect: fracture.confining_stress
+dimension: 2
+domain: {box: {min: [0, 0], max: [1.0, 0.5]}, spacing: 0.05}
+horizon: {factor: 3}
+material: {youngs_modulus: 2.0e10, poissons_ratio: 0.2, cosserat_shear_modulus: 5.0e9, solid_density: 1800}
+fracture: {energy_release_rate: 100, confining_stress: -1.0e7}
+time: {end: 1.0e-3}
