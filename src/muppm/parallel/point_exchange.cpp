@@ -6,16 +6,7 @@
 
 namespace muppm {
 
-namespace {
-
-// Where each process's block starts in the gathered buffer, for its element counts.
-std::vector<int> block_starts(const std::vector<int>& counts) {
-  std::vector<int> first(counts.size(), 0);
-  for (std::size_t r = 1; r < counts.size(); ++r) first[r] = first[r - 1] + counts[r - 1];
-  return first;
-}
-
-}  // namespace
+using processes::block_starts;
 
 PointExchange::PointExchange(const Decomposition& d, const Family& family, bool own_families_only)
     : rank_(processes::rank()), own_families_only_(own_families_only), owned_(d.owned), family_(&family) {
@@ -110,7 +101,9 @@ void PointExchange::share_ghost_bonds(std::vector<double>& values) const {
   const auto bonds_in = [&](const std::vector<int>& counts, const std::vector<int>& first) {
     return static_cast<std::size_t>(first.back() + counts.back());
   };
-  std::vector<double> send(bonds_in(g.send_counts, g.send_first)), receive(bonds_in(g.receive_counts, g.receive_first));
+  std::vector<double>&send = bond_send_, &receive = bond_receive_;  // kept: a breaking step does not allocate
+  send.resize(bonds_in(g.send_counts, g.send_first));
+  receive.resize(bonds_in(g.receive_counts, g.receive_first));
   auto at = send.begin();
   for (Index i : g.send) at = std::copy(values.begin() + family_->begin(i), values.begin() + family_->end(i), at);
   processes::exchange_blocks(send.data(), g.send_counts, g.send_first, receive.data(), g.receive_counts, g.receive_first,

@@ -79,6 +79,7 @@ class PointExchange {
   GhostLists ghost_bonds_;  // the ghosts' bonds: counts and starts in bonds, the points' as ghosts_
   std::vector<Index> local_;
   mutable std::vector<unsigned char> send_buffer_;
+  mutable std::vector<double> bond_send_, bond_receive_;  // share_ghost_bonds'
 };
 
 namespace exchange_detail {
@@ -127,8 +128,7 @@ void PointExchange::share_listed(Values& values, const std::vector<Index>& point
   constexpr std::size_t size = exchange_detail::bytes<T>();
   std::vector<int> counts(owned_.size(), 0);
   for (Index i : points) ++counts[owner_[i]];
-  std::vector<int> first(counts.size(), 0);
-  for (std::size_t r = 1; r < counts.size(); ++r) first[r] = first[r - 1] + counts[r - 1];
+  const std::vector<int> first = processes::block_starts(counts);
   buffer_.resize(points.size() * size);
   std::vector<int> at = first;
   for (Index i : points)
@@ -146,10 +146,10 @@ void PointExchange::share_listed(Values& values, const std::vector<Index>& point
 template <class T>
 std::vector<T> PointExchange::gather_bonds(const std::vector<T>& values, const std::vector<Index>& family_sizes) const {
   if (values.empty()) return {};  // a state the run does not keep (the bond work without fracture), on every process
-  std::vector<int> counts(owned_.size(), 0), first(owned_.size(), 0);
+  std::vector<int> counts(owned_.size(), 0);
   for (std::size_t r = 0; r < owned_.size(); ++r)
     for (Index i : owned_[r]) counts[r] += family_sizes[i];
-  for (std::size_t r = 1; r < counts.size(); ++r) first[r] = first[r - 1] + counts[r - 1];
+  const std::vector<int> first = processes::block_starts(counts);
   std::vector<T> own;
   own.reserve(static_cast<std::size_t>(counts[rank_]));
   for (Index i : owned()) own.insert(own.end(), values.begin() + family_->begin(i), values.begin() + family_->end(i));

@@ -48,17 +48,20 @@ long total(long value);
 void exchange_blocks(const void* send, const std::vector<int>& send_counts, const std::vector<int>& send_first, void* receive,
                      const std::vector<int>& receive_counts, const std::vector<int>& receive_first, std::size_t element_bytes);
 
+// Where each process's block starts in a buffer of all the blocks, for their element counts.
+inline std::vector<int> block_starts(const std::vector<int>& counts) {
+  std::vector<int> first(counts.size(), 0);
+  for (std::size_t r = 1; r < counts.size(); ++r) first[r] = first[r - 1] + counts[r - 1];
+  return first;
+}
 // Every process's `values`, one block a process in process order, on every process.
 template <class T>
 std::vector<T> gather_all(const std::vector<T>& values) {
-  std::vector<int> counts(static_cast<std::size_t>(count()), 0), first(counts.size(), 0);
+  const std::vector<int> ones(static_cast<std::size_t>(count()), 1);
+  std::vector<int> counts(ones.size(), 0);
   counts[static_cast<std::size_t>(rank())] = static_cast<int>(values.size());
-  gather_blocks(counts.data(), sizeof(int), std::vector<int>(counts.size(), 1), [&] {
-    std::vector<int> one(counts.size());
-    for (std::size_t r = 0; r < one.size(); ++r) one[r] = static_cast<int>(r);
-    return one;
-  }());
-  for (std::size_t r = 1; r < counts.size(); ++r) first[r] = first[r - 1] + counts[r - 1];
+  gather_blocks(counts.data(), sizeof(int), ones, block_starts(ones));
+  const std::vector<int> first = block_starts(counts);
   std::vector<T> all(static_cast<std::size_t>(first.back() + counts.back()));
   std::copy(values.begin(), values.end(), all.begin() + first[static_cast<std::size_t>(rank())]);
   gather_blocks(all.data(), sizeof(T), counts, first);

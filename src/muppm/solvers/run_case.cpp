@@ -461,15 +461,13 @@ class Runner {
     log_.push_back(
         fmt::format("bond-steps per second: {:.4e} ({} directed bonds)", summary.bond_steps_per_second, summary.bonds));
     summary.peak_memory_bytes = peak_resident_bytes();
-    if (processes::count() > 1) {  // the largest process's, in MiB
-      const double most = 1048576.0 * processes::largest(static_cast<int>(std::ceil(summary.peak_memory_bytes / 1048576.0)));
-      log_.push_back(
-          fmt::format("peak memory of the largest of the {} processes: {:.0f} MiB ({:.1f} B per directed bond of the body)",
-                      processes::count(), most / 1048576.0, most / std::max<double>(1.0, static_cast<double>(summary.bonds))));
-    } else
-      log_.push_back(fmt::format("peak memory: {:.1f} MiB ({:.1f} B per directed bond, points and output included)",
-                                 summary.peak_memory_bytes / 1048576.0,
-                                 summary.peak_memory_bytes / std::max<double>(1.0, static_cast<double>(summary.bonds))));
+    const bool several = processes::count() > 1;  // then the largest process's, in whole MiB
+    const double peak = several
+                            ? 1048576.0 * processes::largest(static_cast<int>(std::ceil(summary.peak_memory_bytes / 1048576.0)))
+                            : summary.peak_memory_bytes;
+    log_.push_back(fmt::format("peak memory{}: {:.1f} MiB ({:.1f} B per directed bond, points and output included)",
+                               several ? fmt::format(" of the largest of the {} processes", processes::count()) : "",
+                               peak / 1048576.0, peak / std::max<double>(1.0, static_cast<double>(summary.bonds))));
     if (const auto* fluid = sim_.fluid(); fluid && explicit_fluid_steps())
       log_.push_back(
           fmt::format("fluid: at most {} explicit sub-steps per coupling step (last step {}; stable fluid step then {:.6g} s)",

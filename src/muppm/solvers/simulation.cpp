@@ -261,18 +261,22 @@ void Simulation<Dim>::distribute() {
 }
 
 template <int Dim>
-void Simulation<Dim>::share_shape_tensors(const std::vector<Index>* listed) {
+template <class... Arrays>
+void Simulation<Dim>::share_from_owners(const std::vector<Index>* listed, Arrays&... arrays) {
   if (!own_families_only_) return;
-  const auto share = [&](auto& values) { listed ? exchange_->share_listed(values, *listed) : exchange_->share(values); };
-  share(state_.shape), share(state_.shape_inv), share(state_.shape_weighted), share(state_.shape_ok);
-  share(state_.first_moment), share(state_.first_moment_weighted), share(state_.shape_min_initial);
+  (..., (listed ? exchange_->share_listed(arrays, *listed) : exchange_->share(arrays)));
+}
+
+template <int Dim>
+void Simulation<Dim>::share_shape_tensors(const std::vector<Index>* listed) {
+  auto& s = state_;
+  share_from_owners(listed, s.shape, s.shape_inv, s.shape_weighted, s.shape_ok, s.first_moment, s.first_moment_weighted,
+                    s.shape_min_initial);
 }
 
 template <int Dim>
 void Simulation<Dim>::share_fracture_state(const std::vector<Index>* listed) {
-  if (!own_families_only_) return;
-  const auto share = [&](auto& values) { listed ? exchange_->share_listed(values, *listed) : exchange_->share(values); };
-  share(state_.damage), share(state_.fractured);
+  share_from_owners(listed, state_.damage, state_.fractured);
 }
 
 template <int Dim>
@@ -428,16 +432,14 @@ template <int Dim>
 void Simulation<Dim>::fracture_update() {
   const std::vector<Index>& broken = failure_.advance(cloud_, family_, bonds_, state_, exchange());
   if (broken.empty()) return;
-  if (own_families_only_) {  // the owners make their points' shape tensors and damage
-    const std::vector<Index> mine = exchange_->mine(broken);
-    compute_shape_tensors(mesh(), state_, &mine);
-    failure_.bonds_broken(mesh(), state_, &mine);
-    share_shape_tensors(&broken);
-    share_fracture_state(&broken);
-  } else {
-    compute_shape_tensors(mesh(), state_, &broken);
-    failure_.bonds_broken(mesh(), state_, &broken);
-  }
+  // With its own families only a process makes its own points' shape tensors and damage, and the
+  // owners share them.
+  const std::vector<Index> mine = own_families_only_ ? exchange_->mine(broken) : std::vector<Index>{};
+  const std::vector<Index>& made = own_families_only_ ? mine : broken;
+  compute_shape_tensors(mesh(), state_, &made);
+  failure_.bonds_broken(mesh(), state_, &made);
+  share_shape_tensors(&broken);
+  share_fracture_state(&broken);
   mirror_fracture_into_layers();
   if (fluid_) fluid_->bonds_broken(broken);
 }

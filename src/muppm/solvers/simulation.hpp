@@ -133,14 +133,14 @@ class Simulation {
   template <class Archive>
   void checkpoint(Archive& ar) {
     ar("state", state_);
-    if (!own_families_only_)
+    if (!own_families_only_) {
       ar("bonds", bonds_);
-    else if constexpr (std::is_same_v<Archive, ArchiveReader>) {
-      ar("bonds", whole_bonds_);  // the whole family's order
-      keep_own_bonds();
-    } else {
-      ar("bonds", whole_bonds_);   // process 0's, after share_whole_state
-      whole_bonds_ = BondState{};  // the archive holds them now
+    } else {  // the whole family's order: process 0's after share_whole_state, or a restart's
+      ar("bonds", whole_bonds_);
+      if constexpr (std::is_same_v<Archive, ArchiveReader>)
+        keep_own_bonds();
+      else
+        whole_bonds_ = BondState{};  // the archive holds them now
     }
     ar("dt", dt_), ar("time", time_), ar("steps_done", steps_done_);
     ar("work", work_), ar("failure", failure_), ar("reference_started", reference_started_);
@@ -158,6 +158,8 @@ class Simulation {
   // (null: every point) on every process.
   void share_shape_tensors(const std::vector<Index>* listed);
   void share_fracture_state(const std::vector<Index>* listed);
+  template <class... Arrays>
+  void share_from_owners(const std::vector<Index>* listed, Arrays&... arrays);
   void keep_own_bonds();  // whole_bonds_ (the checkpoint's) into this process's families
   void detach_traction_free_layers();
   // A traction-free layer (no skeleton, §7) takes its image's fracture state and crack width, so
