@@ -616,6 +616,10 @@ class CaseReader {
     f.crack_pressure_reference = r.boolean("crack_pressure_reference", quasi_static);
     f.confining_stress = r.number("confining_stress", 0.0);
     r.require_non_negative("confining_stress", f.confining_stress);
+    if (f.confining_stress > 0.0 && !(c_.fluid.enabled && f.crack_pressure_reference))  // it would do nothing
+      r.error("confining_stress",
+              "a confining stress sets the reference of crack_pressure_reference, which needs the 'fluid' section and is "
+              "on by default only with time.quasi_static; set fracture.crack_pressure_reference: true or drop this key");
     f.contact = r.boolean("contact", false);
     for (NodeReader& p : r.sequence("precracks")) {
       Precrack crack;
