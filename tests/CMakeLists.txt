@@ -155,7 +155,8 @@ if(MUPPM_HAVE_MPI)
                                                               ${CMAKE_CURRENT_SOURCE_DIR}/mpi/fracture_3d_free.yaml)
   add_test(NAME mpi.rank_identity_dry_elastic
            COMMAND bash ${muppm_mpi_identity} ${CMAKE_CURRENT_SOURCE_DIR}/mpi/elastic_symmetric_3d.yaml
-                   ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_2d.yaml ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_3d.yaml)
+                   ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_2d.yaml ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_3d.yaml
+                   ${CMAKE_CURRENT_SOURCE_DIR}/verification/quasi_static.yaml)
   add_test(NAME mpi.rank_identity_coupled
            COMMAND bash ${muppm_mpi_identity} ${CMAKE_CURRENT_SOURCE_DIR}/verification/determinism_fluid.yaml)
   add_test(NAME mpi.rank_identity_hydraulic
