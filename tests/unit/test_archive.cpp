@@ -1,6 +1,12 @@
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <iterator>
 #include <limits>
 
 #include "muppm/core/archive.hpp"
@@ -83,12 +89,98 @@ TEST(Archive, NamesTheBlockItCannotRead) {
   EXPECT_THROW(short_read("alpha", x), Error);
 }
 
+// A writer with a sink hands on the same bytes as one that keeps them, whether a block comes
+// whole (a large one straight from its memory) or in parts; a reader with a source that gives a
+// few bytes at a time reads them back, keeping parts of a block and skipping the rest.
+TEST(Archive, StreamsTheSameBytesBothWays) {
+  Owner saved = sample();
+  const std::vector<double> large(700000, 0.25);  // over the writer's 4 MiB part
+  std::vector<double> pieces(1000);
+  for (std::size_t k = 0; k < pieces.size(); ++k) pieces[k] = 0.5 * static_cast<double>(k);
+  const auto write = [&](ArchiveWriter& w) {
+    saved.checkpoint(w);
+    w("large", large);
+    w.begin_block("pieces", pieces.size() * sizeof(double));
+    w.append(pieces.data(), 300 * sizeof(double));
+    w.append(pieces.data() + 300, 700 * sizeof(double));
+    w("count", saved.count);
+  };
+  ArchiveWriter kept;
+  write(kept);
+  std::string streamed;
+  std::size_t parts = 0;
+  ArchiveWriter sunk([&](std::string_view part) { streamed.append(part), ++parts; });
+  write(sunk);
+  sunk.flush();
+  EXPECT_EQ(streamed, kept.bytes());
+  EXPECT_GE(parts, 3u);  // before the large block, the block itself, the rest
+
+  std::size_t offset = 0;
+  ArchiveReader r(
+      [&](char* to, std::size_t n) {
+        for (std::size_t k = 0; k < n; k += 7) {  // seven bytes a call at most
+          const std::size_t part = std::min<std::size_t>(7, n - k);
+          std::memcpy(to + k, streamed.data() + offset, part);
+          offset += part;
+        }
+      },
+      streamed.size(), "stream");
+  Owner restored;
+  restored.checkpoint(r);
+  EXPECT_EQ(restored.lines, saved.lines);
+  std::vector<double> large_back;
+  r("large", large_back);
+  EXPECT_EQ(large_back, large);
+  ASSERT_EQ(r.open_block("pieces"), pieces.size() * sizeof(double));
+  double second_half_first = 0.0;
+  r.skip(500 * sizeof(double));
+  r.take(&second_half_first, sizeof(double));
+  EXPECT_EQ(second_half_first, 250.0);
+  r.skip(499 * sizeof(double));
+  long count = 0;
+  r("count", count);
+  EXPECT_EQ(count, -7);
+  EXPECT_TRUE(r.done());
+}
+
 TEST(Archive, ChecksumSeesOneFlippedBit) {
   const std::string a = "the state of a run";
   std::string b = a;
   b[5] ^= 1;
   EXPECT_NE(fnv1a64(a), fnv1a64(b));
   EXPECT_EQ(fnv1a64("bc", fnv1a64("a")), fnv1a64("abc"));  // continues across parts
+}
+
+// The file streams both ways: the state read back from it is the state written; a write that
+// fails on the way leaves the last checkpoint as it was and no temporary file.
+TEST(Checkpoint, StreamsTheStateThroughTheFile) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / fmt::format("muppm-ck-{}", ::getpid());
+  std::filesystem::create_directories(dir);
+  const std::string path = checkpoint_path(dir.string());
+  Owner saved = sample();
+  const std::vector<double> large(700000, -1.5);
+  write_checkpoint(path, "case: text\n", [&](ArchiveWriter& w) { saved.checkpoint(w), w("large", large); });
+  const Checkpoint c = read_checkpoint(path);
+  EXPECT_EQ(c.case_text, "case: text\n");
+  ArchiveReader r = state_reader(c);
+  Owner restored;
+  std::vector<double> large_back;
+  restored.checkpoint(r), r("large", large_back);
+  EXPECT_TRUE(r.done());
+  EXPECT_EQ(restored.named, saved.named);
+  EXPECT_EQ(large_back, large);
+
+  const auto size = std::filesystem::file_size(path);
+  EXPECT_THROW(write_checkpoint(path, "another case\n",
+                                [&](ArchiveWriter& w) {
+                                  w("large", large);
+                                  throw Error("the visit fails");
+                                }),
+               Error);
+  EXPECT_EQ(std::filesystem::file_size(path), size);
+  EXPECT_EQ(read_checkpoint(path).case_text, "case: text\n");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator{}), 1);
+  std::filesystem::remove_all(dir);
 }
 
 // A restart may change time.end and output's schedule, not the physics nor output.probes.

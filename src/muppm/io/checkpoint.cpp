@@ -3,11 +3,12 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <sstream>
+#include <memory>
 
 #include "muppm/core/archive.hpp"
 #include "muppm/core/error.hpp"
@@ -54,15 +55,35 @@ bool may_change(const std::string& key) {
 
 std::string checkpoint_path(const std::string& run_dir) { return (std::filesystem::path(run_dir) / "checkpoint.bin").string(); }
 
-void write_checkpoint(const std::string& path, std::string_view case_text, std::string_view state) {
+void write_checkpoint(const std::string& path, std::string_view case_text,
+                      const std::function<void(ArchiveWriter&)>& write_state) {
   Header h{};
   std::memcpy(h.magic, magic, sizeof magic);
   h.version = checkpoint_format_version;
   h.case_bytes = case_text.size();
-  h.state_bytes = state.size();
-  h.checksum = fnv1a64(state, fnv1a64(case_text));
-  write_file_atomic(path, {std::string_view(reinterpret_cast<const char*>(&h), sizeof h), case_text, state});
+  AtomicFileWriter file(path);
+  file.write(std::string_view(reinterpret_cast<const char*>(&h), sizeof h));  // its sizes come at the end
+  file.write(case_text);
+  std::uint64_t checksum = fnv1a64(case_text);
+  ArchiveWriter state([&](std::string_view part) {
+    checksum = fnv1a64(part, checksum);
+    h.state_bytes += part.size();
+    file.write(part);
+  });
+  write_state(state);
+  state.flush();
+  h.checksum = checksum;
+  file.write_at(0, std::string_view(reinterpret_cast<const char*>(&h), sizeof h));
+  file.commit();
 }
+
+namespace {
+// Fills `n` bytes at `to` from `in`, or throws naming the file.
+void read_exactly(std::ifstream& in, char* to, std::size_t n, const std::string& path) {
+  if (!in.read(to, static_cast<std::streamsize>(n)))
+    throw Error(fmt::format("checkpoint '{}' could not be read (changed while it was read?)", path));
+}
+}  // namespace
 
 Checkpoint read_checkpoint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -71,26 +92,41 @@ Checkpoint read_checkpoint(const std::string& path) {
         fmt::format("no checkpoint '{}' (a run writes one when it is interrupted, SIGINT or SIGTERM, and as "
                     "output.checkpoint asks)",
                     path));
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string bytes = buffer.str();
+  std::error_code ec;
+  const std::uint64_t size = std::filesystem::file_size(path, ec);
   Header h{};
-  if (bytes.size() < sizeof h || std::memcmp(bytes.data(), magic, sizeof magic) != 0)
+  if (ec || size < sizeof h || !in.read(reinterpret_cast<char*>(&h), sizeof h) || std::memcmp(h.magic, magic, sizeof magic) != 0)
     throw Error(fmt::format("'{}' is not a muppm checkpoint (no MUPPMCKP header)", path));
-  std::memcpy(&h, bytes.data(), sizeof h);
   if (h.version != checkpoint_format_version)
     throw Error(
         fmt::format("checkpoint '{}' has format version {}; this muppm reads version {} (restart it with the "
                     "muppm that wrote it)",
                     path, h.version, checkpoint_format_version));
   const std::uint64_t expected = sizeof h + h.case_bytes + h.state_bytes;
-  if (bytes.size() != expected)
+  if (size != expected)
     throw Error(fmt::format("checkpoint '{}' is {} ({} bytes, its header says {})", path,
-                            bytes.size() < expected ? "truncated" : "longer than written", bytes.size(), expected));
-  Checkpoint c{bytes.substr(sizeof h, h.case_bytes), bytes.substr(sizeof h + h.case_bytes)};
-  if (fnv1a64(c.state, fnv1a64(c.case_text)) != h.checksum)
+                            size < expected ? "truncated" : "longer than written", size, expected));
+  Checkpoint c{path, std::string(h.case_bytes, '\0'), sizeof h + h.case_bytes, h.state_bytes};
+  read_exactly(in, c.case_text.data(), c.case_text.size(), path);
+  std::uint64_t checksum = fnv1a64(c.case_text);
+  std::string part(std::size_t{16} << 20, '\0');
+  for (std::uint64_t left = h.state_bytes; left > 0;) {
+    const std::size_t n = static_cast<std::size_t>(std::min<std::uint64_t>(left, part.size()));
+    read_exactly(in, part.data(), n, path);
+    checksum = fnv1a64(std::string_view(part.data(), n), checksum);
+    left -= n;
+  }
+  if (checksum != h.checksum)
     throw Error(fmt::format("checkpoint '{}' is corrupt: its checksum does not match its contents", path));
   return c;
+}
+
+ArchiveReader state_reader(const Checkpoint& checkpoint) {
+  auto in = std::make_shared<std::ifstream>(checkpoint.path, std::ios::binary);
+  if (!*in || !in->seekg(static_cast<std::streamoff>(checkpoint.state_offset)))
+    throw Error(fmt::format("checkpoint '{}' could not be read (changed while it was read?)", checkpoint.path));
+  return ArchiveReader([in, path = checkpoint.path](char* to, std::size_t n) { read_exactly(*in, to, n, path); },
+                       checkpoint.state_bytes, checkpoint.path);
 }
 
 std::string changed_case_key(const std::string& checkpoint_case, const std::string& now) {

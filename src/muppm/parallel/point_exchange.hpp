@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstring>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "muppm/core/types.hpp"
@@ -60,10 +61,11 @@ class PointExchange {
   // Per bond values: the bonds of this process's ghosts take their owners' values (a run whose
   // processes hold their own points' and their ghosts' families only).
   void share_ghost_bonds(std::vector<double>& values) const;
-  // Per bond values of the owned points, on process 0 in the order of the whole family (the points
-  // ascending, `family_sizes` bonds each); empty on the others.
+  // Per bond values of the points first ≤ i < end, on process 0 in the order of the whole family
+  // (the points ascending, `family_sizes` bonds each), each point's from its owner; empty on the
+  // others.
   template <class T>
-  std::vector<T> gather_bonds(const std::vector<T>& values, const std::vector<Index>& family_sizes) const;
+  std::vector<T> gather_bonds(const std::vector<T>& values, const std::vector<Index>& family_sizes, Index first, Index end) const;
 
  private:
   int rank_ = 0;
@@ -144,27 +146,32 @@ void PointExchange::share_listed(Values& values, const std::vector<Index>& point
 }
 
 template <class T>
-std::vector<T> PointExchange::gather_bonds(const std::vector<T>& values, const std::vector<Index>& family_sizes) const {
-  if (values.empty()) return {};  // a state the run does not keep (the bond work without fracture), on every process
+std::vector<T> PointExchange::gather_bonds(const std::vector<T>& values, const std::vector<Index>& family_sizes, Index first,
+                                           Index end) const {
+  const auto in_range = [&](std::size_t r) {  // process r's points in [first, end)
+    const std::vector<Index>& points = owned_[r];
+    return std::pair(std::lower_bound(points.begin(), points.end(), first), std::lower_bound(points.begin(), points.end(), end));
+  };
   std::vector<int> counts(owned_.size(), 0);
   for (std::size_t r = 0; r < owned_.size(); ++r)
-    for (Index i : owned_[r]) counts[r] += family_sizes[i];
-  const std::vector<int> first = processes::block_starts(counts);
+    for (auto [i, last] = in_range(r); i != last; ++i) counts[r] += family_sizes[*i];
+  const std::vector<int> starts = processes::block_starts(counts);
   std::vector<T> own;
   own.reserve(static_cast<std::size_t>(counts[rank_]));
-  for (Index i : owned()) own.insert(own.end(), values.begin() + family_->begin(i), values.begin() + family_->end(i));
-  std::vector<T> by_process(processes::root() ? static_cast<std::size_t>(first.back() + counts.back()) : 0);
-  processes::gather_blocks_to_root(own.data(), counts[rank_], by_process.data(), sizeof(T), counts, first);
+  for (auto [i, last] = in_range(static_cast<std::size_t>(rank_)); i != last; ++i)
+    own.insert(own.end(), values.begin() + family_->begin(*i), values.begin() + family_->end(*i));
+  std::vector<T> by_process(processes::root() ? static_cast<std::size_t>(starts.back() + counts.back()) : 0);
+  processes::gather_blocks_to_root(own.data(), counts[rank_], by_process.data(), sizeof(T), counts, starts);
   if (!processes::root()) return {};
-  std::vector<std::size_t> start(family_sizes.size() + 1, 0);  // the whole family's order
-  for (std::size_t i = 0; i < family_sizes.size(); ++i) start[i + 1] = start[i] + static_cast<std::size_t>(family_sizes[i]);
+  std::vector<std::size_t> start(static_cast<std::size_t>(end - first) + 1, 0);  // the whole family's order
+  for (Index i = first; i < end; ++i) start[i - first + 1] = start[i - first] + static_cast<std::size_t>(family_sizes[i]);
   std::vector<T> whole(start.back());
   for (std::size_t r = 0; r < owned_.size(); ++r) {
-    std::size_t k = static_cast<std::size_t>(first[r]);
-    for (Index i : owned_[r]) {
-      std::copy_n(by_process.begin() + static_cast<std::ptrdiff_t>(k), family_sizes[i],
-                  whole.begin() + static_cast<std::ptrdiff_t>(start[i]));
-      k += static_cast<std::size_t>(family_sizes[i]);
+    std::size_t k = static_cast<std::size_t>(starts[r]);
+    for (auto [i, last] = in_range(r); i != last; ++i) {
+      std::copy_n(by_process.begin() + static_cast<std::ptrdiff_t>(k), family_sizes[*i],
+                  whole.begin() + static_cast<std::ptrdiff_t>(start[*i - first]));
+      k += static_cast<std::size_t>(family_sizes[*i]);
     }
   }
   return whole;

@@ -279,11 +279,14 @@ class Runner {
   }
   void write_checkpoint_now() {
     sim_.share_whole_state();  // the checkpoint holds every point's and every bond's
-    on_root([&] {
-      checkpoint_buffer_.clear();
-      checkpoint(checkpoint_buffer_);
-      write_checkpoint(checkpoint_path(dir_), resolved_case_text(), checkpoint_buffer_.bytes());
-    });
+    const auto visit = [&](ArchiveWriter& ar) { checkpoint(ar); };
+    if (writes_) {
+      on_root([&] { write_checkpoint(checkpoint_path(dir_), resolved_case_text(), visit); });
+    } else {  // the visit gathers the bonds of processes that hold their own only: every process takes part
+      ArchiveWriter ignored([](std::string_view) {});
+      visit(ignored);
+      ignored.flush();
+    }
     last_checkpoint_ = Clock::now();
   }
   // Reads the checkpoint into the solver and the outputs' memory; throws Error (nothing written
@@ -296,7 +299,7 @@ class Runner {
           fmt::format("cannot restart from '{}': the case changed in a key that sets the state ({}); a restart may "
                       "change only time.end and output's schedule and fields",
                       path, change));
-    ArchiveReader ar(saved.state, path);
+    ArchiveReader ar = state_reader(saved);
     checkpoint(ar);
     if (!ar.done()) throw Error(fmt::format("{}: bytes left after the run's state (not written by this muppm)", path));
     sim_.continue_to(case_.time.end);
@@ -779,7 +782,6 @@ class Runner {
   std::vector<std::pair<double, double>> tip_history_;
   std::string profile_;
   Clock::time_point last_checkpoint_ = Clock::now();
-  ArchiveWriter checkpoint_buffer_;  // kept: the next checkpoint reuses its memory
 };
 
 }  // namespace

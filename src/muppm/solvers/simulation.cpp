@@ -283,27 +283,69 @@ template <int Dim>
 void Simulation<Dim>::share_whole_state() {
   share_bond_work();
   skeleton_.complete(state_, mirrors_);
-  if (!own_families_only_) return;
-  const std::vector<Index>& sizes = decomposition_.family_sizes;
-  whole_bonds_.intact = exchange_->gather_bonds(bonds_.intact, sizes);
-  whole_bonds_.solid = exchange_->gather_bonds(bonds_.solid, sizes);
-  whole_bonds_.work = exchange_->gather_bonds(bonds_.work, sizes);
+}
+
+namespace {
+// Visits a BondState's arrays (its own checkpoint function names them) as the whole family's
+// arrays: each point's bonds from its owner, gathered on process 0 a piece of about
+// `piece_bonds` bonds at a time.
+struct WholeBondsWriter {
+  static constexpr std::size_t piece_bonds = std::size_t{1} << 22;
+  ArchiveWriter& ar;
+  const PointExchange& exchange;
+  const std::vector<Index>& sizes;  // of the whole families
+  std::uint64_t whole;              // bonds of the whole body
+  template <class T>
+  void operator()(std::string_view name, const std::vector<T>& own) {
+    const bool kept = processes::largest(own.empty() ? 0 : 1) != 0;  // the bond work: not without fracture
+    // Only process 0 receives the pieces; the others' archives are discarded (run_case.cpp).
+    ar.begin_block(name, kept && processes::root() ? whole * sizeof(T) : 0);
+    const Index n = static_cast<Index>(sizes.size());
+    for (Index first = 0, end = 0; kept && first < n; first = end) {
+      for (std::size_t bonds = 0; end < n && bonds < piece_bonds; ++end) bonds += static_cast<std::size_t>(sizes[end]);
+      const std::vector<T> piece = exchange.gather_bonds(own, sizes, first, end);
+      ar.append(piece.data(), piece.size() * sizeof(T));
+    }
+  }
+};
+
+// Reads the whole family's arrays into the ranges of the points whose families this process keeps.
+struct KeptBondsReader {
+  ArchiveReader& ar;
+  const Family& family;
+  const std::vector<Index>& sizes;
+  std::uint64_t whole;
+  template <class T>
+  void operator()(std::string_view name, std::vector<T>& own) {
+    const std::uint64_t bytes = ar.open_block(name);
+    if (bytes != (own.empty() ? 0 : whole * sizeof(T)))
+      throw Error(fmt::format("the checkpoint's bond state '{}' has {} bytes; this run's {} bonds take {}", name, bytes, whole,
+                              own.empty() ? 0 : whole * sizeof(T)));
+    if (own.empty()) return;
+    for (Index i = 0; i < static_cast<Index>(sizes.size()); ++i) {
+      const Index begin = family.begin(i), count = family.end(i) - begin;
+      const std::size_t piece = static_cast<std::size_t>(sizes[i]) * sizeof(T);
+      if (count == sizes[i])
+        ar.take(own.data() + begin, piece);
+      else
+        ar.skip(piece);
+    }
+  }
+};
+}  // namespace
+
+template <int Dim>
+void Simulation<Dim>::own_bonds(ArchiveWriter& ar) {
+  ar.begin_block("bonds", 0);
+  WholeBondsWriter whole{ar, *exchange_, decomposition_.family_sizes, total_bonds()};
+  bonds_.checkpoint(whole);
 }
 
 template <int Dim>
-void Simulation<Dim>::keep_own_bonds() {
-  const std::vector<Index>& sizes = decomposition_.family_sizes;
-  std::size_t start = 0;
-  for (Index i = 0; i < cloud_.size(); ++i) {
-    const Index own = family_.begin(i), count = family_.end(i) - own;
-    if (count == sizes[i]) {  // a point this process keeps the family of
-      std::copy_n(whole_bonds_.intact.begin() + start, count, bonds_.intact.begin() + own);
-      std::copy_n(whole_bonds_.solid.begin() + start, count, bonds_.solid.begin() + own);
-      if (!bonds_.work.empty()) std::copy_n(whole_bonds_.work.begin() + start, count, bonds_.work.begin() + own);
-    }
-    start += static_cast<std::size_t>(sizes[i]);
-  }
-  whole_bonds_ = BondState{};
+void Simulation<Dim>::own_bonds(ArchiveReader& ar) {
+  ar.open_block("bonds");
+  KeptBondsReader kept{ar, family_, decomposition_.family_sizes, total_bonds()};
+  bonds_.checkpoint(kept);
 }
 
 template <int Dim>

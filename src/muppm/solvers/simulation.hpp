@@ -86,8 +86,7 @@ class Simulation {
   }
   // Distributed: the whole state on every process, as the checkpoint holds it (a step without
   // the energies leaves other processes' points' deformation and stresses behind,
-  // Skeleton::deform; a snapshot piece holds the process's own points); with own families only,
-  // the whole bond state on process 0. Every process calls it.
+  // Skeleton::deform; a snapshot piece holds the process's own points). Every process calls it.
   void share_whole_state();
   // Directed bonds of the whole body (a process with its own families only holds fewer).
   std::size_t total_bonds() const;
@@ -133,15 +132,10 @@ class Simulation {
   template <class Archive>
   void checkpoint(Archive& ar) {
     ar("state", state_);
-    if (!own_families_only_) {
+    if (!own_families_only_)
       ar("bonds", bonds_);
-    } else {  // the whole family's order: process 0's after share_whole_state, or a restart's
-      ar("bonds", whole_bonds_);
-      if constexpr (std::is_same_v<Archive, ArchiveReader>)
-        keep_own_bonds();
-      else
-        whole_bonds_ = BondState{};  // the archive holds them now
-    }
+    else  // in the whole family's order, which no process holds
+      own_bonds(ar);
     ar("dt", dt_), ar("time", time_), ar("steps_done", steps_done_);
     ar("work", work_), ar("failure", failure_), ar("reference_started", reference_started_);
     ar("quasi_static", quasi_static_);
@@ -160,7 +154,11 @@ class Simulation {
   void share_fracture_state(const std::vector<Index>* listed);
   template <class... Arrays>
   void share_from_owners(const std::vector<Index>* listed, Arrays&... arrays);
-  void keep_own_bonds();  // whole_bonds_ (the checkpoint's) into this process's families
+  // Own families only, the checkpoint's bond state in the whole family's order: written piece by
+  // piece from the owners (every process takes part; process 0's archive writes), read into the
+  // ranges of the points this process keeps.
+  void own_bonds(ArchiveWriter& ar);
+  void own_bonds(ArchiveReader& ar);
   void detach_traction_free_layers();
   // A traction-free layer (no skeleton, §7) takes its image's fracture state and crack width, so
   // that a crack which reaches a drained face drains into its layer; a symmetry layer its image's
@@ -197,7 +195,6 @@ class Simulation {
   bool own_families_only_ = false;
   Family family_;
   BondState bonds_;
-  BondState whole_bonds_;  // own families only: the checkpoint's whole bond state (process 0; a restart's)
   SolidState<Dim> state_;
   Skeleton<Dim> skeleton_;
   std::optional<PointExchange> exchange_;  // several processes: the bond passes are split over them
