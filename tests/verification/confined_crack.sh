@@ -2,10 +2,10 @@
 # A confined hydraulic fracture keeps its damage on its line (issue 13; docs/hydraulic-fracture.md,
 # "V14"): kgd_viscosity_confined.yaml (10 MPa across the crack, 15 MPa along it) for its first
 # 20 s. With the breakdown reference counted over the confinement (fracture.confining_stress, (46a))
-# the fractured points stay on the crack's rows (at most 3 of them) and the crack grows past the
+# the fractured points stay on the two rows beside the crack line and the crack grows past the
 # pre-crack; counted from the whole crack pressure (confining_stress 0) the bonds beside the faces
 # take half of a reference of the confinement's size and the damage spreads along the faces
-# (14 rows by 20 s): that run must spread over more than 6 rows, or the check could not tell.
+# (13 rows by 20 s): that run must spread over more than 6 rows, or the check could not tell.
 set -u
 muppm=$1; py=$2; dir=$3; out=$4
 rm -rf "$out"; mkdir -p "$out"
@@ -29,7 +29,7 @@ def fractured(variant):
     X = vtk_to_numpy(g.GetPoints().GetData())
     return X[vtk_to_numpy(g.GetPointData().GetArray("fractured")) > 0]
 ok = True
-for variant, most, least in (("over", 3, 1), ("whole", None, 7)):
+for variant, most, least in (("over", 2, 1), ("whole", None, 7)):
     X = fractured(variant)
     rows = len(np.unique(np.round(X[:, 1], 6)))
     tip = X[:, 0].max()

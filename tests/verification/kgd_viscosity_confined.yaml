@@ -1,11 +1,12 @@
 # V14 under a confining stress (docs/hydraulic-fracture.md, "V14"): kgd_viscosity.yaml with
-# sigma_yy = -10 MPa on the top face, sigma_xx = -15 MPa on the right one (so that the least
-# compression stays normal to the pre-crack), the pre-crack's water at 10 MPa from t = 0 and the
-# closed faces held by contact (50). The breakdown correction's reference state counts the crack
-# pressure over the 10 MPa the faces carried before (fracture.confining_stress, (46a)). A study
-# case, not a test (its net pressure is pf_wellbore - 10 MPa): over the rows with the M vertex
-# longer than 5 horizons, length -1.4 %, wellbore width +20.4 %, the net pressure over
-# 0.2-0.8 l within 11.4 / 13.2 % of the vertex's profile at 48 / 64 s (42.5 % at 32 s);
+# sigma_yy = -10 MPa on the top and bottom faces, sigma_xx = -15 MPa on the right one (so that the
+# least compression stays normal to the pre-crack), the right face's two middle rows held in y
+# (the load is symmetric about the crack line, so the crack stays on it), the pre-crack's water at
+# 10 MPa from t = 0 and the closed faces held by contact (50). The breakdown correction's
+# reference state counts the crack pressure over the 10 MPa the faces carried before
+# (fracture.confining_stress, (46a)). The 3 x 4 m block of confined_crack.sh; its traction faces
+# add compliance (wellbore width +16.5 %, the net pressure's means -19 / -36 % at 48 / 64 s): V14
+# proper is kgd_viscosity_confined_large.yaml. Net pressure = pf_wellbore - 10 MPa;
 # check_kgd_viscosity.py RUN 0.05 0.15 0.15 0.15 0.20 1.0e7.
 name: kgd-viscosity-confined
 dimension: 2
@@ -34,11 +35,17 @@ fracture:
   crack_width: normal  # (49'): the fracture spaces hold the whole opening, so the cubic law sees it
   precracks:
     - {from: [-0.45, 2.0], to: [0.45, 2.0]}  # mirrored across the symmetry face
+regions:
+  middle: {box: {min: [2.9, 1.97], max: [3.2, 2.03]}}
+  upper: {box: {min: [2.9, 2.03], max: [3.2, 4.2]}}
+  lower: {box: {min: [2.9, -0.2], max: [3.2, 1.97]}}
 boundaries:
   - {face: left, symmetry: true}
-  - {face: right, traction: {x: -1.5e7}}
+  - {face: right, region: upper, traction: {x: -1.5e7}}
+  - {face: right, region: middle, traction: {x: -1.5e7}, displacement: {y: 0}}
+  - {face: right, region: lower, traction: {x: -1.5e7}}
   - {face: top, traction: {y: -1.0e7}}
-  - {face: bottom, displacement: {y: 0}}
+  - {face: bottom, traction: {y: 1.0e7}}
 initial:
   - {fracture_pressure: 1.0e7}
 time:
