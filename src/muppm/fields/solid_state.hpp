@@ -30,7 +30,7 @@ struct SolidState {
   Array<RM> wryness;
 
   // Constitutive results (§3) and the per-point factors of the force states (29)-(30).
-  Array<M> initial_stress;                // sigma_bar_0
+  Array<M> initial_stress;                // sigma_bar_0; empty in a run without one (initial_stress_at)
   std::vector<double> initial_stress_zz;  // 2-D out-of-plane part of sigma_bar_0 (output only)
   Array<M> stress;                        // sigma_bar
   Array<RM> couple_stress;                // m
@@ -43,7 +43,8 @@ struct SolidState {
   // Internal and external force and moment per point (not per volume).
   Array<V> force, external_force;
   Array<R> moment, external_moment;
-  // The pore water's push on the skeleton, -sum (P_ij - P_ji) V_j of (8), (11) (zero when dry).
+  // The pore water's push on the skeleton, -sum (P_ij - P_ji) V_j of (8), (11); empty in a run
+  // without water (hold_pore_forces, pore_force_at).
   Array<V> pore_force;
   Array<R> pore_moment;
   std::vector<double> energy_density;  // local + stabilization stored energy per unit volume
@@ -92,14 +93,32 @@ struct SolidState {
     history_updated = history;
   }
 
+  // Zero pore forces at every point (a run with water fills them); zero initial stresses (a run
+  // that sets some).
+  void hold_pore_forces() {
+    pore_force.assign(mass.size(), V::Zero());
+    pore_moment.assign(mass.size(), R::Zero());
+  }
+  void hold_initial_stress() {
+    if (initial_stress.empty()) initial_stress.assign(mass.size(), M::Zero());
+  }
+  template <class T>
+  static const T& zero() {
+    static const T value = T::Zero();
+    return value;
+  }
+  // The values of point i, zero where the run holds none.
+  const M& initial_stress_at(Index i) const { return initial_stress.empty() ? zero<M>() : initial_stress[i]; }
+  const V& pore_force_at(Index i) const { return pore_force.empty() ? zero<V>() : pore_force[i]; }
+  const R& pore_moment_at(Index i) const { return pore_moment.empty() ? zero<R>() : pore_moment[i]; }
+
   void resize(Index n) {
-    for (auto* a :
-         {&displacement, &velocity, &acceleration, &force, &external_force, &pore_force, &first_moment, &first_moment_weighted})
+    for (auto* a : {&displacement, &velocity, &acceleration, &force, &external_force, &first_moment, &first_moment_weighted})
       a->assign(n, V::Zero());
-    for (auto* a : {&micro_rotation, &angular_velocity, &angular_acceleration, &moment, &external_moment, &pore_moment})
+    for (auto* a : {&micro_rotation, &angular_velocity, &angular_acceleration, &moment, &external_moment})
       a->assign(n, R::Zero());
-    for (auto* a : {&shape_inv, &shape, &shape_weighted, &strain, &initial_stress, &stress, &stab_stress, &stress_shape})
-      a->assign(n, M::Zero());
+    for (auto* a : {&shape_inv, &shape, &shape_weighted, &strain, &stress, &stab_stress, &stress_shape}) a->assign(n, M::Zero());
+    pore_force.clear(), pore_moment.clear(), initial_stress.clear();                             // held by the runs that use them
     for (auto* a : {&reference_shape, &reference_strain, &reference_strain_change}) a->clear();  // update_crack_reference's
     for (auto* a : {&wryness, &couple_stress, &stab_couple, &couple_shape}) a->assign(n, RM::Zero());
     mass.assign(n, 0.0);

@@ -169,10 +169,10 @@ void compute_stresses(const SolidModel<Dim>& model, SolidState<Dim>& s, const st
       continue;
     }
     if (s.history_count == 0) {
-      model.stress(s.strain[i], s.wryness[i], s.initial_stress[i], s.stress[i], s.couple_stress[i]);  // (22)-(23)
+      model.stress(s.strain[i], s.wryness[i], s.initial_stress_at(i), s.stress[i], s.couple_stress[i]);  // (22)-(23)
     } else {
       const std::size_t at = static_cast<std::size_t>(s.history_count) * i;
-      model.stress_with_history(s.strain[i], s.wryness[i], s.initial_stress[i], &s.history[at], &s.history_updated[at],
+      model.stress_with_history(s.strain[i], s.wryness[i], s.initial_stress_at(i), &s.history[at], &s.history_updated[at],
                                 s.stress[i], s.couple_stress[i]);
     }
     s.stress_shape[i] = (s.stress[i] - s.stab_stress[i]) * s.shape_inv[i];

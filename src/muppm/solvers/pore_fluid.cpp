@@ -510,6 +510,7 @@ void PoreFluid<Dim>::add_boundary_outflow(const SolidMesh<Dim>& mesh, double h) 
 
 template <int Dim>
 void PoreFluid<Dim>::pore_forces(const SolidMesh<Dim>& mesh, SolidState<Dim>& solid, const std::vector<Index>* points) const {
+  if (solid.pore_force.empty()) solid.hold_pore_forces();  // a state made without the water's
   compute_pore_forces(mesh, state_, solid, crack_pressure_, solid.pore_force, solid.pore_moment, points);
   if (exchange_) exchange_->share(solid.pore_force), exchange_->share(solid.pore_moment);
 }

@@ -371,6 +371,7 @@ void Simulation<Dim>::mirror_velocity(double t) {
 template <int Dim>
 void Simulation<Dim>::set_up_fluid() {
   fluid_ = std::make_unique<PoreFluid<Dim>>(pore_water_setup(case_), mesh());
+  state_.hold_pore_forces();  // the work account reads them from the first step
   if (exchange_) fluid_->distribute(&*exchange_);
   update_fluid_constitutive(case_.fluid, FluidContext<Dim>{Vec<Dim>::Zero(), cloud_.spacing, case_.material.porosity},
                             state_.crack_width, fluid_->state());
@@ -381,6 +382,7 @@ void Simulation<Dim>::set_up_fluid() {
     for (Index i = 0; i < cloud_.size(); ++i) {
       if (!in_region(region, cloud_, i)) continue;
       const double sp = f.saturation[i] * f.pressure[i];  // sigma = sigma_bar - S p 1 = 0
+      state_.hold_initial_stress();
       state_.initial_stress[i] = sp * Mat<Dim>::Identity();
       state_.initial_stress_zz[i] = sp;
     }
@@ -416,6 +418,7 @@ void Simulation<Dim>::apply_initial_conditions() {
         if (init.angular_velocity) state_.angular_velocity[i][a] = (*init.angular_velocity)[a];
       }
       if (init.effective_stress) {
+        state_.hold_initial_stress();
         const auto& s = *init.effective_stress;
         for (int a = 0; a < Dim; ++a)
           for (int b = 0; b < Dim; ++b) state_.initial_stress[i](a, b) = s[3 * a + b];
@@ -541,8 +544,9 @@ void Simulation<Dim>::update_accelerations() {
       state_.angular_acceleration[i].setZero();
       continue;
     }
-    state_.acceleration[i] = (state_.force[i] + state_.pore_force[i] + state_.external_force[i]) / state_.mass[i];
-    state_.angular_acceleration[i] = (state_.moment[i] + state_.pore_moment[i] + state_.external_moment[i]) / state_.inertia[i];
+    state_.acceleration[i] = (state_.force[i] + state_.pore_force_at(i) + state_.external_force[i]) / state_.mass[i];
+    state_.angular_acceleration[i] =
+        (state_.moment[i] + state_.pore_moment_at(i) + state_.external_moment[i]) / state_.inertia[i];
   }
 }
 

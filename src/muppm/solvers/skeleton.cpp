@@ -114,7 +114,7 @@ void Skeleton<Dim>::store_energy_density(SolidState<Dim>& s) const {
   const Index n = static_cast<Index>(s.energy_density.size());
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i)
-    if (s.shape_ok[i]) s.energy_density[i] += model_->energy_density(s.strain[i], s.wryness[i], s.initial_stress[i]);
+    if (s.shape_ok[i]) s.energy_density[i] += model_->energy_density(s.strain[i], s.wryness[i], s.initial_stress_at(i));
 }
 
 template class Skeleton<2>;
