@@ -31,7 +31,7 @@ AtomicFileWriter::~AtomicFileWriter() {
 }
 
 void AtomicFileWriter::fail() {
-  std::fclose(std::exchange(file_, nullptr));
+  if (file_) std::fclose(std::exchange(file_, nullptr));
   std::remove(tmp_.c_str());
   throw Error(fmt::format("failed writing '{}' (disk full?)", path_));
 }
@@ -49,10 +49,7 @@ void AtomicFileWriter::write_at(std::uint64_t offset, std::string_view part) {
 
 void AtomicFileWriter::commit() {
   if (std::fflush(file_) != 0) fail();  // a full disk shows here or in fclose
-  if (std::fclose(std::exchange(file_, nullptr)) != 0) {
-    std::remove(tmp_.c_str());
-    throw Error(fmt::format("failed writing '{}' (disk full?)", path_));
-  }
+  if (std::fclose(std::exchange(file_, nullptr)) != 0) fail();
   std::error_code ec;
   std::filesystem::rename(tmp_, path_, ec);
   if (ec) throw Error(fmt::format("cannot rename '{}' to '{}': {}", tmp_, path_, ec.message()));

@@ -378,11 +378,11 @@ void Simulation<Dim>::set_up_fluid() {
   const auto& f = fluid_->state();
   for (const auto& init : case_.initial) {
     if (!init.effective_stress_balances_pressure) continue;
+    state_.hold_initial_stress();
     const Region* region = case_.region_or_all(init.region);
     for (Index i = 0; i < cloud_.size(); ++i) {
       if (!in_region(region, cloud_, i)) continue;
       const double sp = f.saturation[i] * f.pressure[i];  // sigma = sigma_bar - S p 1 = 0
-      state_.hold_initial_stress();
       state_.initial_stress[i] = sp * Mat<Dim>::Identity();
       state_.initial_stress_zz[i] = sp;
     }
@@ -406,6 +406,7 @@ void Simulation<Dim>::flow() {
 template <int Dim>
 void Simulation<Dim>::apply_initial_conditions() {
   for (const auto& init : case_.initial) {
+    if (init.effective_stress) state_.hold_initial_stress();
     const Region* region = case_.region_or_all(init.region);
     for (Index i = 0; i < cloud_.size(); ++i) {
       if (!in_region(region, cloud_, i)) continue;
@@ -418,7 +419,6 @@ void Simulation<Dim>::apply_initial_conditions() {
         if (init.angular_velocity) state_.angular_velocity[i][a] = (*init.angular_velocity)[a];
       }
       if (init.effective_stress) {
-        state_.hold_initial_stress();
         const auto& s = *init.effective_stress;
         for (int a = 0; a < Dim; ++a)
           for (int b = 0; b < Dim; ++b) state_.initial_stress[i](a, b) = s[3 * a + b];
